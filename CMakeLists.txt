@@ -1,0 +1,32 @@
+# hairshade: interactive hair appearance editing (Marschner 2003 fibres under Gaussian SRBF environment light).
+cmake_minimum_required(VERSION 3.22)
+project(hairshade VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAIRSHADE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HAIRSHADE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(HAIRSHADE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,6 @@
+# The hairshade executable: subcommands over the engine.
+add_executable(hairshade
+  main.cpp
+  eval_command.cpp
+)
+target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11)

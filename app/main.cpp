@@ -1,0 +1,69 @@
+// hairshade: command-line entry point; subcommands over the engine. Exit codes: 0 ok, 2 bad input, 1 internal.
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "eval_command.h"
+#include "input_error.h"
+#include "scattering/fiber_params.h"
+
+namespace {
+
+int list_params() {
+    hairshade::FiberParams d;
+    std::cout << "parameter      default           valid range        Marschner Table 1   meaning\n";
+    for (const hairshade::ParamSpec& s : hairshade::param_specs()) {
+        char def[64], range[64], typical[64];
+        if (s.field)
+            std::snprintf(def, sizeof def, "%g", d.*s.field);
+        else
+            std::snprintf(def, sizeof def, "[%g,%g,%g]", d.sigma_a[0], d.sigma_a[1], d.sigma_a[2]);
+        std::snprintf(range, sizeof range, "%g .. %g %s", s.min, s.max, s.unit);
+        std::snprintf(typical, sizeof typical, "%g .. %g", s.typical_min, s.typical_max);
+        std::printf("%-14s %-17s %-18s %-19s %s\n", s.name, def, range, typical, s.meaning);
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"hairshade: hair appearance editing with the Marschner fibre model under Gaussian SRBF "
+                 "environment light (Xu et al. 2011)"};
+    app.require_subcommand(0, 1);
+
+    CLI::App* eval = app.add_subcommand("eval", "Evaluate S and the convolution I(wo; xi, lambda): JSON request on "
+                                                "stdin, JSON answer on stdout (see README)");
+    std::string format = "json";
+    int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+    eval->add_option("--format", format, "json (the DESIGN §5 answer) or table (luminance per lobe)")
+        ->check(CLI::IsMember({"json", "table"}));
+    eval->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
+
+    CLI::App* params = app.add_subcommand("params", "List the scattering parameters, defaults and ranges");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    try {
+        if (*eval) {
+            hairshade::run_eval(std::cin, std::cout, std::cerr,
+                                format == "table" ? hairshade::EvalFormat::Table : hairshade::EvalFormat::Json, threads);
+            return 0;
+        }
+        if (*params) return list_params();
+        std::cerr << "hairshade: the editor is not built yet; use a subcommand (eval, params)\n" << app.help();
+        return 2;
+    } catch (const hairshade::InputError& e) {
+        std::cerr << "hairshade: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "hairshade: internal error: " << e.what() << "\n";
+        return 1;
+    }
+}

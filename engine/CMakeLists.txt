@@ -1,0 +1,14 @@
+# hairshade_engine: the exact model, SRBF math, Xu's approximation and the reference; no windowing.
+add_library(hairshade_engine STATIC
+  scattering/fiber_params.cpp
+  scattering/marschner.cpp
+  srbf/srbf.cpp
+  approx/xu_tables.cpp
+  approx/xu.cpp
+  reference/convolution.cpp
+  scene/params_json.cpp
+)
+target_include_directories(hairshade_engine PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/glsl)
+target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads)

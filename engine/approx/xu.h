@@ -1,0 +1,17 @@
+// Xu et al. 2011's approximate convolution of S with one Gaussian SRBF light (glsl/hs_xu.glsl on the CPU).
+#pragma once
+#include <glm/vec3.hpp>
+
+#include "lobes.h"
+#include "scattering/fiber_params.h"
+
+namespace hairshade {
+
+constexpr int kDefaultQuadratureIntervals = 4; // m of seed §3.2
+constexpr int kMaxQuadratureIntervals = 8;     // HS_MAX_INTERVALS
+
+// I(wo; xi, lambda) per lobe by Xu's method, m longitudinal quadrature intervals (1..8).
+Lobes convolve_xu(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda,
+                  int m = kDefaultQuadratureIntervals);
+
+} // namespace hairshade

@@ -1,0 +1,182 @@
+// Builds and samples the tables of Xu's approximation; defines the mirror's host table lookups.
+#include "approx/xu_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <boost/math/quadrature/gauss.hpp>
+
+#include "glsl_mirror.h"
+
+namespace hairshade {
+
+namespace {
+
+using Gauss32 = boost::math::quadrature::gauss<double, 32>;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Integral of f over [a, b] by 32-point Gauss-Legendre.
+template <class F>
+auto gauss32(F f, double a, double b) {
+    return Gauss32::integrate(f, a, b);
+}
+
+template <class T>
+T lerp(const T& a, const T& b, float t) {
+    return a + (b - a) * t;
+}
+
+// Texel-centre linear filtering on one axis: the two texel indices and the weight of the second.
+void linear_taps(float u, int size, int& i0, int& i1, float& w) {
+    float x = u * float(size) - 0.5f;
+    float fl = std::floor(x);
+    w = x - fl;
+    i0 = std::min(std::max(int(fl), 0), size - 1);
+    i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
+}
+
+// (K_0, K_2, K_4) of integrand(h) = weight(h) h^k over [-1, 1], by symmetry 2 x [0, 1], split at the
+// kinks of the Fresnel terms (total internal reflection onsets) and mapped by h = sin(gamma).
+template <class W>
+glm::dvec3 k_moments(W weight, double eta1, double eta2) {
+    double breaks[4] = {0.0, 1.0, 1.0, 1.0};
+    int n = 1;
+    if (eta2 < 1.0) breaks[n++] = eta2;                  // external parallel TIR
+    if (eta1 / eta2 < 1.0) breaks[n++] = eta1 / eta2;    // internal parallel TIR
+    breaks[n++] = 1.0;
+    std::sort(breaks, breaks + n);
+    glm::dvec3 sum(0.0);
+    for (int s = 0; s + 1 < n; ++s) {
+        double g0 = std::asin(breaks[s]);
+        double g1 = std::asin(breaks[s + 1]);
+        if (g1 <= g0) continue;
+        for (int c = 0; c < 3; ++c) {
+            sum[c] += gauss32(
+                [&](double g) {
+                    double h = std::sin(g);
+                    return weight(h) * std::pow(h, 2 * c) * std::cos(g);
+                },
+                g0, g1);
+        }
+    }
+    return 2.0 * sum;
+}
+
+glm::dvec3 k_direct(double eta, double theta_d, bool trt) {
+    float sin_td = float(std::sin(theta_d));
+    float eta1 = sl::hs_bravais_eta1(float(eta), sin_td);
+    float eta2 = sl::hs_bravais_eta2(float(eta), sin_td);
+    auto weight = [&](double h) {
+        double f_in = sl::hs_fresnel(eta1, eta2, float(h));
+        double w = (1.0 - f_in) * (1.0 - f_in);
+        if (trt) w *= sl::hs_fresnel(1.0f / eta1, 1.0f / eta2, float(h) / eta1);
+        return w;
+    };
+    return k_moments(weight, eta1, eta2);
+}
+
+} // namespace
+
+double ck_kappa_at_node(int i) {
+    double t = double(i) / double(sl::HS_CK_SIGMA_SIZE - 1);
+    if (i == 0) return std::numeric_limits<double>::infinity();
+    double sigma = std::tan(0.5 * kPi * t);
+    return i == sl::HS_CK_SIGMA_SIZE - 1 ? 0.0 : 1.0 / (sigma * sigma);
+}
+
+double ck_phi_at_node(int j) { return kPi * double(j) / double(sl::HS_CK_PHI_SIZE - 1); }
+
+double k_eta_at_node(int i) {
+    return sl::HS_K_ETA_MIN + (sl::HS_K_ETA_MAX - sl::HS_K_ETA_MIN) * double(i) / double(sl::HS_K_ETA_SIZE - 1);
+}
+
+double k_theta_at_node(int j) { return sl::HS_K_THETA_MAX * double(j) / double(sl::HS_K_THETA_SIZE - 1); }
+
+double ck_direct(int k, double kappa, double phi) {
+    if (std::isinf(kappa)) return std::pow(std::abs(std::cos(0.5 * phi)), k);
+    // The kernel is negligible beyond 12 standard deviations; the integrand has a kink where
+    // cos((Phi - x)/2) = 0, at x = Phi -/+ pi.
+    double half = kappa > 0.0 ? std::min(kPi, 12.0 / std::sqrt(kappa)) : kPi;
+    double kink = std::remainder(phi - kPi, 2.0 * kPi);
+    double pieces[3] = {-half, half, half};
+    int n = 2;
+    if (kink > -half && kink < half) {
+        pieces[1] = kink;
+        pieces[2] = half;
+        n = 3;
+    }
+    double num = 0.0;
+    double den = 0.0;
+    for (int s = 0; s + 1 < n; ++s) {
+        num += gauss32([&](double x) { return std::pow(std::abs(std::cos(0.5 * (phi - x))), k) *
+                                              std::exp(kappa * (std::cos(x) - 1.0)); },
+                       pieces[s], pieces[s + 1]);
+        den += gauss32([&](double x) { return std::exp(kappa * (std::cos(x) - 1.0)); }, pieces[s], pieces[s + 1]);
+    }
+    return num / den;
+}
+
+glm::dvec3 k_tt_direct(double eta, double theta_d) { return k_direct(eta, theta_d, false); }
+glm::dvec3 k_trt_direct(double eta, double theta_d) { return k_direct(eta, theta_d, true); }
+
+XuTables build_xu_tables() {
+    XuTables t;
+    const int ns = sl::HS_CK_SIGMA_SIZE, np = sl::HS_CK_PHI_SIZE, nk = sl::HS_CK_ORDERS;
+    t.ck.resize(size_t(ns) * np * nk);
+    for (int k = 0; k < nk; ++k)
+        for (int j = 0; j < np; ++j)
+            for (int i = 0; i < ns; ++i)
+                t.ck[(size_t(k) * np + j) * ns + i] = float(ck_direct(k, ck_kappa_at_node(i), ck_phi_at_node(j)));
+    const int ne = sl::HS_K_ETA_SIZE, nt = sl::HS_K_THETA_SIZE;
+    t.k_tt.resize(size_t(ne) * nt);
+    t.k_trt.resize(size_t(ne) * nt);
+    for (int j = 0; j < nt; ++j)
+        for (int i = 0; i < ne; ++i) {
+            t.k_tt[size_t(j) * ne + i] = glm::vec3(k_tt_direct(k_eta_at_node(i), k_theta_at_node(j)));
+            t.k_trt[size_t(j) * ne + i] = glm::vec3(k_trt_direct(k_eta_at_node(i), k_theta_at_node(j)));
+        }
+    return t;
+}
+
+const XuTables& xu_tables() {
+    static std::once_flag once;
+    static XuTables tables;
+    std::call_once(once, [] { tables = build_xu_tables(); });
+    return tables;
+}
+
+float sample_ck(const XuTables& t, int k, glm::vec2 uv) {
+    const int ns = sl::HS_CK_SIGMA_SIZE, np = sl::HS_CK_PHI_SIZE;
+    int x0, x1, y0, y1;
+    float wx, wy;
+    linear_taps(uv.x, ns, x0, x1, wx);
+    linear_taps(uv.y, np, y0, y1, wy);
+    const float* layer = t.ck.data() + size_t(k) * np * ns;
+    float a = lerp(layer[y0 * ns + x0], layer[y0 * ns + x1], wx);
+    float b = lerp(layer[y1 * ns + x0], layer[y1 * ns + x1], wx);
+    return lerp(a, b, wy);
+}
+
+glm::vec3 sample_k(const std::vector<glm::vec3>& table, glm::vec2 uv) {
+    const int ne = sl::HS_K_ETA_SIZE, nt = sl::HS_K_THETA_SIZE;
+    int x0, x1, y0, y1;
+    float wx, wy;
+    linear_taps(uv.x, ne, x0, x1, wx);
+    linear_taps(uv.y, nt, y0, y1, wy);
+    glm::vec3 a = lerp(table[y0 * ne + x0], table[y0 * ne + x1], wx);
+    glm::vec3 b = lerp(table[y1 * ne + x0], table[y1 * ne + x1], wx);
+    return lerp(a, b, wy);
+}
+
+namespace sl {
+
+float hs_table_C(int k, glm::vec2 uv) { return sample_ck(xu_tables(), k, uv); }
+glm::vec3 hs_table_K_TT(glm::vec2 uv) { return sample_k(xu_tables().k_tt, uv); }
+glm::vec3 hs_table_K_TRT(glm::vec2 uv) { return sample_k(xu_tables().k_trt, uv); }
+
+} // namespace sl
+
+} // namespace hairshade

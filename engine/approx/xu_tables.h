@@ -1,0 +1,45 @@
+// Precomputed tables of Xu's approximation: C_k(lambda', Phi) (seed §3.1) and K^TT_k, K^TRT_k (eta, theta_d)
+// (seed §3.3, §3.4), their direct (untabulated) values, and GL_LINEAR-style sampling for the CPU mirror.
+//
+// Resolutions (glsl/hs_tables.glsl) were chosen by the interpolation error measured half-way between
+// nodes against direct integration (tests/unit/test_xu_tables.cpp prints it; see the README's table):
+// C_k 48 x 96 x 7 and K 48 x 64 keep the worst error below 2e-3 absolute on values of order 1.
+#pragma once
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace hairshade {
+
+struct XuTables {
+    // C_k means, texture layout: sigma fastest, then Phi, then k (a 3D texture of HS_CK_ORDERS layers).
+    std::vector<float> ck;
+    // (K_0, K_2, K_4), eta fastest, then theta_d (2D RGB textures).
+    std::vector<glm::vec3> k_tt;
+    std::vector<glm::vec3> k_trt;
+};
+
+// Builds every table (about 10 ms on one core; see the benchmark).
+XuTables build_xu_tables();
+
+// The process-wide tables, built on first use, thread-safe.
+const XuTables& xu_tables();
+
+// Parameter values at table nodes.
+double ck_kappa_at_node(int i);  // concentration kappa' (infinite at i = 0)
+double ck_phi_at_node(int j);    // |Phi| in [0, pi]
+double k_eta_at_node(int i);
+double k_theta_at_node(int j);
+
+// Direct values: the mean of |cos((Phi - phi)/2)|^k under the circular Gaussian of concentration kappa
+// (kappa = INFINITY gives the point value), and (K_0, K_2, K_4) by quadrature.
+double ck_direct(int k, double kappa, double phi);
+glm::dvec3 k_tt_direct(double eta, double theta_d);
+glm::dvec3 k_trt_direct(double eta, double theta_d);
+
+// Linear filtering with texel-centred nodes and clamp-to-edge, as GL_LINEAR samples a texture.
+float sample_ck(const XuTables& t, int k, glm::vec2 uv);
+glm::vec3 sample_k(const std::vector<glm::vec3>& table, glm::vec2 uv);
+
+} // namespace hairshade

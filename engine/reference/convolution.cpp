@@ -1,0 +1,140 @@
+// Brute-force convolution of the exact Marschner S with one Gaussian SRBF light (the reference).
+#include "reference/convolution.h"
+
+#include <cmath>
+#include <vector>
+
+#include "glsl_mirror.h"
+#include "reference/adaptive_quadrature.h"
+
+namespace hairshade {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Nested quadrature: theta in [-pi/2, pi/2] outside, phi over one period centred on phi_c inside.
+// inner(theta) returns the phi break points and the integrand in phi; the measure cos theta is the
+// caller's.
+template <int N, class Integrand, class PhiBreaks>
+Values<N> nested_sphere(Integrand integrand, PhiBreaks phi_breaks, double phi_c, const std::vector<double>& theta_breaks,
+                        double rel_tol, bool& converged) {
+    QuadratureSettings inner_settings;
+    inner_settings.rel_tol = 0.1 * rel_tol;
+    QuadratureSettings outer_settings;
+    outer_settings.rel_tol = rel_tol;
+    auto outer = [&](double theta) {
+        bool ok = true;
+        Values<N> v = integrate_adaptive<N>([&](double phi) { return integrand(theta, phi); }, phi_c - kPi, phi_c + kPi,
+                                            phi_breaks(theta), inner_settings, &ok);
+        converged = converged && ok;
+        return v;
+    };
+    bool ok = true;
+    Values<N> r = integrate_adaptive<N>(outer, -0.5 * kPi, 0.5 * kPi, theta_breaks, outer_settings, &ok);
+    converged = converged && ok;
+    return r;
+}
+
+// Break points around a Gaussian feature: centre and +-1, +-3 standard deviations.
+void add_feature(std::vector<double>& breaks, double centre, double sigma) {
+    for (double k : {0.0, -1.0, 1.0, -3.0, 3.0}) breaks.push_back(centre + k * sigma);
+}
+
+// The same feature on a circle, mapped into [phi_c - pi, phi_c + pi].
+void add_circular_feature(std::vector<double>& breaks, double phi_c, double centre, double sigma) {
+    std::vector<double> local;
+    add_feature(local, 0.0, std::min(sigma, kPi));
+    for (double d : local) breaks.push_back(phi_c + std::remainder(centre + d - phi_c, 2.0 * kPi));
+}
+
+// The light's own break points in theta and (given theta) in phi.
+struct LightFeatures {
+    double theta_j, phi_j, kappa;
+    void theta_breaks(std::vector<double>& b) const { add_feature(b, theta_j, std::sqrt(1.0 / kappa)); }
+    void phi_breaks(std::vector<double>& b, double theta) const {
+        double k = kappa * std::cos(theta) * std::cos(theta_j);
+        if (k > 1e-3) add_circular_feature(b, phi_j, phi_j, 1.0 / std::sqrt(k));
+    }
+};
+
+LightFeatures light_features(const glm::dvec3& xi, double lambda) {
+    glm::dvec3 n = glm::normalize(xi);
+    double phi = (n.y == 0.0 && n.z == 0.0) ? 0.0 : std::atan2(n.z, n.y);
+    return {std::asin(std::clamp(n.x, -1.0, 1.0)), phi, 2.0 / (lambda * lambda)};
+}
+
+} // namespace
+
+ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in, const glm::dvec3& xi,
+                                   double lambda, const ReferenceSettings& settings) {
+    const sl::HsFiber f = sl::hs_fiber_from(p);
+    const glm::dvec3 wo = glm::normalize(wo_in);
+    const glm::vec3 wo_f(wo);
+    const LightFeatures light = light_features(xi, lambda);
+    const glm::dvec3 xi_n = glm::normalize(xi);
+    const double theta_o = std::asin(std::clamp(wo.x, -1.0, 1.0));
+    const double phi_o = std::atan2(wo.z, wo.y);
+
+    std::vector<double> theta_breaks;
+    light.theta_breaks(theta_breaks);
+    for (int lobe = 0; lobe < 3; ++lobe) // M_p peaks at theta_i = 2 alpha_p - theta_o, sd 2 beta_p
+        add_feature(theta_breaks, 2.0 * sl::hs_lobe_alpha(f, lobe) - theta_o, 2.0 * sl::hs_lobe_beta(f, lobe));
+
+    auto phi_breaks = [&](double theta_i) {
+        std::vector<double> b;
+        light.phi_breaks(b, theta_i);
+        float sin_td = float(std::sin(0.5 * (theta_o - theta_i)));
+        float eta1 = sl::hs_bravais_eta1(f.eta, sin_td);
+        // phi = phi_o - phi_i: R's kink and TT's centre at phi = pi, TT's range edges, TRT's caustics
+        double tt_edge = 2.0 * std::asin(std::min(1.0, 1.0 / double(eta1)));
+        double caustic = std::abs(sl::hs_caustic(eta1, f).phi);
+        for (double phi : {kPi, tt_edge, -tt_edge, 0.0}) b.push_back(light.phi_j + std::remainder(phi_o - phi - light.phi_j, 2.0 * kPi));
+        add_circular_feature(b, light.phi_j, phi_o - caustic, f.w_c);
+        add_circular_feature(b, light.phi_j, phi_o + caustic, f.w_c);
+        return b;
+    };
+
+    long evaluations = 0;
+    auto integrand = [&](double theta_i, double phi_i) {
+        Values<9> v{};
+        double cos_i = std::cos(theta_i);
+        glm::dvec3 wi(std::sin(theta_i), cos_i * std::cos(phi_i), cos_i * std::sin(phi_i));
+        double weight = std::exp(2.0 * (glm::dot(wi, xi_n) - 1.0) / (lambda * lambda)) * cos_i * cos_i;
+        if (weight < 1e-300) return v;
+        ++evaluations;
+        sl::HsLobes s = sl::hs_marschner(glm::vec3(wi), wo_f, f);
+        const glm::vec3* lobes[3] = {&s.R, &s.TT, &s.TRT};
+        for (int l = 0; l < 3; ++l)
+            for (int c = 0; c < 3; ++c) v[size_t(3 * l + c)] = weight * double((*lobes[l])[c]);
+        return v;
+    };
+
+    ReferenceResult result;
+    Values<9> sum = nested_sphere<9>(integrand, phi_breaks, light.phi_j, theta_breaks, settings.rel_tol, result.converged);
+    for (int l = 0; l < 3; ++l)
+        result.lobes.lobe(l) = glm::dvec3(sum[size_t(3 * l)], sum[size_t(3 * l + 1)], sum[size_t(3 * l + 2)]);
+    result.evaluations = evaluations;
+    return result;
+}
+
+double reference_srbf_integral(const glm::dvec3& xi, double lambda, double rel_tol) {
+    const LightFeatures light = light_features(xi, lambda);
+    const glm::dvec3 xi_n = glm::normalize(xi);
+    std::vector<double> theta_breaks;
+    light.theta_breaks(theta_breaks);
+    auto phi_breaks = [&](double theta) {
+        std::vector<double> b;
+        light.phi_breaks(b, theta);
+        return b;
+    };
+    auto integrand = [&](double theta, double phi) {
+        double c = std::cos(theta);
+        glm::dvec3 w(std::sin(theta), c * std::cos(phi), c * std::sin(phi));
+        return Values<1>{std::exp(2.0 * (glm::dot(w, xi_n) - 1.0) / (lambda * lambda)) * c};
+    };
+    bool converged = true;
+    return nested_sphere<1>(integrand, phi_breaks, light.phi_j, theta_breaks, rel_tol, converged)[0];
+}
+
+} // namespace hairshade

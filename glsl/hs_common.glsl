@@ -1,0 +1,27 @@
+// Constants and host macros shared by every file in glsl/ (compiled as GLSL 4.30 and as C++17 over GLM).
+#ifndef HS_COMMON_GLSL
+#define HS_COMMON_GLSL
+
+// The C++ mirror defines HS_OUT(T) as T& before including; GLSL uses an out parameter.
+#ifndef HS_OUT
+#define HS_OUT(T) out T
+#endif
+
+const float HS_PI = 3.14159265358979f;
+const float HS_TWO_PI = 6.28318530717959f;
+const float HS_HALF_PI = 1.57079632679490f;
+const float HS_SQRT_PI = 1.77245385090552f;
+const float HS_SQRT_TWO_PI = 2.50662827463100f;
+
+// Wraps an angle into [-pi, pi): circular Gaussians are periodic (DESIGN §4.8).
+float hs_wrap(float x) { return x - HS_TWO_PI * floor((x + HS_PI) / HS_TWO_PI); }
+
+float hs_sqr(float x) { return x * x; }
+
+// sqrt that never sees a slightly negative argument from rounding.
+float hs_safe_sqrt(float x) { return sqrt(max(x, 0.0f)); }
+
+// asin that never sees an argument just outside [-1, 1] from rounding.
+float hs_safe_asin(float x) { return asin(clamp(x, -1.0f, 1.0f)); }
+
+#endif

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian bookworm packages hairshade builds and tests with (DESIGN §2); idempotent, needs root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libglm-dev nlohmann-json3-dev libcli11-dev libboost-dev
+  libgtest-dev libbenchmark-dev
+)
+# The report scripts (not the tests) also plot with matplotlib.
+if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then
+  packages+=(python3 python3-numpy python3-matplotlib)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if (( ${#missing[@]} == 0 )); then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+if [[ $(id -u) -ne 0 ]]; then
+  if command -v sudo >/dev/null; then SUDO=sudo; else
+    echo "install_deps: missing packages (${missing[*]}) and not root; run as root" >&2; exit 2
+  fi
+else
+  SUDO=
+fi
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
