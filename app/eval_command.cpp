@@ -99,7 +99,7 @@ Query parse_query(const json& q, const std::string& where) {
     }
     if (q.contains("m")) {
         if (!q["m"].is_number_integer()) throw InputError(where + ".m: expected an integer");
-        r.m = int(number_in(q, "m", where, 1, kMaxQuadratureIntervals));
+        r.m = int(number_in(q, "m", where, 2, kMaxQuadratureIntervals)); // m = 1 has no interior point: always 0
     }
     if (q.contains("tolerance")) r.tolerance = number_in(q, "tolerance", where, 1e-9, 1e-2);
     return r;

@@ -12,7 +12,7 @@ namespace {
 
 int list_params() {
     hairshade::FiberParams d;
-    std::cout << "parameter      default           valid range        Marschner Table 1   meaning\n";
+    std::cout << "parameter      default           valid range        typical (Table 1)   meaning\n";
     for (const hairshade::ParamSpec& s : hairshade::param_specs()) {
         char def[64], range[64], typical[64];
         if (s.field)

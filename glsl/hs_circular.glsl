@@ -26,27 +26,26 @@ float hs_gc_product_integral(float k1, float k2, float d_mu) {
 }
 
 // The concentration whose unit-peak circular Gaussian has the given integral: solves
-// 2 pi e^{-k} I0(k) = area by safeguarded Newton in s = k^{-1/2}; 0 (flat) when area >= 2 pi.
+// 2 pi e^{-k} I0(k) = area; 0 (flat) when area >= 2 pi.
 float hs_gc_kappa_for_area(float area) {
     float q = area / HS_TWO_PI;
     if (q >= 1.0f) return 0.0f;
-    if (q <= 1e-6f) return 1e12f;
-    // Start from the narrow-lobe inverse, or from e^{-k} I0(k) ~ 1 - k for wide lobes.
-    float s = q < 0.6f ? HS_SQRT_TWO_PI * q * (1.0f - 0.1f * q) : inversesqrt(1.0f - q);
-    float lo = 0.0f;
-    float hi = 1e6f;
-    for (int it = 0; it < 12; ++it) {
-        float k = 1.0f / (s * s);
-        float i0e = hs_bessel_i0e(k);
-        float f = i0e - q;
-        if (f > 0.0f) hi = s; else lo = s;
-        float dfds = (hs_bessel_i1e(k) - i0e) * (-2.0f * k / s);
-        float next = dfds > 0.0f ? s - f / dfds : 0.5f * (lo + hi);
-        if (next <= lo || next >= hi) next = 0.5f * (lo + min(hi, 4.0f * s + 1.0f));
-        if (abs(next - s) <= 1e-6f * s) { s = next; break; }
-        s = next;
+    if (q < 0.05f) {
+        // narrow: e^{-k} I0(k) = s/sqrt(2 pi) (1 + s^2/8 + 9 s^4/128 + ...), s = k^{-1/2}, by fixed point
+        float s = HS_SQRT_TWO_PI * q;
+        for (int it = 0; it < 4; ++it) s = HS_SQRT_TWO_PI * q / (1.0f + s * s * (0.125f + 0.0703125f * s * s));
+        return 1.0f / (s * s);
     }
-    return 1.0f / (s * s);
+    // wide: e^{-k} I0(k) is convex and decreasing in k, so Newton from k = 0 climbs to the root
+    // without overshooting
+    float k = 0.0f;
+    for (int it = 0; it < 16; ++it) {
+        float i0e = hs_bessel_i0e(k);
+        float step = (i0e - q) / (i0e - hs_bessel_i1e(k));
+        k += step;
+        if (step <= 1e-6f * k) break;
+    }
+    return k;
 }
 
 // A circular Gaussian through a peak value with a given energy: the width from the energy, then the

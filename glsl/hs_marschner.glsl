@@ -122,7 +122,7 @@ float hs_caustic_h(float eta1) { return eta1 < 2.0f ? sqrt((4.0f - eta1 * eta1) 
 vec3 hs_azimuthal_exact(int p, float phi, float eta1, float eta2, vec3 sigma_a, float eta, float sin_td) {
     if (p == 0) {
         float gamma_i = -0.5f * hs_wrap(phi);
-        return vec3(hs_fresnel(eta1, eta2, sin(gamma_i)) * cos(gamma_i) * 0.25f);
+        return vec3(hs_fresnel(eta1, eta2, sin(gamma_i)) * max(cos(gamma_i), 0.0f) * 0.25f);
     }
     float target = hs_wrap(phi - float(p) * HS_PI);
     if (p == 1) return hs_interval_roots(1, target, -1.0f, 1.0f, eta1, eta2, sigma_a, eta, sin_td);
@@ -171,10 +171,14 @@ vec3 hs_azimuthal_trt(float phi, float eta, float sin_td, HsFiber f) {
     float eta2 = hs_bravais_eta2(eta, sin_td);
     vec3 n = hs_azimuthal_exact(2, phi, eta1, eta2, f.sigma_a, eta, sin_td);
     HsCaustic c = hs_caustic(eta1, f);
-    float g_minus = exp(-0.5f * hs_sqr(hs_wrap(phi - c.phi) / f.w_c));
-    float g_plus = exp(-0.5f * hs_sqr(hs_wrap(phi + c.phi) / f.w_c));
+    float y_minus = 0.5f * hs_sqr(hs_wrap(phi - c.phi) / f.w_c);
+    float y_plus = 0.5f * hs_sqr(hs_wrap(phi + c.phi) / f.w_c);
+    float g_minus = exp(-y_minus);
+    float g_plus = exp(-y_plus);
     vec3 a_c = hs_attenuation(2, c.h, eta1, eta2, hs_absorption(f.sigma_a, eta, sin_td, c.h, eta1));
-    return n * ((1.0f - c.t * g_minus) * (1.0f - c.t * g_plus))
+    // 1 - t g = (1 - t) + t (1 - e^{-y}), without cancellation next to the caustic
+    float keep = ((1.0f - c.t) + c.t * hs_one_minus_exp(y_minus)) * ((1.0f - c.t) + c.t * hs_one_minus_exp(y_plus));
+    return n * keep
          + c.t * f.k_G * a_c * c.dh * (g_minus + g_plus) / (HS_SQRT_TWO_PI * f.w_c);
 }
 

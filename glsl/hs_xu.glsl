@@ -86,8 +86,14 @@ vec3 hs_glint_energy_change(float eta1, float eta2, float eta, float sin_td, vec
         float curvature = max(abs(hs_d2phi_dh2(2, c.h, eta1)), 1e-6f);
         removed = a_c * (2.0f * 1.5243713f * sqrt(f.w_c / curvature));
     } else {
-        // smooth N near phi = 0 times the integral of 1 - (1 - t g)^2
-        removed = n0 * (HS_SQRT_PI * f.w_c * (2.8284271f * c.t - c.t * c.t));
+        // N ~ E g(phi; 0, sigma_3) (the single-Gaussian fit) times 1 - (1 - t g_w)^2, integrated:
+        // E [2t (1 + sigma^2/w^2)^{-1/2} - t^2 (1 + 2 sigma^2/w^2)^{-1/2}]
+        for (int ch = 0; ch < 3; ++ch) {
+            float amplitude, kappa3;
+            hs_gc_fit(n0[ch], energy[ch], amplitude, kappa3);
+            float r = 1.0f / (max(kappa3, 1e-8f) * f.w_c * f.w_c); // sigma_3^2 / w_c^2
+            removed[ch] = energy[ch] * (2.0f * c.t * inversesqrt(1.0f + r) - c.t * c.t * inversesqrt(1.0f + 2.0f * r));
+        }
     }
     return 2.0f * c.t * f.k_G * a_c * c.dh - min(removed, energy);
 }
@@ -160,7 +166,8 @@ vec3 hs_xu_lobe(int p, HsFiber f, float theta_o, float phi_o, float theta_j, flo
         float cos_td = hs_cos_td(sin(a.theta_d));
         q.f[s] = hs_xu_azimuthal(p, f, a) * (cos_i * cos_i / (cos_td * cos_td));
     }
-    return scale * hs_piecewise_linear_gauss(q, g.mu, g.lambda);
+    // the linear pieces' erf differences can round a vanishing lobe a hair below zero
+    return max(scale * hs_piecewise_linear_gauss(q, g.mu, g.lambda), vec3(0.0f));
 }
 
 // All three lobes of the approximate convolution term I(w_o; xi_j, lambda_j)   seed §3

@@ -1,1 +1,27 @@
-# placeholder
+# One GoogleTest binary (unit + CLI tests) run by ctest, and the Google Benchmark programs.
+find_package(GTest REQUIRED)
+
+add_executable(hairshade_tests
+  unit/test_special.cpp
+  unit/test_gaussian.cpp
+  unit/test_circular.cpp
+  unit/test_srbf.cpp
+  unit/test_params.cpp
+  unit/test_marschner.cpp
+  unit/test_xu_tables.cpp
+  unit/test_xu.cpp
+  unit/test_reference.cpp
+  cli/test_eval_cli.cpp
+)
+target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(hairshade_tests PRIVATE
+  HAIRSHADE_BIN="$<TARGET_FILE:hairshade>"
+  HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(hairshade_tests hairshade)
+
+include(GoogleTest)
+gtest_discover_tests(hairshade_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(HAIRSHADE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

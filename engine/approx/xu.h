@@ -10,7 +10,8 @@ namespace hairshade {
 constexpr int kDefaultQuadratureIntervals = 4; // m of seed §3.2
 constexpr int kMaxQuadratureIntervals = 8;     // HS_MAX_INTERVALS
 
-// I(wo; xi, lambda) per lobe by Xu's method, m longitudinal quadrature intervals (1..8).
+// I(wo; xi, lambda) per lobe by Xu's method, m longitudinal quadrature intervals (2..8; m = 1 has no
+// interior sample, so the integrand vanishes at both ends and the result is 0).
 Lobes convolve_xu(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda,
                   int m = kDefaultQuadratureIntervals);
 

@@ -17,7 +17,7 @@ using Values = std::array<double, N>;
 struct QuadratureSettings {
     double rel_tol = 1e-6;  // per component, relative to that component's scale
     double floor = 1e-3;    // a component's scale is at least floor x the largest component's
-    int max_depth = 18;
+    int max_pieces = 400;
 };
 
 namespace quadrature_detail {
@@ -67,33 +67,20 @@ void k15(F& f, double a, double b, Values<N>& kronrod, Values<N>& gauss) {
     }
 }
 
-template <int N, class F>
-void adapt(F& f, double a, double b, const Values<N>& tol, int depth, int max_depth, Values<N>& sum,
-           bool& converged) {
-    Values<N> k, g;
-    k15<N>(f, a, b, k, g);
-    bool ok = true;
-    for (int c = 0; c < N; ++c) ok = ok && std::abs(k[size_t(c)] - g[size_t(c)]) <= tol[size_t(c)];
-    if (ok || depth >= max_depth) {
-        if (!ok) converged = false;
-        for (int c = 0; c < N; ++c) sum[size_t(c)] += k[size_t(c)];
-        return;
-    }
-    Values<N> half;
-    for (int c = 0; c < N; ++c) half[size_t(c)] = 0.5 * tol[size_t(c)];
-    double m = 0.5 * (a + b);
-    adapt<N>(f, a, m, half, depth + 1, max_depth, sum, converged);
-    adapt<N>(f, m, b, half, depth + 1, max_depth, sum, converged);
-}
-
 } // namespace quadrature_detail
 
-// Integral of f over [a, b], split at the given break points (those outside (a, b) are ignored).
-// Each piece is refined until every component's G7/K15 difference is below its share of
-// rel_tol x scale, the scales coming from a first pass over the pieces.
+// Integral of f over [a, b], split at the given break points (those outside (a, b) are ignored), refined
+// globally as QUADPACK's QAG does: the piece with the largest error relative to the tolerance is halved
+// until every component's summed G7/K15 difference is below rel_tol x its scale (the scale being at
+// least floor x the largest component's), or max_pieces is reached (then *converged = false).
 template <int N, class F>
 Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks, const QuadratureSettings& s,
                              bool* converged = nullptr) {
+    struct Piece {
+        double a, b;
+        Values<N> value, error;
+        double priority;
+    };
     breaks.push_back(a);
     breaks.push_back(b);
     std::sort(breaks.begin(), breaks.end());
@@ -102,29 +89,54 @@ Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks
         if (x >= a && x <= b && (pts.empty() || x - pts.back() > 1e-12 * (b - a))) pts.push_back(x);
     if (pts.back() < b) pts.push_back(b);
 
-    // first pass: magnitudes per component
-    Values<N> scale{};
-    Values<N> k, g;
-    for (size_t i = 0; i + 1 < pts.size(); ++i) {
-        quadrature_detail::k15<N>(f, pts[i], pts[i + 1], k, g);
-        for (int c = 0; c < N; ++c) scale[size_t(c)] += std::abs(k[size_t(c)]);
-    }
-    double largest = *std::max_element(scale.begin(), scale.end());
-    Values<N> sum{};
-    bool ok = true;
-    if (largest == 0.0) {
-        if (converged) *converged = true;
-        return sum;
-    }
-    for (size_t i = 0; i + 1 < pts.size(); ++i) {
-        Values<N> tol;
-        double share = (pts[i + 1] - pts[i]) / (b - a);
+    auto evaluate = [&](double x0, double x1) {
+        Piece p{x0, x1, {}, {}, 0.0};
+        Values<N> g;
+        quadrature_detail::k15<N>(f, x0, x1, p.value, g);
+        for (int c = 0; c < N; ++c) p.error[size_t(c)] = std::abs(p.value[size_t(c)] - g[size_t(c)]);
+        return p;
+    };
+    std::vector<Piece> pieces;
+    for (size_t i = 0; i + 1 < pts.size(); ++i) pieces.push_back(evaluate(pts[i], pts[i + 1]));
+
+    Values<N> tol{};
+    auto totals = [&](Values<N>& value, Values<N>& error) {
+        value.fill(0.0);
+        error.fill(0.0);
+        for (const Piece& p : pieces)
+            for (int c = 0; c < N; ++c) {
+                value[size_t(c)] += p.value[size_t(c)];
+                error[size_t(c)] += p.error[size_t(c)];
+            }
+    };
+    Values<N> value, error;
+    bool ok = false;
+    while (true) {
+        totals(value, error);
+        double largest = 0.0;
+        for (int c = 0; c < N; ++c) largest = std::max(largest, std::abs(value[size_t(c)]));
         for (int c = 0; c < N; ++c)
-            tol[size_t(c)] = s.rel_tol * std::max(scale[size_t(c)], s.floor * largest) * std::max(share, 0.05);
-        quadrature_detail::adapt<N>(f, pts[i], pts[i + 1], tol, 0, s.max_depth, sum, ok);
+            tol[size_t(c)] = s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest) + 1e-300;
+        ok = true;
+        for (int c = 0; c < N; ++c) ok = ok && error[size_t(c)] <= tol[size_t(c)];
+        if (ok || int(pieces.size()) >= s.max_pieces) break;
+        size_t worst = 0;
+        double worst_priority = -1.0;
+        for (size_t i = 0; i < pieces.size(); ++i) {
+            double pr = 0.0;
+            for (int c = 0; c < N; ++c) pr = std::max(pr, pieces[i].error[size_t(c)] / tol[size_t(c)]);
+            if (pr > worst_priority) {
+                worst_priority = pr;
+                worst = i;
+            }
+        }
+        Piece w = pieces[worst];
+        double m = 0.5 * (w.a + w.b);
+        pieces[worst] = evaluate(w.a, m);
+        pieces.push_back(evaluate(m, w.b));
     }
     if (converged) *converged = ok;
-    return sum;
+    return value;
 }
 
 } // namespace hairshade

@@ -1,0 +1,4 @@
+# hairshade_bench: speed of the exact model, Xu's convolution, the reference and the table build.
+find_package(benchmark REQUIRED)
+add_executable(hairshade_bench bench_main.cpp)
+target_link_libraries(hairshade_bench PRIVATE hairshade_engine benchmark::benchmark)

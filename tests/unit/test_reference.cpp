@@ -1,0 +1,51 @@
+// The brute-force reference converges: its default tolerance agrees with a 100x tighter run to 1e-4.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "mirror_test_util.h"
+#include "reference/convolution.h"
+#include "scattering/marschner.h"
+
+namespace hairshade {
+namespace {
+
+using test::deg;
+
+// How we know the reference is converged to 1e-4 relative: for lights from lambda = 0.05 to 2 and
+// viewers across the sphere, each lobe at the default tolerance (1e-5) matches a run at 1e-7 to 1e-4 of
+// the total, and every piece met its tolerance.
+TEST(Reference, ConvergedToOneInTenThousand) {
+    FiberParams p;
+    p.sigma_a = {0.2, 0.4, 0.8};
+    struct Case { double to, po, tj, pj, lambda; };
+    const Case cases[] = {{0, 0, 10, 180, 0.05}, {20, 40, -30, -120, 0.1}, {-45, 90, 30, 60, 0.5},
+                          {70, -30, -60, 150, 1.0}, {5, 170, 85, 0, 2.0}, {-80, 10, 0, 10, 0.3}};
+    for (const Case& c : cases) {
+        glm::dvec3 wo = fiber_direction(deg(c.to), deg(c.po)), xi = fiber_direction(deg(c.tj), deg(c.pj));
+        ReferenceResult normal = convolve_reference(p, wo, xi, c.lambda);
+        ReferenceSettings tight;
+        tight.rel_tol = 1e-7;
+        ReferenceResult fine = convolve_reference(p, wo, xi, c.lambda, tight);
+        EXPECT_TRUE(normal.converged);
+        double total = fine.lobes.total().g;
+        ASSERT_GT(total, 0.0);
+        for (int l = 0; l < 3; ++l)
+            EXPECT_NEAR(normal.lobes.lobe(l).g, fine.lobes.lobe(l).g, 1e-4 * total)
+                << lobe_name(l) << " lambda " << c.lambda;
+    }
+}
+
+TEST(Reference, ZeroWhereTheLightIsNegligible) {
+    // a very narrow light far from every lobe gives (almost) nothing, and no NaN
+    FiberParams p;
+    p.beta_R_deg = 2.0;
+    ReferenceResult r = convolve_reference(p, fiber_direction(deg(-80), 0.0), fiber_direction(deg(-80), 0.0), 0.05);
+    EXPECT_TRUE(std::isfinite(r.lobes.total().x));
+    EXPECT_GE(r.lobes.total().x, 0.0);
+}
+
+} // namespace
+} // namespace hairshade
