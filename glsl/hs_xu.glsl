@@ -146,14 +146,17 @@ vec3 hs_xu_azimuthal(int p, HsFiber f, HsAzimuthalSample a) {
 // M_p(xi_j, lambda_j): lobe p of the convolution of S with the light G(w; xi_j, lambda_j), for an
 // outgoing direction (theta_o, phi_o), with an m-interval quadrature in theta_i   seed §3, §3.2
 vec3 hs_xu_lobe(int p, HsFiber f, float theta_o, float phi_o, float theta_j, float phi_j, float lambda_j, int m) {
-    // g_j(theta_i) ~ exp(-(theta_i - theta_j)^2 / lambda_j^2) = sqrt(pi) lambda_j g^u(theta_i; theta_j, lambda_j)
+    // g_j(theta_i) = g^c(theta_i; theta_j, lambda_j) ~ exp(-(theta_i - theta_j)^2 / l^2) = sqrt(pi) l g^u(theta_i; theta_j, l)
+    // with l = lambda_j in seed §3. Here l keeps the light's longitudinal energy: sqrt(pi) l is the exact
+    // integral of g^c (DESIGN §4.7), so wide lights are not dimmed by the Gaussian's thinner tails.
     // M_p(theta_h) = 2 g^u(theta_i; 2 alpha_p - theta_o, 2 sqrt(2) beta_p)
+    float kappa_j = hs_gc_kappa(lambda_j);
+    float l = hs_gc_integral(kappa_j) / HS_SQRT_PI;
     float alpha = hs_lobe_alpha(f, p);
     float beta = hs_lobe_beta(f, p);
-    HsGauss1D g = hs_gu_product(theta_j, lambda_j, 2.0f * alpha - theta_o, 2.8284271f * beta);
-    float scale = HS_SQRT_PI * lambda_j * 2.0f * g.scale;
+    HsGauss1D g = hs_gu_product(theta_j, l, 2.0f * alpha - theta_o, 2.8284271f * beta);
+    float scale = HS_SQRT_PI * l * 2.0f * g.scale;
     HsQuadrature q = hs_quadrature_points(g.mu, g.lambda, m);
-    float kappa_j = hs_gc_kappa(lambda_j);
     float cos_j = cos(theta_j);
     for (int s = 0; s <= q.m; ++s) {
         float cos_i = cos(q.x[s]);
