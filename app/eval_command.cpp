@@ -1,11 +1,14 @@
 // `hairshade eval`: parses the JSON request of DESIGN §5, evaluates its queries in parallel, answers.
 #include "eval_command.h"
 
+#include <algorithm>
 #include <atomic>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -47,12 +50,14 @@ glm::dvec3 unit_vector(const json& q, const std::string& key, const std::string&
         r[i] = v[size_t(i)].get<double>();
         if (!std::isfinite(r[i])) throw InputError(where + "." + key + ": not a finite number");
     }
-    double len = glm::length(r);
-    if (!(len > 1e-12)) throw InputError(where + "." + key + ": zero vector has no direction");
-    return r / len;
+    // scale by the largest component first, so that neither huge nor tiny vectors over- or underflow
+    double largest = std::max({std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+    if (largest == 0.0) throw InputError(where + "." + key + ": zero vector has no direction");
+    return glm::normalize(r / largest);
 }
 
 double number_in(const json& q, const std::string& key, const std::string& where, double lo, double hi) {
+    if (!q.contains(key)) throw InputError(where + ": missing '" + key + "'");
     if (!q[key].is_number()) throw InputError(where + "." + key + ": expected a number");
     double v = q[key].get<double>();
     if (!(v >= lo && v <= hi)) {
@@ -88,7 +93,6 @@ Query parse_query(const json& q, const std::string& where) {
     r.op = Op::Convolve;
     r.wo = unit_vector(q, "wo", where);
     r.xi = unit_vector(q, "xi", where);
-    if (!q.contains("lambda")) throw InputError(where + ": missing 'lambda'");
     r.lambda = number_in(q, "lambda", where, 0.01, 8.0);
     if (q.contains("method")) {
         if (!q["method"].is_string()) throw InputError(where + ".method: expected \"xu\" or \"reference\"");
@@ -98,7 +102,8 @@ Query parse_query(const json& q, const std::string& where) {
         else throw InputError(where + ".method: unknown method '" + m + "' (expected \"xu\" or \"reference\")");
     }
     if (q.contains("m")) {
-        if (!q["m"].is_number_integer()) throw InputError(where + ".m: expected an integer");
+        if (!q["m"].is_number() || q["m"].get<double>() != std::floor(q["m"].get<double>()))
+            throw InputError(where + ".m: expected an integer");
         r.m = int(number_in(q, "m", where, 2, kMaxQuadratureIntervals)); // m = 1 has no interior point: always 0
     }
     if (q.contains("tolerance")) r.tolerance = number_in(q, "tolerance", where, 1e-9, 1e-2);
@@ -153,14 +158,14 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     json request;
     try {
         request = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse errors, and numbers too large for a double
         throw InputError(std::string("stdin: malformed JSON: ") + e.what());
     }
     if (!request.is_object()) throw InputError("stdin: expected a JSON object {\"params\": ..., \"queries\": [...]}");
     check_keys(request, "request", {"params", "queries"});
     FiberParams params = request.contains("params") ? params_from_json(request["params"]) : FiberParams{};
-    if (!request.contains("queries") || !request["queries"].is_array())
-        throw InputError("request: missing \"queries\" array");
+    if (!request.contains("queries")) throw InputError("request: missing \"queries\" array");
+    if (!request["queries"].is_array()) throw InputError("request.queries: expected an array");
     std::vector<Query> queries;
     for (size_t i = 0; i < request["queries"].size(); ++i)
         queries.push_back(parse_query(request["queries"][i], "queries[" + std::to_string(i) + "]"));
@@ -170,9 +175,18 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     std::vector<Lobes> results(queries.size());
     std::atomic<size_t> next{0};
     std::atomic<int> done_slow{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
     auto worker = [&] {
         for (size_t i = next++; i < queries.size(); i = next++) {
-            results[i] = evaluate(params, queries[i]);
+            try {
+                results[i] = evaluate(params, queries[i]);
+            } catch (...) { // rethrown on the calling thread after the join
+                std::lock_guard<std::mutex> lock(failure_mutex);
+                if (!failure) failure = std::current_exception();
+                next = queries.size();
+                return;
+            }
             if (queries[i].op == Op::Convolve && queries[i].method == Method::Reference && slow >= 4) {
                 int d = ++done_slow;
                 err << "\reval: reference convolutions " + std::to_string(d) + "/" + std::to_string(slow) << std::flush;
@@ -184,6 +198,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     worker();
     for (auto& t : pool) t.join();
     if (slow >= 4) err << "\n";
+    if (failure) std::rethrow_exception(failure);
 
     if (format == EvalFormat::Table) {
         print_table(out, queries, results);

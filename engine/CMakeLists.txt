@@ -7,6 +7,7 @@ add_library(hairshade_engine STATIC
   approx/xu.cpp
   reference/convolution.cpp
   scene/params_json.cpp
+  gpu/shader_source.cpp
 )
 target_include_directories(hairshade_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

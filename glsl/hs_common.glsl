@@ -5,9 +5,6 @@
 // The C++ mirror defines HS_OUT(T) as T& before including; GLSL uses an out parameter.
 #ifndef HS_OUT
 #define HS_OUT(T) out T
-// 1 - e^{-y} for y >= 0, accurate for small y (GLSL has no expm1).
-float hs_one_minus_exp(float y) { return y < 1e-3f ? y * (1.0f - 0.5f * y) : 1.0f - exp(-y); }
-
 #endif
 
 const float HS_PI = 3.14159265358979f;

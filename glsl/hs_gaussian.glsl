@@ -25,13 +25,13 @@ HsGauss1D hs_gu_product(float mu1, float l1, float mu2, float l2) {
     return g;
 }
 
-// Closed form of the integral over [a, b] of g^u(x; mu, lambda) (slope x + intercept)   seed §3.2
-float hs_gu_linear_integral(float a, float b, float mu, float lambda, float slope, float intercept) {
+// Closed form of the integral over [a, b] of g^u(x; mu, lambda) (f_a + slope (x - a))   seed §3.2
+float hs_gu_linear_integral(float a, float b, float mu, float lambda, float slope, float f_a) {
     float ta = (a - mu) / lambda;
     float tb = (b - mu) / lambda;
-    float mass = 0.5f * (hs_erf(tb) - hs_erf(ta));
-    float first_moment = lambda / (2.0f * HS_SQRT_PI) * (exp(-ta * ta) - exp(-tb * tb));
-    return (slope * mu + intercept) * mass + slope * first_moment;
+    float mass = 0.5f * hs_erf_difference(ta, tb);
+    float first_moment = lambda / (2.0f * HS_SQRT_PI) * (exp(-ta * ta) - exp(-tb * tb)); // of (x - mu)
+    return (f_a + slope * (mu - a)) * mass + slope * first_moment;
 }
 
 const int HS_MAX_INTERVALS = 8;
@@ -69,8 +69,7 @@ vec3 hs_piecewise_linear_gauss(HsQuadrature q, float mu, float lambda) {
         if (width <= 1e-7f) continue;
         for (int c = 0; c < 3; ++c) {
             float slope = (q.f[s + 1][c] - q.f[s][c]) / width;
-            float intercept = q.f[s][c] - slope * x0;
-            sum[c] += hs_gu_linear_integral(x0, x1, mu, lambda, slope, intercept);
+            sum[c] += hs_gu_linear_integral(x0, x1, mu, lambda, slope, q.f[s][c]);
         }
     }
     return sum;

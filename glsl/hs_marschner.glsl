@@ -67,14 +67,9 @@ vec3 hs_absorption(vec3 sigma_a, float eta, float sin_td, float h, float eta1) {
 vec3 hs_attenuation(int p, float h, float eta1, float eta2, vec3 t1) {
     float f_in = hs_fresnel(eta1, eta2, h);
     if (p == 0) return vec3(f_in);
-    float f_inner = hs_fresnel(1.0f / eta1, 1.0f / eta2, h / eta1);
     float a = hs_sqr(1.0f - f_in);
-    vec3 t = t1;
-    if (p == 2) {
-        a *= f_inner;
-        t = t1 * t1;
-    }
-    return a * t;
+    if (p == 1) return a * t1;
+    return a * hs_fresnel(1.0f / eta1, 1.0f / eta2, h / eta1) * t1 * t1;
 }
 
 // Root of psi_p(h) = target on an interval where psi_p is monotone and brackets the target:

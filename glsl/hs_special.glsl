@@ -3,14 +3,26 @@
 #define HS_SPECIAL_GLSL
 #include "hs_common.glsl"
 
-// Error function, Abramowitz & Stegun 7.1.26 (|error| <= 1.5e-7).
-float hs_erf(float x) {
-    float ax = abs(x);
-    float t = 1.0f / (1.0f + 0.3275911f * ax);
+// Complementary error function for x >= 0, Abramowitz & Stegun 7.1.26 (|error| <= 1.5e-7 absolute);
+// it keeps its relative precision in the tail, where 1 - erf(x) would cancel.
+float hs_erfc_positive(float x) {
+    float t = 1.0f / (1.0f + 0.3275911f * x);
     float poly = t * (0.254829592f + t * (-0.284496736f + t * (1.421413741f +
                  t * (-1.453152027f + t * 1.061405429f))));
-    float y = 1.0f - poly * exp(-ax * ax);
+    return poly * exp(-x * x);
+}
+
+// Error function, from the same approximation.
+float hs_erf(float x) {
+    float y = 1.0f - hs_erfc_positive(abs(x));
     return x < 0.0f ? -y : y;
+}
+
+// erf(b) - erf(a) for a <= b, without cancellation when both lie in the same tail.
+float hs_erf_difference(float a, float b) {
+    if (a >= 0.0f) return hs_erfc_positive(a) - hs_erfc_positive(b);
+    if (b <= 0.0f) return hs_erfc_positive(-b) - hs_erfc_positive(-a);
+    return hs_erf(b) - hs_erf(a);
 }
 
 // e^{-x} I0(x) for x >= 0, Abramowitz & Stegun 9.8.1 / 9.8.2 (relative error below 2e-7).

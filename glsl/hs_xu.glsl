@@ -148,16 +148,18 @@ vec3 hs_xu_azimuthal(int p, HsFiber f, HsAzimuthalSample a) {
 vec3 hs_xu_lobe(int p, HsFiber f, float theta_o, float phi_o, float theta_j, float phi_j, float lambda_j, int m) {
     // g_j(theta_i) = g^c(theta_i; theta_j, lambda_j) ~ exp(-(theta_i - theta_j)^2 / l^2) = sqrt(pi) l g^u(theta_i; theta_j, l)
     // with l = lambda_j in seed §3. Here l keeps the light's longitudinal energy: sqrt(pi) l is the exact
-    // integral of g^c (DESIGN §4.7), so wide lights are not dimmed by the Gaussian's thinner tails.
+    // integral of g^c (DESIGN §4.7), so wide lights are not dimmed by the Gaussian's thinner tails; past
+    // lambda ~ 2.6 that width would fall below lambda_j (the exact integral saturates at 2 pi), so
+    // lambda_j is kept there.
     // M_p(theta_h) = 2 g^u(theta_i; 2 alpha_p - theta_o, 2 sqrt(2) beta_p)
     float kappa_j = hs_gc_kappa(lambda_j);
-    float l = hs_gc_integral(kappa_j) / HS_SQRT_PI;
+    float l = max(lambda_j, hs_gc_integral(kappa_j) / HS_SQRT_PI);
     float alpha = hs_lobe_alpha(f, p);
     float beta = hs_lobe_beta(f, p);
     HsGauss1D g = hs_gu_product(theta_j, l, 2.0f * alpha - theta_o, 2.8284271f * beta);
     float scale = HS_SQRT_PI * l * 2.0f * g.scale;
     HsQuadrature q = hs_quadrature_points(g.mu, g.lambda, m);
-    float cos_j = cos(theta_j);
+    float cos_j = max(cos(theta_j), 0.0f); // float asin(1) > pi/2
     for (int s = 0; s <= q.m; ++s) {
         float cos_i = cos(q.x[s]);
         if (cos_i <= 1e-6f) continue;

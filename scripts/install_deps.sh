@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libboost-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev glslang-tools
 )
 # The report scripts (not the tests) also plot with matplotlib.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then

@@ -11,6 +11,7 @@ add_executable(hairshade_tests
   unit/test_xu_tables.cpp
   unit/test_xu.cpp
   unit/test_reference.cpp
+  unit/test_glsl.cpp
   cli/test_eval_cli.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)

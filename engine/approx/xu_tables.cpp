@@ -39,15 +39,14 @@ void linear_taps(float u, int size, int& i0, int& i1, float& w) {
 }
 
 // (K_0, K_2, K_4) of integrand(h) = weight(h) h^k over [-1, 1], by symmetry 2 x [0, 1], split at the
-// kinks of the Fresnel terms (total internal reflection onsets) and mapped by h = sin(gamma).
+// Fresnel kink and mapped by h = sin(gamma). The only kink is the external parallel term's total
+// reflection at h = eta'' when eta'' < 1; internal total reflection would need h >= eta'/eta'' >= 1.
 template <class W>
-glm::dvec3 k_moments(W weight, double eta1, double eta2) {
-    double breaks[4] = {0.0, 1.0, 1.0, 1.0};
+glm::dvec3 k_moments(W weight, double eta2) {
+    double breaks[3] = {0.0, 1.0, 1.0};
     int n = 1;
-    if (eta2 < 1.0) breaks[n++] = eta2;                  // external parallel TIR
-    if (eta1 / eta2 < 1.0) breaks[n++] = eta1 / eta2;    // internal parallel TIR
+    if (eta2 < 1.0) breaks[n++] = eta2;
     breaks[n++] = 1.0;
-    std::sort(breaks, breaks + n);
     glm::dvec3 sum(0.0);
     for (int s = 0; s + 1 < n; ++s) {
         double g0 = std::asin(breaks[s]);
@@ -75,7 +74,7 @@ glm::dvec3 k_direct(double eta, double theta_d, bool trt) {
         if (trt) w *= sl::hs_fresnel(1.0f / eta1, 1.0f / eta2, float(h) / eta1);
         return w;
     };
-    return k_moments(weight, eta1, eta2);
+    return k_moments(weight, eta2);
 }
 
 } // namespace

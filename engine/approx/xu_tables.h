@@ -3,7 +3,8 @@
 //
 // Resolutions (glsl/hs_tables.glsl) were chosen by the interpolation error measured half-way between
 // nodes against direct integration (tests/unit/test_xu_tables.cpp prints it; see the README's table):
-// C_k 48 x 96 x 7 and K 48 x 64 keep the worst error below 2e-3 absolute on values of order 1.
+// C_k 48 x 96 x 7 (worst 5.6e-4 on means in [0, 1]) and K 48 x 64 (worst 0.9% for TT, 2.9% for TRT, of
+// the lobe's K_0, up to theta_d = 85 degrees).
 #pragma once
 #include <vector>
 

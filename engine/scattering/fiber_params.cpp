@@ -49,6 +49,12 @@ const char* channel_suffix(int c) {
 
 } // namespace
 
+std::string unknown_param_message(const std::string& name) {
+    std::string known;
+    for (const ParamSpec& k : param_specs()) known += std::string(known.empty() ? "" : ", ") + k.name;
+    return "unknown parameter '" + name + "' (known: " + known + ")";
+}
+
 void validate(const FiberParams& p) {
     for (const ParamSpec& s : param_specs()) {
         if (s.field)
@@ -60,11 +66,7 @@ void validate(const FiberParams& p) {
 
 void set_param(FiberParams& p, const std::string& name, const std::vector<double>& values) {
     const ParamSpec* s = find_param(name);
-    if (!s) {
-        std::string known;
-        for (const ParamSpec& k : param_specs()) known += std::string(known.empty() ? "" : ", ") + k.name;
-        throw InputError("unknown parameter '" + name + "' (known: " + known + ")");
-    }
+    if (!s) throw InputError(unknown_param_message(name));
     if (s->field) {
         if (values.size() != 1) throw InputError("parameter '" + name + "' takes one number");
         check_value(*s, values[0], "");

@@ -37,6 +37,9 @@ const std::vector<ParamSpec>& param_specs();
 // The spec of a JSON key, or null when there is no such parameter.
 const ParamSpec* find_param(const std::string& name);
 
+// "unknown parameter 'name' (known: ...)"
+std::string unknown_param_message(const std::string& name);
+
 // Throws InputError naming the first parameter that is NaN or out of its valid range.
 void validate(const FiberParams& p);
 

@@ -10,13 +10,7 @@ FiberParams params_from_json(const nlohmann::json& obj, const std::string& where
     FiberParams p;
     for (const auto& [key, value] : obj.items()) {
         const ParamSpec* spec = find_param(key);
-        if (!spec) {
-            try {
-                set_param(p, key, {});
-            } catch (const InputError& e) {
-                throw InputError(where + ": " + e.what());
-            }
-        }
+        if (!spec) throw InputError(where + ": " + unknown_param_message(key));
         std::vector<double> values;
         if (value.is_number()) {
             values.push_back(value.get<double>());

@@ -45,6 +45,19 @@ TEST(EvalCli, AnswersSAndConvolveQueries) {
     EXPECT_NEAR(double(j["results"][0]["total"][0]), sum, 1e-6 * sum);
 }
 
+// Directions of any length are normalised without over- or underflow.
+TEST(EvalCli, HugeAndTinyVectorsAreDirections) {
+    EvalRun a = run_eval(R"({"queries": [{"op": "S", "wi": [0, 1e300, 1e300], "wo": [0, 1, 0]},
+                                         {"op": "S", "wi": [0, 1e-200, 1e-200], "wo": [0, 1, 0]},
+                                         {"op": "S", "wi": [0, 1, 1], "wo": [0, 1, 0]}]})");
+    ASSERT_EQ(a.code, 0) << a.err;
+    nlohmann::json j = nlohmann::json::parse(a.out);
+    double reference = j["results"][2]["total"][1];
+    EXPECT_GT(reference, 0.0);
+    EXPECT_EQ(double(j["results"][0]["total"][1]), reference);
+    EXPECT_EQ(double(j["results"][1]["total"][1]), reference);
+}
+
 TEST(EvalCli, TableFormat) {
     EvalRun r = run_eval(R"({"queries": [{"op": "S", "wi": [0, 1, 0], "wo": [0, -1, 0]}]})", "--format table");
     ASSERT_EQ(r.code, 0) << r.err;
@@ -60,6 +73,8 @@ struct BadCase {
 TEST(EvalCli, BadInputNamesTheProblemAndExitsTwo) {
     const BadCase cases[] = {
         {R"({"queries": [)", "malformed JSON"},
+        {R"({"queries": [{"op": "S", "wi": [1e999, 0, 0], "wo": [0, 1, 0]}]})", "malformed JSON"},
+        {R"({"queries": {"op": "S"}})", "request.queries: expected an array"},
         {R"([1, 2])", "expected a JSON object"},
         {R"({"queries": [], "extra": 1})", "unknown key 'extra'"},
         {R"({"params": {"eta": 9}, "queries": []})", "'eta' = 9"},

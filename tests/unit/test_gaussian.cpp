@@ -34,7 +34,7 @@ TEST(Gaussian, LinearIntegralMatchesQuadrature) {
             double numeric = integrate(
                 [&](double x) { return sl::hs_gu(float(x), float(mu), float(lambda)) * (slope * x + intercept); }, a, b);
             double closed = sl::hs_gu_linear_integral(float(a), float(b), float(mu), float(lambda), float(slope),
-                                                      float(intercept));
+                                                      float(slope * a + intercept));
             EXPECT_NEAR(closed, numeric, 2e-6) << "mu " << mu << " lambda " << lambda;
         }
     }
@@ -49,6 +49,13 @@ double quadrature_error(float mu, float lambda, int m) {
     double exact = integrate([&](double x) { return sl::hs_gu(float(x), mu, lambda) * std::cos(x) * std::cos(x); },
                              -kPi / 2, kPi / 2);
     return std::abs(approx - exact) / std::max(exact, 1e-6);
+}
+
+TEST(Gaussian, TailIntegralKeepsRelativePrecision) {
+    // both ends 5 to 6 widths out: erf(b) - erf(a) would cancel to nothing in float
+    double closed = sl::hs_gu_linear_integral(1.0f, 1.2f, 0.0f, 0.2f, 0.0f, 1.0f);
+    double exact = 0.5 * (std::erfc(5.0) - std::erfc(6.0));
+    EXPECT_NEAR(closed / exact, 1.0, 1e-2); // measured 0.7%: the erfc approximation in its far tail
 }
 
 TEST(Gaussian, PiecewiseLinearQuadratureConvergesWithIntervals) {

@@ -45,6 +45,7 @@ TEST(Reference, ZeroWhereTheLightIsNegligible) {
     ReferenceResult r = convolve_reference(p, fiber_direction(deg(-80), 0.0), fiber_direction(deg(-80), 0.0), 0.05);
     EXPECT_TRUE(std::isfinite(r.lobes.total().x));
     EXPECT_GE(r.lobes.total().x, 0.0);
+    EXPECT_LT(r.lobes.total().x, 1e-30); // TT and TRT point away from a light behind the viewer's own lobe
 }
 
 } // namespace

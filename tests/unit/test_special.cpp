@@ -14,6 +14,15 @@ TEST(Special, ErfMatchesStdErf) {
     EXPECT_LT(worst, 3e-7);
 }
 
+TEST(Special, ErfcAndErfDifferenceKeepTheTail) {
+    for (double x = 0.0; x <= 9.0; x += 0.05)
+        EXPECT_NEAR(sl::hs_erfc_positive(float(x)), std::erfc(x), 1.5e-7 + 2e-6 * std::erfc(x)) << x;
+    // A&S 7.1.26 in its erfc form is 0.3% off here (values of 1e-8), where 1 - erf would lose all digits
+    EXPECT_NEAR(sl::hs_erf_difference(4.0f, 4.5f) / (std::erfc(4.0) - std::erfc(4.5)), 1.0, 5e-3);
+    EXPECT_NEAR(sl::hs_erf_difference(-4.5f, -4.0f) / (std::erfc(4.0) - std::erfc(4.5)), 1.0, 5e-3);
+    EXPECT_NEAR(sl::hs_erf_difference(-0.5f, 1.0f), std::erf(1.0) - std::erf(-0.5), 3e-7);
+}
+
 TEST(Special, ScaledBesselMatchesStd) {
     double worst0 = 0.0, worst1 = 0.0;
     for (double x = 0.0; x <= 500.0; x += (x < 10.0 ? 0.01 : 0.5)) {

@@ -87,6 +87,19 @@ TEST(XuTables, KMatchesTheDefinition) {
         return (1 - f) * (1 - f);
     }, -1.0, 1.0, 1e-9);
     EXPECT_NEAR(k_tt_direct(eta, 0.0).x / direct, 1.0, 1e-5);
+    // K^TRT_k at a tilted fibre: the integral of (1 - F)^2 F_inner h^k, F_inner at gamma_t with 1/eta', 1/eta''
+    double td = 0.7;
+    float s = float(std::sin(td));
+    float e1 = sl::hs_bravais_eta1(1.55f, s), e2 = sl::hs_bravais_eta2(1.55f, s);
+    for (int k = 0; k < 3; ++k) {
+        double trt = integrate([&](double h) {
+            double f = sl::hs_fresnel_perp(e1, float(std::abs(h))) * 0.5 + sl::hs_fresnel_par(e2, float(std::abs(h))) * 0.5;
+            double sin_t = std::abs(h) / e1;
+            double fi = 0.5 * (sl::hs_fresnel_perp(1.0f / e1, float(sin_t)) + sl::hs_fresnel_par(1.0f / e2, float(sin_t)));
+            return (1 - f) * (1 - f) * fi * std::pow(h, 2 * k);
+        }, -1.0, 1.0, 1e-9);
+        EXPECT_NEAR(k_trt_direct(1.55, td)[k] / trt, 1.0, 1e-4) << k;
+    }
 }
 
 // seed §3.5: the light-averaged cos 2 phi_h from C_2 equals the closed form cos(Phi') I1(k)/I0(k).

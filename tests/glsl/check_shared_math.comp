@@ -1,0 +1,27 @@
+// Compile check of the shared math as GLSL 4.30: every entry point of glsl/ called once.
+#include "../../glsl/hs_xu.glsl"
+#include "../../glsl/hs_srbf.glsl"
+#include "../../glsl/hs_tables_gl.glsl"
+
+layout(local_size_x = 1) in;
+layout(std430, binding = 0) buffer Out { vec4 result[]; };
+
+void main() {
+    HsFiber f;
+    f.eta = 1.55f;
+    f.alpha_R = -0.13f;
+    f.beta_R = 0.13f;
+    f.sigma_a = vec3(0.4f, 0.7f, 1.3f);
+    f.eccentricity = 0.9f;
+    f.w_c = 0.26f;
+    f.delta_eta = 0.3f;
+    f.k_G = 1.0f;
+    f.delta_h_M = 0.5f;
+    vec3 wi = normalize(vec3(0.1f, -0.9f, 0.2f));
+    vec3 wo = normalize(vec3(0.05f, 0.9f, 0.1f));
+    HsLobes s = hs_marschner(wi, wo, f);
+    HsLobes x = hs_xu_convolve(f, wo, wi, 0.4f, 4);
+    float c = hs_srbf_convolution(wi, 0.3f, wo, 0.5f) + hs_srbf(wi, wo, 0.3f) + hs_srbf_integral(0.3f);
+    result[0] = vec4(s.R + s.TT + s.TRT, c);
+    result[1] = vec4(x.R + x.TT + x.TRT, 0.0f);
+}
