@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
+ANALYSIS = Path(__file__).resolve().parent / "xu_accuracy_analysis.md"  # hand-written, included verbatim
 LOBES = ("R", "TT", "TRT", "total")
 GEOMETRIES_PER_SET = 30
 SIGMA_A_RATIO = (0.42, 0.70, 1.37)
@@ -309,7 +310,7 @@ def write_markdown(data, path, info):
     ]
     for rank, i in enumerate(worst_indices(data), 1):
         lines += worst_sample_lines(data, rank, i)
-    lines += ["## Where it fails and why", "", "TODO(analysis)", ""]
+    lines += ["## Where it fails and why", "", ANALYSIS.read_text().strip(), ""]
     path.write_text("\n".join(lines))
 
 
