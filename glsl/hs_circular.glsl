@@ -30,16 +30,23 @@ float hs_gc_product_integral(float k1, float k2, float d_mu) {
 float hs_gc_kappa_for_area(float area) {
     float q = area / HS_TWO_PI;
     if (q >= 1.0f) return 0.0f;
-    if (q < 0.05f) {
-        // narrow: e^{-k} I0(k) = s/sqrt(2 pi) (1 + s^2/8 + 9 s^4/128 + ...), s = k^{-1/2}, by fixed point
+    if (q < 0.3f) {
+        // narrow: e^{-k} I0(k) = s/sqrt(2 pi) (1 + s^2/8 + 9 s^4/128 + ...), s = k^{-1/2}, by fixed point,
+        // which is the answer below q = 0.05 and a close start for Newton in s above it
         float s = HS_SQRT_TWO_PI * q;
         for (int it = 0; it < 4; ++it) s = HS_SQRT_TWO_PI * q / (1.0f + s * s * (0.125f + 0.0703125f * s * s));
+        if (q < 0.05f) return 1.0f / (s * s);
+        for (int it = 0; it < 3; ++it) {
+            float k = 1.0f / (s * s);
+            float i0e = hs_bessel_i0e(k);
+            s -= (i0e - q) / ((hs_bessel_i1e(k) - i0e) * (-2.0f * k / s));
+        }
         return 1.0f / (s * s);
     }
-    // wide: e^{-k} I0(k) is convex and decreasing in k, so Newton from k = 0 climbs to the root
-    // without overshooting
-    float k = 0.0f;
-    for (int it = 0; it < 16; ++it) {
+    // wide: e^{-k} I0(k) is convex and decreasing in k, so Newton climbs to the root without
+    // overshooting from any start below it; 1 - q is one (the tangent at 0 lies under the curve)
+    float k = 1.0f - q;
+    for (int it = 0; it < 12; ++it) {
         float i0e = hs_bessel_i0e(k);
         float step = (i0e - q) / (i0e - hs_bessel_i1e(k));
         k += step;

@@ -15,11 +15,6 @@ struct HsAzimuthalSample {
     float theta_d;
 };
 
-// The light's C_k at this sample, in absolute units: table mean times the light's integral.
-float hs_light_ck(int k, HsAzimuthalSample a) {
-    return hs_table_C(k, hs_ck_coord(a.kappa, a.phi)) * hs_gc_integral(a.kappa);
-}
-
 // Schlick coefficients C_k(theta_d, eta) of N_R = sum_k C_k |cos(phi/2)|^k, k = 0..6   seed §3.1
 float hs_schlick_coefficient(int k, float eta, float cos_td) {
     if (k == 0) return 0.0f;
@@ -34,10 +29,12 @@ float hs_schlick_coefficient(int k, float eta, float cos_td) {
 
 // Inner integral of R: sum_k C_k(theta_d, eta) C_k(lambda', Phi)   seed §3.1
 vec3 hs_xu_azimuthal_R(HsFiber f, HsAzimuthalSample a) {
+    // C_k(lambda', Phi) = table mean x the light's integral (the table stores means)
     float cos_td = cos(a.theta_d);
+    vec2 uv = hs_ck_coord(a.kappa, a.phi);
     float sum = 0.0f;
-    for (int k = 1; k < HS_CK_ORDERS; ++k) sum += hs_schlick_coefficient(k, f.eta, cos_td) * hs_light_ck(k, a);
-    return vec3(sum);
+    for (int k = 1; k < HS_CK_ORDERS; ++k) sum += hs_schlick_coefficient(k, f.eta, cos_td) * hs_table_C(k, uv);
+    return vec3(sum * hs_gc_integral(a.kappa));
 }
 
 // Optical depth 2 sigma_a / cos theta_t of a pass through the fibre's centre (h = 0).
