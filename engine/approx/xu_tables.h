@@ -1,10 +1,10 @@
 // Precomputed tables of Xu's approximation: C_k(lambda', Phi) (seed §3.1) and K^TT_k, K^TRT_k (eta, theta_d)
 // (seed §3.3, §3.4), their direct (untabulated) values, and GL_LINEAR-style sampling for the CPU mirror.
 //
-// Resolutions (glsl/hs_tables.glsl) were chosen by the interpolation error measured half-way between
-// nodes against direct integration (tests/unit/test_xu_tables.cpp prints it; see the README's table):
-// C_k 48 x 96 x 7 (worst 5.6e-4 on means in [0, 1]) and K 48 x 64 (worst 0.9% for TT, 2.9% for TRT, of
-// the lobe's K_0, up to theta_d = 85 degrees).
+// Resolutions (glsl/hs_tables.glsl) were chosen by the interpolation error measured at cell centres
+// against direct integration (tests/bench/table_study.cpp; the README has its table): C_k 48 x 96 x 7
+// (worst 2.6e-3 on means in [0, 1]) and K 48 x 64 (worst 1.0% for TT, 2.9% for TRT, of the lobe's
+// K_0, up to theta_d = 85 degrees).
 #pragma once
 #include <vector>
 

@@ -2,3 +2,7 @@
 find_package(benchmark REQUIRED)
 add_executable(hairshade_bench bench_main.cpp)
 target_link_libraries(hairshade_bench PRIVATE hairshade_engine benchmark::benchmark)
+
+# hairshade_table_study: interpolation error of the tables at several resolutions (how they were chosen).
+add_executable(hairshade_table_study table_study.cpp)
+target_link_libraries(hairshade_table_study PRIVATE hairshade_engine)
