@@ -116,12 +116,16 @@ json lobes_json(const Lobes& l) {
     return {{"R", rgb(l.R)}, {"TT", rgb(l.TT)}, {"TRT", rgb(l.TRT)}, {"total", rgb(l.total())}};
 }
 
-Lobes evaluate(const FiberParams& p, const Query& q) {
+// One query's answer; `converged` is false when the reference ran out of quadrature pieces.
+Lobes evaluate(const FiberParams& p, const Query& q, bool& converged) {
+    converged = true;
     if (q.op == Op::S) return marschner_S(p, q.wi, q.wo);
     if (q.method == Method::Xu) return convolve_xu(p, q.wo, q.xi, q.lambda, q.m);
     ReferenceSettings s;
     s.rel_tol = q.tolerance;
-    return convolve_reference(p, q.wo, q.xi, q.lambda, s).lobes;
+    ReferenceResult r = convolve_reference(p, q.wo, q.xi, q.lambda, s);
+    converged = r.converged;
+    return r.lobes;
 }
 
 std::string vec_text(const glm::dvec3& v) {
@@ -173,6 +177,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     int slow = 0;
     for (const Query& q : queries) slow += q.op == Op::Convolve && q.method == Method::Reference;
     std::vector<Lobes> results(queries.size());
+    std::vector<char> converged(queries.size(), 1);
     std::atomic<size_t> next{0};
     std::atomic<int> done_slow{0};
     std::exception_ptr failure;
@@ -180,7 +185,9 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     auto worker = [&] {
         for (size_t i = next++; i < queries.size(); i = next++) {
             try {
-                results[i] = evaluate(params, queries[i]);
+                bool ok = true;
+                results[i] = evaluate(params, queries[i], ok);
+                converged[i] = ok;
             } catch (...) { // rethrown on the calling thread after the join
                 std::lock_guard<std::mutex> lock(failure_mutex);
                 if (!failure) failure = std::current_exception();
@@ -199,6 +206,10 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     for (auto& t : pool) t.join();
     if (slow >= 4) err << "\n";
     if (failure) std::rethrow_exception(failure);
+    for (size_t i = 0; i < queries.size(); ++i)
+        if (!converged[i])
+            err << "eval: warning: queries[" << i << "]: the reference quadrature reached its subdivision limit "
+                << "before its tolerance; the result may be less accurate (typical at a viewer on the fibre axis)\n";
 
     if (format == EvalFormat::Table) {
         print_table(out, queries, results);

@@ -17,6 +17,7 @@ using Values = std::array<double, N>;
 struct QuadratureSettings {
     double rel_tol = 1e-6;  // per component, relative to that component's scale
     double floor = 1e-3;    // a component's scale is at least floor x the largest component's
+    double abs_tol = 0.0;   // errors below this are accepted whatever the result's size
     int max_pieces = 400;
 };
 
@@ -72,7 +73,8 @@ void k15(F& f, double a, double b, Values<N>& kronrod, Values<N>& gauss) {
 // Integral of f over [a, b], split at the given break points (those outside (a, b) are ignored), refined
 // globally as QUADPACK's QAG does: the piece with the largest error relative to the tolerance is halved
 // until every component's summed G7/K15 difference is below rel_tol x its scale (the scale being at
-// least floor x the largest component's), or max_pieces is reached (then *converged = false).
+// least floor x the largest component's) or below abs_tol, or max_pieces is reached (then
+// *converged = false).
 template <int N, class F>
 Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks, const QuadratureSettings& s,
                              bool* converged = nullptr) {
@@ -116,7 +118,7 @@ Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks
         double largest = 0.0;
         for (int c = 0; c < N; ++c) largest = std::max(largest, std::abs(value[size_t(c)]));
         for (int c = 0; c < N; ++c)
-            tol[size_t(c)] = s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest) + 1e-300;
+            tol[size_t(c)] = std::max(s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest), s.abs_tol) + 1e-300;
         ok = true;
         for (int c = 0; c < N; ++c) ok = ok && error[size_t(c)] <= tol[size_t(c)];
         if (ok || int(pieces.size()) >= s.max_pieces) break;

@@ -16,13 +16,17 @@ constexpr double kPi = 3.14159265358979323846;
 // Nested quadrature: theta in [-pi/2, pi/2] outside, phi over one period centred on phi_c inside.
 // inner(theta) returns the phi break points and the integrand in phi; the measure cos theta is the
 // caller's.
+// abs_tol: the size below which a result counts as zero (without it a light that sees nothing would
+// be refined until the pieces run out, chasing rounding in values of 1e-90).
 template <int N, class Integrand, class PhiBreaks>
 Values<N> nested_sphere(Integrand integrand, PhiBreaks phi_breaks, double phi_c, const std::vector<double>& theta_breaks,
-                        double rel_tol, bool& converged) {
+                        double rel_tol, double abs_tol, bool& converged) {
     QuadratureSettings inner_settings;
     inner_settings.rel_tol = 0.1 * rel_tol;
+    inner_settings.abs_tol = 0.1 * abs_tol / kPi;
     QuadratureSettings outer_settings;
     outer_settings.rel_tol = rel_tol;
+    outer_settings.abs_tol = abs_tol;
     auto outer = [&](double theta) {
         bool ok = true;
         Values<N> v = integrate_adaptive<N>([&](double phi) { return integrand(theta, phi); }, phi_c - kPi, phi_c + kPi,
@@ -111,7 +115,10 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
     };
 
     ReferenceResult result;
-    Values<9> sum = nested_sphere<9>(integrand, phi_breaks, light.phi_j, theta_breaks, settings.rel_tol, result.converged);
+    // zero level: 1e-12 of what a unit S would return under this light (S is of order 1 where lit)
+    double zero_level = 1e-12 * 2.0 * kPi * lambda * lambda;
+    Values<9> sum = nested_sphere<9>(integrand, phi_breaks, light.phi_j, theta_breaks, settings.rel_tol,
+                                     settings.rel_tol * zero_level, result.converged);
     for (int l = 0; l < 3; ++l)
         result.lobes.lobe(l) = glm::dvec3(sum[size_t(3 * l)], sum[size_t(3 * l + 1)], sum[size_t(3 * l + 2)]);
     result.evaluations = evaluations;
@@ -134,7 +141,7 @@ double reference_srbf_integral(const glm::dvec3& xi, double lambda, double rel_t
         return Values<1>{std::exp(2.0 * (glm::dot(w, xi_n) - 1.0) / (lambda * lambda)) * c};
     };
     bool converged = true;
-    return nested_sphere<1>(integrand, phi_breaks, light.phi_j, theta_breaks, rel_tol, converged)[0];
+    return nested_sphere<1>(integrand, phi_breaks, light.phi_j, theta_breaks, rel_tol, 0.0, converged)[0];
 }
 
 } // namespace hairshade

@@ -13,6 +13,7 @@ namespace hairshade {
 namespace {
 
 using test::deg;
+using test::kPi;
 
 // How we know the reference is converged to 1e-4 relative: for lights from lambda = 0.05 to 2 and
 // viewers across the sphere, each lobe at the default tolerance (1e-5) matches a run at 1e-7 to 1e-4 of
@@ -36,6 +37,25 @@ TEST(Reference, ConvergedToOneInTenThousand) {
             EXPECT_NEAR(normal.lobes.lobe(l).g, fine.lobes.lobe(l).g, 1e-4 * total)
                 << lobe_name(l) << " lambda " << c.lambda;
     }
+}
+
+// No NaN or Inf at the extremes: viewer and light at the poles, the narrowest and widest lights,
+// dark and clear hair, narrow and wide lobes, oval fibres (DESIGN §4.10).
+TEST(Reference, FiniteAtTheExtremes) {
+    const double pole = kPi / 2;
+    for (double lambda : {0.05, 2.0})
+        for (double to : {-pole, 0.3, pole})
+            for (double tj : {-pole, pole}) {
+                FiberParams p;
+                p.beta_R_deg = lambda < 1.0 ? 1.0 : 20.0;
+                p.sigma_a = {lambda < 1.0 ? 0.0 : 20.0, 0.5, 5.0};
+                p.eccentricity = lambda < 1.0 ? 0.85 : 1.15;
+                ReferenceResult r = convolve_reference(p, fiber_direction(to, 0.2), fiber_direction(tj, 1.0), lambda);
+                for (int l = 0; l < 3; ++l) {
+                    ASSERT_TRUE(test::finite(r.lobes.lobe(l))) << lobe_name(l) << " lambda " << lambda << " to " << to;
+                    EXPECT_GE(r.lobes.lobe(l).x, 0.0);
+                }
+            }
 }
 
 TEST(Reference, ZeroWhereTheLightIsNegligible) {

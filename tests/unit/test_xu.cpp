@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <glm/geometric.hpp>
+
 #include "approx/xu.h"
 #include "mirror_test_util.h"
 #include "reference/convolution.h"
@@ -17,6 +19,32 @@ namespace {
 using test::deg;
 using test::integrate;
 using test::kPi;
+
+// seed §3: the light factorises exactly, G = g^c(theta_i; theta_j, lambda) g^c(phi_i; phi_j, lambda'),
+// lambda' = lambda / sqrt(cos theta_i cos theta_j).
+TEST(XuPieces, LightFactorisesIntoLongitudinalAndAzimuthalCircularGaussians) {
+    for (double lambda : {0.1, 0.5, 1.5})
+        for (double ti : {-1.2, 0.0, 0.7})
+            for (double tj : {-0.4, 1.1})
+                for (double dphi : {0.0, 0.5, 2.9}) {
+                    glm::dvec3 wi = fiber_direction(ti, dphi + 0.3), xi = fiber_direction(tj, 0.3);
+                    double g = std::exp(2.0 * (glm::dot(wi, xi) - 1.0) / (lambda * lambda));
+                    double kappa = 2.0 / (lambda * lambda);
+                    double factored = sl::hs_gc(float(ti), float(tj), float(kappa)) *
+                                      sl::hs_gc(float(dphi), 0.0f, float(kappa * std::cos(ti) * std::cos(tj)));
+                    EXPECT_NEAR(factored, g, 2e-6 * std::max(g, 1e-3));
+                }
+}
+
+// seed §3.1 (with DESIGN's standard deviation): M_p(theta_h) = 2 g^u(theta_i; 2 alpha - theta_o, 2 sqrt(2) beta).
+TEST(XuPieces, LongitudinalLobeAsGaussianInThetaI) {
+    for (double theta_o : {-0.6, 0.2})
+        for (double theta_i = -1.5; theta_i <= 1.5; theta_i += 0.1) {
+            double m = sl::hs_longitudinal(float(0.5 * (theta_i + theta_o)), -0.13f, 0.12f);
+            double g = 2.0 * sl::hs_gu(float(theta_i), float(2.0 * -0.13 - theta_o), float(2.0 * std::sqrt(2.0) * 0.12));
+            EXPECT_NEAR(m, g, 1e-5 * std::max(m, 1.0));
+        }
+}
 
 TEST(XuPieces, SchlickRMatchesExactNRAtNormalIncidence) {
     // N_R ~ sum_k C_k |cos(phi/2)|^k against the exact N_R at theta_d = 0
