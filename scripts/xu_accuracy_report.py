@@ -42,6 +42,7 @@ VALID_LAMBDA = (0.1, 1.0)
 VALID_THETA = 60.0
 FLOOR_FRACTION = 1e-3
 WORST_COUNT = 10
+M_VALUES = (2, 3, 4, 6, 8)  # xu's longitudinal quadrature intervals, for speed against accuracy
 PARAM_COLUMNS = (*PARAM_RANGES, "delta_h_M", "sigma_a_scale")
 GEOMETRY_COLUMNS = ("theta_o_deg", "phi_o_deg", "theta_j_deg", "phi_j_deg", "lambda")
 
@@ -51,6 +52,7 @@ def parse_args():
     p.add_argument("--samples", type=int, default=1500, help="number of (parameter set, geometry) samples")
     p.add_argument("--seed", type=int, default=1, help="random seed (the run is deterministic in it)")
     p.add_argument("--bin", type=Path, default=REPO / "build/bin/hairshade", help="hairshade executable")
+    p.add_argument("--bench", type=Path, default=REPO / "build/bin/hairshade_bench", help="hairshade_bench executable")
     p.add_argument("--out", type=Path, default=REPO / "scripts/reports", help="output folder")
     return p.parse_args()
 
@@ -120,6 +122,35 @@ def evaluate_set(binary, params, geometry):
     queries = [query(geometry, i, m) for i in range(n) for m in ("xu", "reference")]
     y = np.array(run_eval(binary, {"params": request_params(params), "queries": queries}))
     return y[0::2], y[1::2]
+
+
+def m_sweep_errors(binary, data, floor):
+    """Total error of xu for each m in M_VALUES against the references already computed."""
+    denom = np.maximum(data["ref_total"], floor)
+    errors = {}
+    for m in M_VALUES:
+        xu_total = np.empty(len(denom))
+        for s in np.unique(data["set"]):
+            idx = np.flatnonzero(data["set"] == s)
+            params = {k: float(data[k][idx[0]]) for k in PARAM_COLUMNS}
+            geometry = {k: data[k][idx] for k in GEOMETRY_COLUMNS}
+            queries = [dict(query(geometry, i, "xu"), m=m) for i in range(len(idx))]
+            xu_total[idx] = np.array(run_eval(binary, {"params": request_params(params), "queries": queries}))[:, 3]
+        errors[m] = np.abs(xu_total - data["ref_total"]) / denom
+    return errors
+
+
+def m_sweep_times(bench):
+    """Seconds per (pixel, light) of xu for each m, from hairshade_bench (one thread)."""
+    r = subprocess.run([str(bench), "--benchmark_filter=BM_XuConvolution/", "--benchmark_format=json"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"{bench} failed (exit {r.returncode}):\n{r.stderr}")
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    times = {}
+    for b in json.loads(r.stdout)["benchmarks"]:
+        times[int(b["name"].split("/")[1])] = b["real_time"] * scale[b["time_unit"]]
+    return times
 
 
 def set_sizes(samples):
@@ -273,7 +304,8 @@ def write_markdown(data, path, info):
         "- Error per sample and lobe: |Y_xu − Y_ref| / max(Y_ref,total, floor) on the luminance "
         "Y = 0.2126 r + 0.7152 g + 0.0722 b; every lobe is measured relative to the reference *total* of its "
         f"sample. floor = {FLOOR_FRACTION:g} × median(Y_ref,total) = {info['floor']:.4g}.",
-        "- Files: `xu_accuracy.csv` (raw per-sample numbers, luminances), `xu_accuracy.png` (figure).",
+        "- Files: `xu_accuracy.csv` (raw per-sample numbers, luminances), `xu_accuracy.png` (figure), "
+        "`xu_speed_accuracy.png` (speed against accuracy).",
         "",
         "## Error distribution",
         "",
@@ -301,6 +333,17 @@ def write_markdown(data, path, info):
         *error_table(data, "samples", [("valid regime", valid)]),
         "",
         signed_summary(signed[valid]),
+        "",
+        "## Speed against accuracy: quadrature intervals m",
+        "",
+        "Xu's longitudinal integral uses m piecewise-linear intervals (seed §3.2). Error of the total over the "
+        "same samples and references; time per (pixel, light) on one CPU thread from `hairshade_bench` "
+        f"(`{info['bench']}`). The figure `xu_speed_accuracy.png` charts it.",
+        "",
+        "| m | time per (pixel, light) | total median | p95 | max |",
+        "|---:|---:|---:|---:|---:|",
+        *[f"| {m} | {info['m_times'][m] * 1e6:.2f} µs | "
+          + " | ".join(pct(v) for v in stats(info['m_errors'][m])) + " |" for m in M_VALUES],
         "",
         f"## The {WORST_COUNT} worst samples",
         "",
@@ -385,6 +428,24 @@ def write_figure(data, floor, path):
     plt.close(fig)
 
 
+def write_speed_figure(info, path):
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    t = [info["m_times"][m] * 1e6 for m in M_VALUES]
+    for q, style, label in ((50, "o-", "median"), (95, "s--", "95th percentile")):
+        e = [np.percentile(info["m_errors"][m], q) for m in M_VALUES]
+        ax.plot(t, e, style, label=label)
+        for m, x, y in zip(M_VALUES, t, e):
+            ax.annotate(f"m={m}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax.set_xlabel("time per (pixel, light), µs, one CPU thread")
+    ax.set_ylabel("relative error of the total")
+    ax.set_yscale("log")
+    ax.set_title("xu: speed against accuracy over quadrature intervals m")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main():
     args = parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
@@ -392,13 +453,18 @@ def main():
     date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     data = collect(args.bin, args.samples, args.seed)
     floor = add_errors(data)
+    print("xu for each m ...", flush=True)
+    m_errors = m_sweep_errors(args.bin, data, floor)
+    m_times = m_sweep_times(args.bench)
     info = {"command": shlex.join([sys.executable, *sys.argv]), "date": date, "runtime": time.time() - start,
             "seed": args.seed, "sets": len(set_sizes(args.samples)), "floor": floor,
-            "provenance": provenance(args.bin)}
+            "provenance": provenance(args.bin), "m_errors": m_errors, "m_times": m_times,
+            "bench": args.bench.resolve().relative_to(REPO) if args.bench.resolve().is_relative_to(REPO) else args.bench}
     write_csv(data, args.out / "xu_accuracy.csv")
     write_figure(data, floor, args.out / "xu_accuracy.png")
     write_markdown(data, args.out / "xu_accuracy.md", info)
-    print(f"wrote {args.out}/xu_accuracy.{{md,png,csv}} in {time.time() - start:.0f} s")
+    write_speed_figure(info, args.out / "xu_speed_accuracy.png")
+    print(f"wrote {args.out}/xu_accuracy.{{md,png,csv}} and xu_speed_accuracy.png in {time.time() - start:.0f} s")
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ void BM_XuConvolution(benchmark::State& state) {
     }
     state.SetItemsProcessed(int64_t(state.iterations()));
 }
-BENCHMARK(BM_XuConvolution)->Arg(2)->Arg(4)->Arg(8);
+BENCHMARK(BM_XuConvolution)->Arg(2)->Arg(3)->Arg(4)->Arg(6)->Arg(8);
 
 // One (pixel, light) of the brute-force reference at its default tolerance.
 void BM_ReferenceConvolution(benchmark::State& state) {
