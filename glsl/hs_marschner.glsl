@@ -134,6 +134,7 @@ struct HsCaustic {
     float t;
     float dh;
     float phi;
+    float curvature; // |d^2 phi / dh^2| at h_c (eta' < 2)
 };
 
 // Marschner's caustic rule   DESIGN §3
@@ -142,10 +143,11 @@ HsCaustic hs_caustic(float eta1, HsFiber f) {
     if (eta1 < 2.0f) {
         c.h = hs_caustic_h(eta1);
         c.t = 1.0f;
-        float curvature = max(abs(hs_d2phi_dh2(2, c.h, eta1)), 1e-6f);
-        c.dh = min(f.delta_h_M, 2.0f * sqrt(2.0f * f.w_c / curvature));
+        c.curvature = max(abs(hs_d2phi_dh2(2, c.h, eta1)), 1e-6f);
+        c.dh = min(f.delta_h_M, 2.0f * sqrt(2.0f * f.w_c / c.curvature));
     } else {
         c.h = 0.0f;
+        c.curvature = 0.0f;
         c.t = 1.0f - smoothstep(2.0f, 2.0f + f.delta_eta, eta1);
         c.dh = f.delta_h_M;
     }

@@ -80,8 +80,7 @@ vec3 hs_glint_energy_change(float eta1, float eta2, float eta, float sin_td, vec
     vec3 removed;
     if (eta1 < 2.0f) {
         // 2 sides x A_c Gamma(5/4) 8^{1/4} sqrt(w_c / |phi''(h_c)|)
-        float curvature = max(abs(hs_d2phi_dh2(2, c.h, eta1)), 1e-6f);
-        removed = a_c * (2.0f * 1.5243713f * sqrt(f.w_c / curvature));
+        removed = a_c * (2.0f * 1.5243713f * sqrt(f.w_c / c.curvature));
     } else {
         // N ~ E g(phi; 0, sigma_3) (the single-Gaussian fit) times 1 - (1 - t g_w)^2, integrated:
         // E [2t (1 + sigma^2/w^2)^{-1/2} - t^2 (1 + 2 sigma^2/w^2)^{-1/2}]
