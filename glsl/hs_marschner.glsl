@@ -56,11 +56,14 @@ float hs_d2phi_dh2(int p, float h, float eta1) {
          - 2.0f * h / (cos_gi * cos_gi * cos_gi);
 }
 
+// Optical depth 2 sigma_a / cos theta_t of a pass through the fibre's centre (h = 0).
+vec3 hs_absorption_path(vec3 sigma_a, float eta, float sin_td) {
+    return sigma_a * (2.0f / hs_safe_sqrt(1.0f - hs_sqr(sin_td / eta)));
+}
+
 // One pass through the fibre: the chord 2 cos gamma_t / cos theta_t, sigma_a per unit radius   DESIGN §3
 vec3 hs_absorption(vec3 sigma_a, float eta, float sin_td, float h, float eta1) {
-    float cos_gt = hs_safe_sqrt(1.0f - hs_sqr(h / eta1));
-    float cos_tt = hs_safe_sqrt(1.0f - hs_sqr(sin_td / eta));
-    return exp(-sigma_a * (2.0f * cos_gt / cos_tt));
+    return exp(-hs_absorption_path(sigma_a, eta, sin_td) * hs_safe_sqrt(1.0f - hs_sqr(h / eta1)));
 }
 
 // Attenuation A(p, h) = (1 - F)^2 F_inner^{p-1} T^p, A(0, h) = F   DESIGN §3

@@ -37,11 +37,6 @@ vec3 hs_xu_azimuthal_R(HsFiber f, HsAzimuthalSample a) {
     return vec3(sum * hs_gc_integral(a.kappa));
 }
 
-// Optical depth 2 sigma_a / cos theta_t of a pass through the fibre's centre (h = 0).
-vec3 hs_absorption_path(vec3 sigma_a, float eta, float sin_td) {
-    return sigma_a * (2.0f / hs_safe_sqrt(1.0f - hs_sqr(sin_td / eta)));
-}
-
 // Taylor coefficients of exp(-s cos gamma_t) = exp(-s sqrt(1 - h^2/eta'^2)) in h: a0 + a2 h^2 + a4 h^4   seed §3.3
 void hs_absorption_taylor(vec3 s, float eta1, HS_OUT(vec3) a0, HS_OUT(vec3) a2, HS_OUT(vec3) a4) {
     a0 = exp(-s);
