@@ -110,6 +110,8 @@ Query parse_query(const json& q, const std::string& where) {
     return r;
 }
 
+bool is_reference(const Query& q) { return q.op == Op::Convolve && q.method == Method::Reference; }
+
 json rgb(const glm::dvec3& v) { return json::array({v.r, v.g, v.b}); }
 
 json lobes_json(const Lobes& l) {
@@ -175,7 +177,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
         queries.push_back(parse_query(request["queries"][i], "queries[" + std::to_string(i) + "]"));
 
     int slow = 0;
-    for (const Query& q : queries) slow += q.op == Op::Convolve && q.method == Method::Reference;
+    for (const Query& q : queries) slow += is_reference(q);
     std::vector<Lobes> results(queries.size());
     std::vector<char> converged(queries.size(), 1);
     std::atomic<size_t> next{0};
@@ -194,7 +196,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
                 next = queries.size();
                 return;
             }
-            if (queries[i].op == Op::Convolve && queries[i].method == Method::Reference && slow >= 4) {
+            if (is_reference(queries[i]) && slow >= 4) {
                 int d = ++done_slow;
                 err << "\reval: reference convolutions " + std::to_string(d) + "/" + std::to_string(slow) << std::flush;
             }

@@ -3,10 +3,8 @@
 #define HS_CIRCULAR_GLSL
 #include "hs_special.glsl"
 
-// Concentration kappa = 2/lambda^2 of Xu's g^c(x; mu, lambda) = exp(2 (cos(x - mu) - 1)/lambda^2).
-// Code works in kappa so that a flat lobe (kappa = 0) needs no infinite width.
-float hs_gc_kappa(float lambda) { return 2.0f / (lambda * lambda); }
-
+// Code works in the concentration kappa = hs_gc_kappa(lambda) so that a flat lobe (kappa = 0) needs
+// no infinite width.
 float hs_gc(float x, float mu, float kappa) { return exp(kappa * (cos(x - mu) - 1.0f)); }
 
 // Exact integral over one period: 2 pi e^{-kappa} I0(kappa)   DESIGN §4.7

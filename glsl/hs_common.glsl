@@ -18,6 +18,10 @@ float hs_wrap(float x) { return x - HS_TWO_PI * floor((x + HS_PI) / HS_TWO_PI); 
 
 float hs_sqr(float x) { return x * x; }
 
+// Concentration kappa = 2/lambda^2 of Xu's Gaussians exp(2 (cos d - 1)/lambda^2) on the circle and the
+// sphere (seed §3).
+float hs_gc_kappa(float lambda) { return 2.0f / (lambda * lambda); }
+
 // sqrt that never sees a slightly negative argument from rounding.
 float hs_safe_sqrt(float x) { return sqrt(max(x, 0.0f)); }
 

@@ -25,13 +25,18 @@ HsGauss1D hs_gu_product(float mu1, float l1, float mu2, float l2) {
     return g;
 }
 
-// Closed form of the integral over [a, b] of g^u(x; mu, lambda) (f_a + slope (x - a))   seed §3.2
-float hs_gu_linear_integral(float a, float b, float mu, float lambda, float slope, float f_a) {
+// Closed form of the integral over [a, b] of g^u(x; mu, lambda) (f_a + slope (x - a)), for RGB lines
+// sharing the interval   seed §3.2
+vec3 hs_gu_linear_integral_rgb(float a, float b, float mu, float lambda, vec3 slope, vec3 f_a) {
     float ta = (a - mu) / lambda;
     float tb = (b - mu) / lambda;
     float mass = 0.5f * hs_erf_difference(ta, tb);
     float first_moment = lambda / (2.0f * HS_SQRT_PI) * (exp(-ta * ta) - exp(-tb * tb)); // of (x - mu)
     return (f_a + slope * (mu - a)) * mass + slope * first_moment;
+}
+
+float hs_gu_linear_integral(float a, float b, float mu, float lambda, float slope, float f_a) {
+    return hs_gu_linear_integral_rgb(a, b, mu, lambda, vec3(slope), vec3(f_a)).x;
 }
 
 const int HS_MAX_INTERVALS = 8;
@@ -67,10 +72,7 @@ vec3 hs_piecewise_linear_gauss(HsQuadrature q, float mu, float lambda) {
         float x1 = q.x[s + 1];
         float width = x1 - x0;
         if (width <= 1e-7f) continue;
-        for (int c = 0; c < 3; ++c) {
-            float slope = (q.f[s + 1][c] - q.f[s][c]) / width;
-            sum[c] += hs_gu_linear_integral(x0, x1, mu, lambda, slope, q.f[s][c]);
-        }
+        sum += hs_gu_linear_integral_rgb(x0, x1, mu, lambda, (q.f[s + 1] - q.f[s]) / width, q.f[s]);
     }
     return sum;
 }

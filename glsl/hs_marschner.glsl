@@ -158,6 +158,11 @@ HsCaustic hs_caustic(float eta1, HsFiber f) {
     return c;
 }
 
+// A(2, h_c): the attenuation at the caustic, which the glint carries.
+vec3 hs_caustic_attenuation(HsCaustic c, float eta1, float eta2, float eta, float sin_td, HsFiber f) {
+    return hs_attenuation(2, c.h, eta1, eta2, hs_absorption(f.sigma_a, eta, sin_td, c.h, eta1));
+}
+
 // eta*(phi_h) of an elliptical fibre of eccentricity a, given cos 2 phi_h   DESIGN §3 (TRT only)
 float hs_eta_star(float eta, float a, float cos_2phi_h) {
     float e1 = 2.0f * (eta - 1.0f) * a * a - eta + 2.0f;
@@ -175,7 +180,7 @@ vec3 hs_azimuthal_trt(float phi, float eta, float sin_td, HsFiber f) {
     float y_plus = 0.5f * hs_sqr(hs_wrap(phi + c.phi) / f.w_c);
     float g_minus = exp(-y_minus);
     float g_plus = exp(-y_plus);
-    vec3 a_c = hs_attenuation(2, c.h, eta1, eta2, hs_absorption(f.sigma_a, eta, sin_td, c.h, eta1));
+    vec3 a_c = hs_caustic_attenuation(c, eta1, eta2, eta, sin_td, f);
     // 1 - t g = (1 - t) + t (1 - e^{-y}), without cancellation next to the caustic
     float keep = ((1.0f - c.t) + c.t * hs_one_minus_exp(y_minus)) * ((1.0f - c.t) + c.t * hs_one_minus_exp(y_plus));
     return n * keep

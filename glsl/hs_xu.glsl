@@ -49,12 +49,11 @@ vec3 hs_xu_azimuthal_TT(HsFiber f, HsAzimuthalSample a) {
     float sin_td = sin(a.theta_d);
     float eta1 = hs_bravais_eta1(f.eta, sin_td);
     float eta2 = hs_bravais_eta2(f.eta, sin_td);
-    // b_TT = N_TT(pi), the single root h = 0, where |dphi/dh| = 2 (1 - 1/eta')
-    vec3 path = hs_absorption_path(f.sigma_a, f.eta, sin_td);
-    vec3 peak = hs_attenuation(1, 0.0f, eta1, eta2, exp(-path)) / (4.0f * (1.0f - 1.0f / eta1));
+    // b_TT = N_TT(pi), the single root h = 0
+    vec3 peak = hs_root_contribution(1, 0.0f, eta1, eta2, f.sigma_a, f.eta, sin_td);
     // energy: (1/2) sum_k a_k K^TT_k with the Taylor coefficients of T
     vec3 a0, a2, a4;
-    hs_absorption_taylor(path, eta1, a0, a2, a4);
+    hs_absorption_taylor(hs_absorption_path(f.sigma_a, f.eta, sin_td), eta1, a0, a2, a4);
     vec3 k = hs_table_K_TT(hs_k_coord(f.eta, a.theta_d));
     vec3 energy = 0.5f * (a0 * k[0] + a2 * k[1] + a4 * k[2]);
     vec3 result = vec3(0.0f);
@@ -69,9 +68,9 @@ vec3 hs_xu_azimuthal_TT(HsFiber f, HsAzimuthalSample a) {
 // Energy that Marschner's glint rule adds to N_TRT: the glint k_G A(2, h_c) dh on each side, less the
 // caustic neighbourhood it removes (asymptotic in the caustic's curvature). hairshade's extension of
 // Xu's TRT fit, which has no k_G; its error is measured in scripts/reports/.
-vec3 hs_glint_energy_change(float eta1, float eta2, float eta, float sin_td, vec3 n0, vec3 energy, HsFiber f) {
-    HsCaustic c = hs_caustic(eta1, f);
-    vec3 a_c = hs_attenuation(2, c.h, eta1, eta2, hs_absorption(f.sigma_a, eta, sin_td, c.h, eta1));
+vec3 hs_glint_energy_change(HsCaustic c, float eta1, float eta2, float eta, float sin_td, vec3 n0, vec3 energy,
+                            HsFiber f) {
+    vec3 a_c = hs_caustic_attenuation(c, eta1, eta2, eta, sin_td, f);
     vec3 removed;
     if (eta1 < 2.0f) {
         // 2 sides x A_c Gamma(5/4) 8^{1/4} sqrt(w_c / |phi''(h_c)|)
@@ -104,11 +103,12 @@ vec3 hs_xu_azimuthal_TRT(HsFiber f, HsAzimuthalSample a) {
     vec3 k = hs_table_K_TRT(hs_k_coord(eta, a.theta_d));
     vec3 energy = 0.5f * (c0 * k[0] + c2 * k[1] + c4 * k[2]);
     vec3 n0 = hs_azimuthal_exact(2, 0.0f, eta1, eta2, f.sigma_a, eta, sin_td);
-    energy = max(energy + hs_glint_energy_change(eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
+    HsCaustic caustic = hs_caustic(eta1, f);
+    energy = max(energy + hs_glint_energy_change(caustic, eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
 
     float kappa_w = 1.0f / (f.w_c * f.w_c);
     if (eta1 < 2.0f) {
-        float phi_star = max(abs(hs_psi(2, hs_caustic_h(eta1), eta1)), 1e-3f);
+        float phi_star = max(abs(caustic.phi), 1e-3f);
         float kappa_c = hs_gc_kappa(phi_star);
         vec3 b2 = hs_sqr(1.0f - hs_gc(0.0f, phi_star, kappa_w)) * n0;
         vec3 b1 = max((energy - b2 * hs_gc_integral(kappa_c)) / (2.0f * hs_gc_integral(kappa_w)), vec3(0.0f));
@@ -134,31 +134,52 @@ vec3 hs_xu_azimuthal(int p, HsFiber f, HsAzimuthalSample a) {
     return hs_xu_azimuthal_TRT(f, a);
 }
 
-// M_p(xi_j, lambda_j): lobe p of the convolution of S with the light G(w; xi_j, lambda_j), for an
-// outgoing direction (theta_o, phi_o), with an m-interval quadrature in theta_i   seed §3, §3.2
-vec3 hs_xu_lobe(int p, HsFiber f, float theta_o, float phi_o, float theta_j, float phi_j, float lambda_j, int m) {
-    // g_j(theta_i) = g^c(theta_i; theta_j, lambda_j) ~ exp(-(theta_i - theta_j)^2 / l^2) = sqrt(pi) l g^u(theta_i; theta_j, l)
-    // with l = lambda_j in seed §3. Here l keeps the light's longitudinal energy: sqrt(pi) l is the exact
-    // integral of g^c (DESIGN §4.7), so wide lights are not dimmed by the Gaussian's thinner tails; past
-    // lambda ~ 2.6 that width would fall below lambda_j (the exact integral saturates at 2 pi), so
-    // lambda_j is kept there.
-    // M_p(theta_h) = 2 g^u(theta_i; 2 alpha_p - theta_o, 2 sqrt(2) beta_p)
-    float kappa_j = hs_gc_kappa(lambda_j);
-    float l = max(lambda_j, hs_gc_integral(kappa_j) / HS_SQRT_PI);
+// One light and one viewer as every lobe's quadrature sees them (seed §3): the angles, the light's
+// concentration, and the width l of the light's longitudinal Gaussian
+//   g_j(theta_i) = g^c(theta_i; theta_j, lambda_j) ~ exp(-(theta_i - theta_j)^2 / l^2).
+// seed §3 takes l = lambda_j. Here l keeps the light's longitudinal energy, sqrt(pi) l being the exact
+// integral of g^c (DESIGN §4.7), so that wide lights are not dimmed by the Gaussian's thinner tails;
+// past lambda ~ 2.6 that width would fall below lambda_j (the exact integral saturates at 2 pi), so
+// lambda_j is kept there.
+struct HsXuGeometry {
+    float theta_o;
+    float theta_j;
+    float cos_j;
+    float kappa_j;
+    float width;
+    float phi;     // phi_o - phi_j, wrapped
+    float phi_sum; // phi_o + phi_j, wrapped
+};
+
+HsXuGeometry hs_xu_geometry(vec3 wo, vec3 xi, float lambda_j) {
+    HsXuGeometry g;
+    g.theta_o = hs_theta(wo);
+    g.theta_j = hs_theta(xi);
+    g.cos_j = max(cos(g.theta_j), 0.0f); // float asin(1) > pi/2
+    g.kappa_j = hs_gc_kappa(lambda_j);
+    g.width = max(lambda_j, hs_gc_integral(g.kappa_j) / HS_SQRT_PI);
+    g.phi = hs_wrap(hs_phi(wo) - hs_phi(xi));
+    g.phi_sum = hs_wrap(hs_phi(wo) + hs_phi(xi));
+    return g;
+}
+
+// M_p(xi_j, lambda_j): lobe p of the convolution of S with the light, with an m-interval quadrature in
+// theta_i of g_j(theta_i) M_p(theta_h) cos^2 theta_i / cos^2 theta_d N_p   seed §3, §3.2
+vec3 hs_xu_lobe(int p, HsFiber f, HsXuGeometry geo, int m) {
+    // g_j(theta_i) = sqrt(pi) l g^u(theta_i; theta_j, l); M_p(theta_h) = 2 g^u(theta_i; 2 alpha_p - theta_o, 2 sqrt(2) beta_p)
     float alpha = hs_lobe_alpha(f, p);
     float beta = hs_lobe_beta(f, p);
-    HsGauss1D g = hs_gu_product(theta_j, l, 2.0f * alpha - theta_o, 2.8284271f * beta);
-    float scale = HS_SQRT_PI * l * 2.0f * g.scale;
+    HsGauss1D g = hs_gu_product(geo.theta_j, geo.width, 2.0f * alpha - geo.theta_o, 2.8284271f * beta);
+    float scale = HS_SQRT_PI * geo.width * 2.0f * g.scale;
     HsQuadrature q = hs_quadrature_points(g.mu, g.lambda, m);
-    float cos_j = max(cos(theta_j), 0.0f); // float asin(1) > pi/2
+    HsAzimuthalSample a;
+    a.phi = geo.phi;
+    a.phi_sum = geo.phi_sum;
     for (int s = 0; s <= q.m; ++s) {
         float cos_i = cos(q.x[s]);
         if (cos_i <= 1e-6f) continue;
-        HsAzimuthalSample a;
-        a.kappa = kappa_j * cos_i * cos_j;
-        a.phi = hs_wrap(phi_o - phi_j);
-        a.phi_sum = hs_wrap(phi_o + phi_j);
-        a.theta_d = 0.5f * (theta_o - q.x[s]);
+        a.kappa = geo.kappa_j * cos_i * geo.cos_j;
+        a.theta_d = 0.5f * (geo.theta_o - q.x[s]);
         float cos_td = hs_cos_td(sin(a.theta_d));
         q.f[s] = hs_xu_azimuthal(p, f, a) * (cos_i * cos_i / (cos_td * cos_td));
     }
@@ -168,14 +189,11 @@ vec3 hs_xu_lobe(int p, HsFiber f, float theta_o, float phi_o, float theta_j, flo
 
 // All three lobes of the approximate convolution term I(w_o; xi_j, lambda_j)   seed §3
 HsLobes hs_xu_convolve(HsFiber f, vec3 wo, vec3 xi, float lambda_j, int m) {
-    float theta_o = hs_theta(wo);
-    float phi_o = hs_phi(wo);
-    float theta_j = hs_theta(xi);
-    float phi_j = hs_phi(xi);
+    HsXuGeometry geo = hs_xu_geometry(wo, xi, lambda_j);
     HsLobes l;
-    l.R = hs_xu_lobe(0, f, theta_o, phi_o, theta_j, phi_j, lambda_j, m);
-    l.TT = hs_xu_lobe(1, f, theta_o, phi_o, theta_j, phi_j, lambda_j, m);
-    l.TRT = hs_xu_lobe(2, f, theta_o, phi_o, theta_j, phi_j, lambda_j, m);
+    l.R = hs_xu_lobe(0, f, geo, m);
+    l.TT = hs_xu_lobe(1, f, geo, m);
+    l.TRT = hs_xu_lobe(2, f, geo, m);
     return l;
 }
 

@@ -5,6 +5,8 @@
 
 namespace hairshade {
 
+static_assert(kMaxQuadratureIntervals == sl::HS_MAX_INTERVALS, "xu.h and glsl/hs_gaussian.glsl disagree");
+
 Lobes convolve_xu(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda, int m) {
     return sl::lobes_from(sl::hs_xu_convolve(sl::hs_fiber_from(p), glm::vec3(wo), glm::vec3(xi), float(lambda), m));
 }

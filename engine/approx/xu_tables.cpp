@@ -38,6 +38,18 @@ void linear_taps(float u, int size, int& i0, int& i1, float& w) {
     i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
 }
 
+// GL_LINEAR on an nx x ny texel grid (x fastest) with clamp-to-edge.
+template <class T>
+T bilinear(const T* data, int nx, int ny, glm::vec2 uv) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    linear_taps(uv.x, nx, x0, x1, wx);
+    linear_taps(uv.y, ny, y0, y1, wy);
+    T a = lerp(data[y0 * nx + x0], data[y0 * nx + x1], wx);
+    T b = lerp(data[y1 * nx + x0], data[y1 * nx + x1], wx);
+    return lerp(a, b, wy);
+}
+
 // (K_0, K_2, K_4) of integrand(h) = weight(h) h^k over [-1, 1], by symmetry 2 x [0, 1], split at the
 // Fresnel kink and mapped by h = sin(gamma). The only kink is the external parallel term's total
 // reflection at h = eta'' when eta'' < 1; internal total reflection would need h >= eta'/eta'' >= 1.
@@ -68,12 +80,8 @@ glm::dvec3 k_direct(double eta, double theta_d, bool trt) {
     float sin_td = float(std::sin(theta_d));
     float eta1 = sl::hs_bravais_eta1(float(eta), sin_td);
     float eta2 = sl::hs_bravais_eta2(float(eta), sin_td);
-    auto weight = [&](double h) {
-        double f_in = sl::hs_fresnel(eta1, eta2, float(h));
-        double w = (1.0 - f_in) * (1.0 - f_in);
-        if (trt) w *= sl::hs_fresnel(1.0f / eta1, 1.0f / eta2, float(h) / eta1);
-        return w;
-    };
+    // A(p, h) without absorption: (1 - F)^2, times F_inner for TRT
+    auto weight = [&](double h) { return double(sl::hs_attenuation(trt ? 2 : 1, float(h), eta1, eta2, glm::vec3(1.0f)).x); };
     return k_moments(weight, eta2);
 }
 
@@ -125,7 +133,8 @@ XuTables build_xu_tables() {
     XuTables t;
     const int ns = sl::HS_CK_SIGMA_SIZE, np = sl::HS_CK_PHI_SIZE, nk = sl::HS_CK_ORDERS;
     t.ck.resize(size_t(ns) * np * nk);
-    for (int k = 0; k < nk; ++k)
+    std::fill(t.ck.begin(), t.ck.begin() + size_t(ns) * np, 1.0f); // k = 0: the mean of 1
+    for (int k = 1; k < nk; ++k)
         for (int j = 0; j < np; ++j)
             for (int i = 0; i < ns; ++i)
                 t.ck[(size_t(k) * np + j) * ns + i] = float(ck_direct(k, ck_kappa_at_node(i), ck_phi_at_node(j)));
@@ -149,25 +158,11 @@ const XuTables& xu_tables() {
 
 float sample_ck(const XuTables& t, int k, glm::vec2 uv) {
     const int ns = sl::HS_CK_SIGMA_SIZE, np = sl::HS_CK_PHI_SIZE;
-    int x0, x1, y0, y1;
-    float wx, wy;
-    linear_taps(uv.x, ns, x0, x1, wx);
-    linear_taps(uv.y, np, y0, y1, wy);
-    const float* layer = t.ck.data() + size_t(k) * np * ns;
-    float a = lerp(layer[y0 * ns + x0], layer[y0 * ns + x1], wx);
-    float b = lerp(layer[y1 * ns + x0], layer[y1 * ns + x1], wx);
-    return lerp(a, b, wy);
+    return bilinear(t.ck.data() + size_t(k) * np * ns, ns, np, uv);
 }
 
 glm::vec3 sample_k(const std::vector<glm::vec3>& table, glm::vec2 uv) {
-    const int ne = sl::HS_K_ETA_SIZE, nt = sl::HS_K_THETA_SIZE;
-    int x0, x1, y0, y1;
-    float wx, wy;
-    linear_taps(uv.x, ne, x0, x1, wx);
-    linear_taps(uv.y, nt, y0, y1, wy);
-    glm::vec3 a = lerp(table[y0 * ne + x0], table[y0 * ne + x1], wx);
-    glm::vec3 b = lerp(table[y1 * ne + x0], table[y1 * ne + x1], wx);
-    return lerp(a, b, wy);
+    return bilinear(table.data(), sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, uv);
 }
 
 namespace sl {

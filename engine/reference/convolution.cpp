@@ -6,6 +6,7 @@
 
 #include "glsl_mirror.h"
 #include "reference/adaptive_quadrature.h"
+#include "scattering/marschner.h"
 
 namespace hairshade {
 
@@ -62,10 +63,17 @@ struct LightFeatures {
     }
 };
 
-LightFeatures light_features(const glm::dvec3& xi, double lambda) {
-    glm::dvec3 n = glm::normalize(xi);
-    double phi = (n.y == 0.0 && n.z == 0.0) ? 0.0 : std::atan2(n.z, n.y);
-    return {std::asin(std::clamp(n.x, -1.0, 1.0)), phi, 2.0 / (lambda * lambda)};
+// theta and phi of a unit vector in the fibre frame (DESIGN §3), in double.
+void angles_of(const glm::dvec3& n, double& theta, double& phi) {
+    theta = std::asin(std::clamp(n.x, -1.0, 1.0));
+    phi = (n.y == 0.0 && n.z == 0.0) ? 0.0 : std::atan2(n.z, n.y);
+}
+
+LightFeatures light_features(const glm::dvec3& xi_unit, double lambda) {
+    LightFeatures l;
+    angles_of(xi_unit, l.theta_j, l.phi_j);
+    l.kappa = 2.0 / (lambda * lambda);
+    return l;
 }
 
 } // namespace
@@ -75,10 +83,10 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
     const sl::HsFiber f = sl::hs_fiber_from(p);
     const glm::dvec3 wo = glm::normalize(wo_in);
     const glm::vec3 wo_f(wo);
-    const LightFeatures light = light_features(xi, lambda);
     const glm::dvec3 xi_n = glm::normalize(xi);
-    const double theta_o = std::asin(std::clamp(wo.x, -1.0, 1.0));
-    const double phi_o = std::atan2(wo.z, wo.y);
+    const LightFeatures light = light_features(xi_n, lambda);
+    double theta_o, phi_o;
+    angles_of(wo, theta_o, phi_o);
 
     std::vector<double> theta_breaks;
     light.theta_breaks(theta_breaks);
@@ -103,7 +111,7 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
     auto integrand = [&](double theta_i, double phi_i) {
         Values<9> v{};
         double cos_i = std::cos(theta_i);
-        glm::dvec3 wi(std::sin(theta_i), cos_i * std::cos(phi_i), cos_i * std::sin(phi_i));
+        glm::dvec3 wi = fiber_direction(theta_i, phi_i);
         double weight = std::exp(2.0 * (glm::dot(wi, xi_n) - 1.0) / (lambda * lambda)) * cos_i * cos_i;
         if (weight < 1e-300) return v;
         ++evaluations;
@@ -126,8 +134,8 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
 }
 
 double reference_srbf_integral(const glm::dvec3& xi, double lambda, double rel_tol) {
-    const LightFeatures light = light_features(xi, lambda);
     const glm::dvec3 xi_n = glm::normalize(xi);
+    const LightFeatures light = light_features(xi_n, lambda);
     std::vector<double> theta_breaks;
     light.theta_breaks(theta_breaks);
     auto phi_breaks = [&](double theta) {
@@ -136,9 +144,8 @@ double reference_srbf_integral(const glm::dvec3& xi, double lambda, double rel_t
         return b;
     };
     auto integrand = [&](double theta, double phi) {
-        double c = std::cos(theta);
-        glm::dvec3 w(std::sin(theta), c * std::cos(phi), c * std::sin(phi));
-        return Values<1>{std::exp(2.0 * (glm::dot(w, xi_n) - 1.0) / (lambda * lambda)) * c};
+        glm::dvec3 w = fiber_direction(theta, phi);
+        return Values<1>{std::exp(2.0 * (glm::dot(w, xi_n) - 1.0) / (lambda * lambda)) * std::cos(theta)};
     };
     bool converged = true;
     return nested_sphere<1>(integrand, phi_breaks, light.phi_j, theta_breaks, rel_tol, 0.0, converged)[0];

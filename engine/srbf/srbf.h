@@ -7,13 +7,7 @@
 
 namespace hairshade {
 
-// One light: G(w; xi, lambda) = exp(2 (w.xi - 1) / lambda^2) with RGB amplitude.
-struct SrbfLight {
-    glm::dvec3 xi{0.0, 1.0, 0.0};
-    double lambda = 0.5;
-    glm::dvec3 amplitude{1.0};
-};
-
+// G(w; xi, lambda) = exp(2 (w.xi - 1) / lambda^2).
 double srbf_eval(const glm::dvec3& w, const glm::dvec3& xi, double lambda);
 double srbf_integral(double lambda);
 

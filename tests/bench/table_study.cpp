@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "approx/xu_tables.h"
+#include "glsl_mirror.h"
 
 namespace {
 
@@ -29,6 +30,7 @@ double worst_centre_error(int nx, int ny, const std::function<double(double, dou
     return worst;
 }
 
+// The C_k table's width axis t in [0, 1] to kappa' (engine/approx/xu_tables.cpp's node mapping).
 double kappa_of(double t) {
     if (t <= 0.0) return INFINITY;
     if (t >= 1.0) return 0.0;
@@ -51,7 +53,9 @@ int main() {
                                             [](double, double) { return 1.0; }));
             std::printf("| %d | %d | %.2e |\n", ns, np, worst);
         }
-    const double eta_min = 1.05, eta_max = 2.85, theta_max = 85.0 * kPi / 180.0;
+    // the K tables' eta axis; theta_d up to 85 degrees (beyond, K drops to 0 within a cell: README)
+    const double eta_min = hairshade::sl::HS_K_ETA_MIN, eta_max = hairshade::sl::HS_K_ETA_MAX;
+    const double theta_max = 85.0 * kPi / 180.0;
     std::printf("\nK^TT and K^TRT (eta %.2f..%.2f, theta_d 0..85 deg on this study's grid): worst error relative "
                 "to max(K_0 there, K_0 at theta_d = 0)\n",
                 eta_min, eta_max);
