@@ -21,7 +21,7 @@ struct XuTables {
     std::vector<glm::vec3> k_trt;
 };
 
-// Builds every table (about 0.12 s on one core; see the benchmark).
+// Builds every table (about 0.11 s on one core; see the benchmark).
 XuTables build_xu_tables();
 
 // The process-wide tables, built on first use, thread-safe.
