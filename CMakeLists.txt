@@ -20,6 +20,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIO CMake config names optional tools and OpenCV paths; its pkg-config file does not.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(glfw3 3.3 REQUIRED)
+
+include(cmake/glad.cmake)
 
 add_compile_options(-Wall -Wextra)
 

@@ -12,4 +12,6 @@ add_library(hairshade_engine STATIC
 target_include_directories(hairshade_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/glsl)
-target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
+target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads
+  hairshade_glad PkgConfig::OIIO OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+target_compile_definitions(hairshade_engine PUBLIC HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl")

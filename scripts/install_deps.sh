@@ -6,6 +6,9 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libboost-dev
   libgtest-dev libbenchmark-dev glslang-tools
+  libopenimageio-dev libopenexr-dev
+  libegl-dev libegl1-mesa-dev libgl1-mesa-dri libosmesa6-dev python3-glad
+  libglfw3-dev xvfb xauth
 )
 # The report scripts (not the tests) also plot with matplotlib.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then

@@ -1,0 +1,49 @@
+// Float images in memory and their files: reading and atomic writing through OpenImageIO, and comparison.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace hairshade {
+
+// Interleaved float pixels, row 0 at the top of the picture.
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    std::vector<float> pixels; // width * height * channels
+
+    Image() = default;
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+    float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
+    float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
+};
+
+// Reads any file OpenImageIO reads as float (8-bit files give values in [0, 1], not linearised).
+// Throws InputError naming the file and OIIO's reason for a missing, unreadable or corrupt file.
+Image read_image(const std::string& path);
+
+// Writes by extension: .png as 8-bit (the values must already be display-encoded; clamped to [0, 1]
+// and rounded), .exr as 32-bit float (linear, all channels). The file is written to a temporary name
+// in the same directory and renamed when complete, so a failure leaves no partial file. Throws
+// InputError for an unknown extension or an unwritable location.
+void write_image(const std::string& path, const Image& image);
+
+// Two-level comparison: a channel fails when |a - b| > threshold; the images match when the fraction
+// of pixels with any failing channel is at most allowed_fraction. Sizes or channel counts that differ
+// never match (and are said so in `message`).
+struct ImageComparison {
+    bool same_shape = false;
+    double max_error = 0.0;
+    double mean_error = 0.0;
+    size_t failing_pixels = 0;
+    size_t total_pixels = 0;
+    bool matches = false;
+    std::string message; // one line: sizes, max, mean, failing count and fraction against the allowance
+};
+ImageComparison compare_images(const Image& actual, const Image& expected, float threshold, double allowed_fraction);
+
+// |a - b| per channel times `scale`, clamped to [0, 1], for writing next to a failed comparison.
+Image difference_image(const Image& a, const Image& b, float scale);
+
+} // namespace hairshade
