@@ -2,5 +2,7 @@
 add_executable(hairshade
   main.cpp
   eval_command.cpp
+  glfw_context.cpp
+  render_command.cpp
 )
-target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11)
+target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11 glfw)

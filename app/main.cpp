@@ -6,6 +6,7 @@
 
 #include "eval_command.h"
 #include "input_error.h"
+#include "render_command.h"
 #include "scattering/fiber_params.h"
 
 namespace {
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
 
     CLI::App* params = app.add_subcommand("params", "List the scattering parameters, defaults and ranges");
 
+    hairshade::RenderOptions render_options;
+    CLI::App* render = hairshade::add_render_command(app, render_options);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -57,7 +61,8 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*params) return list_params();
-        std::cerr << "hairshade: the editor is not built yet; use a subcommand (eval, params)\n" << app.help();
+        if (*render) return hairshade::run_render(render_options);
+        std::cerr << "hairshade: the editor is not built yet; use a subcommand (render, eval, params)\n" << app.help();
         return 2;
     } catch (const hairshade::InputError& e) {
         std::cerr << "hairshade: " << e.what() << "\n";

@@ -8,6 +8,17 @@ add_library(hairshade_engine STATIC
   reference/convolution.cpp
   scene/params_json.cpp
   gpu/shader_source.cpp
+  gpu/gl_context.cpp
+  gpu/egl_context.cpp
+  gpu/osmesa_context.cpp
+  image/image.cpp
+  gpu/gl_program.cpp
+  hair/strands.cpp
+  hair/procedural.cpp
+  render/environment.cpp
+  render/camera.cpp
+  render/hair_renderer.cpp
+  scene/scene.cpp
 )
 target_include_directories(hairshade_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

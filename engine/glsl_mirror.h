@@ -22,6 +22,8 @@ using namespace glm;
 #pragma GCC diagnostic ignored "-Wunused-variable"
 #include "hs_srbf.glsl"
 #include "hs_xu.glsl"
+#include "hs_shading.glsl"
+#include "hs_display.glsl"
 
 inline float radians_of(double degrees) { return float(degrees * 0.017453292519943295); }
 

@@ -12,12 +12,16 @@ add_executable(hairshade_tests
   unit/test_xu.cpp
   unit/test_reference.cpp
   unit/test_glsl.cpp
+  unit/test_image.cpp
+  gpu/golden.cpp
+  gpu/test_contexts.cpp
   cli/test_eval_cli.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(hairshade_tests PRIVATE
   HAIRSHADE_BIN="$<TARGET_FILE:hairshade>"
-  HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(hairshade_tests hairshade)
 
 include(GoogleTest)

@@ -42,6 +42,23 @@ protected:
 // capability exits 2.
 GlInfo load_gl_and_check(void* (*get_proc)(const char*), const std::string& context_kind);
 
+// A GL library that contexts come from (EGL, OSMesa, GLX through GLFW): its GetProcAddress, and how to
+// leave none of its contexts current on this thread.
+struct GlLibrary {
+    void* (*get_proc)(const char*);
+    void (*release_current)();
+};
+
+// Every context calls this before binding itself (creation and make_current). When a context of another
+// library was bound last, it releases the current contexts of both libraries: glvnd refuses eglMakeCurrent
+// while a GLX context is current, and Mesa's EGL and GLX skip rebinding a context they still count as
+// current although OSMesa has bound its own since (the three share Mesa's dispatch).
+void prepare_to_bind(const GlLibrary& library);
+
+// Every context's make_current() calls this after binding itself: points glad's (process-wide) GL function
+// pointers at get_proc's library again unless get_proc loaded them last.
+void use_gl_functions_from(void* (*get_proc)(const char*));
+
 // A headless context of at least GL 4.3 core, made current. Auto tries EGL (device platform, then
 // Mesa's surfaceless platform), then OSMesa, and never opens a window; Glfw is not headless and is
 // rejected here (app/ creates it). Throws InputError listing each attempt and why it failed when no

@@ -31,7 +31,8 @@ void write_image(const std::string& path, const Image& image);
 
 // Two-level comparison: a channel fails when |a - b| > threshold; the images match when the fraction
 // of pixels with any failing channel is at most allowed_fraction. Sizes or channel counts that differ
-// never match (and are said so in `message`).
+// never match (and are said so in `message`). Equal values (NaN on both
+// sides included) differ by 0; any other NaN or infinite difference counts as an infinite error.
 struct ImageComparison {
     bool same_shape = false;
     double max_error = 0.0;
@@ -43,7 +44,8 @@ struct ImageComparison {
 };
 ImageComparison compare_images(const Image& actual, const Image& expected, float threshold, double allowed_fraction);
 
-// |a - b| per channel times `scale`, clamped to [0, 1], for writing next to a failed comparison.
+// |a - b| per channel times `scale`, clamped to [0, 1] (NaN differences give 1), for writing next to a
+// failed comparison. Throws std::invalid_argument when the shapes differ.
 Image difference_image(const Image& a, const Image& b, float scale);
 
 } // namespace hairshade

@@ -1,0 +1,132 @@
+// `hairshade render`: scene + overrides -> context -> renderer -> atomic PNG/EXR, with a timing summary.
+#include "render_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "glfw_context.h"
+#include "gpu/gl_context.h"
+#include "image/image.h"
+#include "input_error.h"
+#include "render/hair_renderer.h"
+#include "scene/scene.h"
+
+namespace hairshade {
+
+CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
+    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
+    cmd->add_option("--scene", o.scene, "scene file (JSON; see data/scenes/default.json); without it the bundled default");
+    cmd->add_option("--hair", o.hair, "hair: procedural:head or procedural:sheet (hair files come with the hair issue)");
+    cmd->add_option("--env", o.env, "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
+    cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")->check(CLI::Range(1, 128));
+    cmd->add_option("--method", o.method, "shading method: xu (default) or reference (exact model over the environment's directions)")
+        ->check(CLI::IsMember({"xu", "reference"}));
+    cmd->add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+    cmd->add_option("--backend", o.backend, "GL context: auto (EGL, then OSMesa; never a window), egl, osmesa, or glfw (a hidden window; needs a display)")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa", "glfw"}));
+    cmd->add_option("--set", o.overrides, "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2) or a scene key (render.exposure=1, camera.yaw_deg=40); repeatable")
+        ->take_all();
+    cmd->add_option("--out", o.out, "output image, .png or .exr (written atomically)")->required();
+    cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
+    return cmd;
+}
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
+    std::string e = path.substr(dot);
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e;
+}
+
+std::string directory_of(const std::string& path) {
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+nlohmann::json scene_with_options(const RenderOptions& o) {
+    nlohmann::json j = o.scene.empty() ? default_scene_json() : read_scene_file(o.scene);
+    if (!o.hair.empty()) {
+        const std::string prefix = "procedural:";
+        if (o.hair.rfind(prefix, 0) == 0) {
+            nlohmann::json procedural = j["hair"].value("procedural", nlohmann::json::object());
+            procedural["style"] = o.hair.substr(prefix.size());
+            j["hair"] = {{"procedural", procedural}};
+        } else {
+            j["hair"] = {{"file", o.hair}};
+        }
+    }
+    if (!o.env.empty()) {
+        std::string ext = lower_extension(o.env);
+        if (ext == ".exr" || ext == ".hdr")
+            throw InputError("--env " + o.env + ": environment maps are read and fitted by the environment-lighting "
+                             "issue, not yet; give a lights file (.json)");
+        j["lights"] = {{"file", o.env}};
+    }
+    if (o.lights > 0) {
+        nlohmann::json& lights = j["lights"];
+        if (lights.contains("file") || lights.contains("srbf"))
+            throw InputError("--lights sets the number of preset lights, but this scene's lights are a fixed list");
+        lights["count"] = o.lights;
+    }
+    if (!o.method.empty()) j["render"]["method"] = o.method;
+    if (o.width > 0) j["render"]["width"] = o.width;
+    if (o.height > 0) j["render"]["height"] = o.height;
+    for (const std::string& s : o.overrides) apply_override(j, s);
+    return j;
+}
+
+std::unique_ptr<GlContext> make_context(const std::string& backend, int width, int height) {
+    Backend b = parse_backend(backend);
+    if (b == Backend::Glfw) return create_glfw_context(width, height, false, "hairshade render");
+    return create_headless_context(b);
+}
+
+} // namespace
+
+int run_render(const RenderOptions& o) {
+    std::string ext = lower_extension(o.out);
+    if (ext != ".png" && ext != ".exr") throw InputError("--out " + o.out + ": the output must be .png or .exr");
+    nlohmann::json j = scene_with_options(o);
+    Scene scene = build_scene(j, o.scene.empty() ? "." : directory_of(o.scene));
+    const RenderSettings& rs = scene.render;
+
+    std::unique_ptr<GlContext> context = make_context(o.backend, rs.width, rs.height);
+    HairRenderer renderer;
+    renderer.set_hair(scene.hair);
+    renderer.set_lights(scene.lights);
+    renderer.set_params(scene.params);
+    auto radiance = [&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); };
+    renderer.set_environment(equirect_image(radiance, 512, 256));
+    if (rs.method == ShadingMethod::Reference) renderer.set_reference_directions(cube_directions(radiance, rs.reference_directions));
+
+    ProgressFn progress;
+    if (!o.quiet && rs.method == ShadingMethod::Reference)
+        progress = [](int done, int total) {
+            std::fprintf(stderr, "\rreference: %d / %d directions (%d%%)", done, total, int(100.0 * done / total));
+            if (done == total) std::fprintf(stderr, "\n");
+        };
+    FrameStats st = renderer.render(scene.camera, rs, progress);
+    write_image(o.out, ext == ".png" ? renderer.read_display() : renderer.read_linear());
+
+    const GlInfo& gl = context->info();
+    std::printf("%dx%d %s, %zu %s, %zu strands, %zu segments, %dx MSAA; %s, %s\n", rs.width, rs.height,
+                method_name(rs.method), rs.method == ShadingMethod::Xu ? renderer.light_count() : renderer.direction_count(),
+                rs.method == ShadingMethod::Xu ? "SRBF lights" : "environment directions", scene.hair.strand_count(),
+                scene.hair.segment_count(), st.samples, context->kind().c_str(), gl.renderer.c_str());
+    if (st.gpu_timed)
+        std::printf("frame: GPU %.1f ms (background %.1f, depth pre-pass %.1f, shading %.1f, resolve %.1f), wall %.1f ms\n",
+                    st.gpu_ms, st.background_ms, st.prepass_ms, st.shading_ms, st.resolve_ms, st.wall_ms);
+    else
+        std::printf("frame: wall %.1f ms (this driver has no timer queries)\n", st.wall_ms);
+    std::printf("wrote %s (%dx%d)\n", o.out.c_str(), rs.width, rs.height);
+    return 0;
+}
+
+} // namespace hairshade

@@ -1,0 +1,41 @@
+// A set of hair strands as polylines: points, where each strand starts, per-point radius and tangent.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace hairshade {
+
+struct StrandSet {
+    std::vector<glm::vec3> points;
+    std::vector<uint32_t> strand_start; // strand s owns points [strand_start[s], strand_start[s + 1]); size strands + 1
+    std::vector<float> radius;          // per point, world units
+    std::vector<glm::vec3> major_axis;  // per strand: the cross-section's major axis (phi = 0)
+    std::vector<glm::vec4> modifiers;   // per strand: sigma_a scale (rgb), beta_R scale (1 = the scene's)
+
+    size_t strand_count() const { return strand_start.empty() ? 0 : strand_start.size() - 1; }
+    size_t segment_count() const { return points.size() - strand_count(); }
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    float radius() const; // half the diagonal
+};
+
+Bounds bounds_of(const StrandSet& s);
+
+// Unit tangents root -> tip: central differences inside a strand, one-sided at its ends.
+std::vector<glm::vec3> strand_tangents(const StrandSet& s);
+
+// Checks the structure (offsets, sizes, at least two points a strand, finite values) and fills
+// missing per-strand arrays with defaults; throws InputError naming the first problem.
+void finalize_strands(StrandSet& s, const char* what);
+
+// Appends `other` to `into` (for layering copies of a hair).
+void append_strands(StrandSet& into, const StrandSet& other);
+
+} // namespace hairshade

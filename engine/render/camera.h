@@ -1,0 +1,33 @@
+// The camera: an orbit about a target (or an explicit eye), perspective or orthographic, and framing.
+#pragma once
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "hair/strands.h"
+
+namespace hairshade {
+
+struct Camera {
+    glm::vec3 target{0.0f};
+    float yaw_deg = 0.0f;   // about +y; 0 looks along -z from +z
+    float pitch_deg = 0.0f; // up from the horizontal
+    float distance = 50.0f; // eye to target
+    std::optional<glm::vec3> eye; // when set, look from here at target (overrides the orbit)
+    float fov_deg = 30.0f;  // vertical, perspective
+    bool orthographic = false;
+    float ortho_height = 20.0f; // world units across the image's height
+    float near_plane = 0.1f;
+    float far_plane = 1000.0f;
+
+    glm::vec3 eye_position() const;
+    glm::vec3 forward() const;
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+// Points the camera at the bounds' centre and sets distance (or ortho_height) so that the bounding
+// sphere fits the view with a small margin, and near/far planes around it. Keeps yaw, pitch, fov.
+void frame_bounds(Camera& c, const Bounds& b, float aspect);
+
+} // namespace hairshade

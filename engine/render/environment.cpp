@@ -1,0 +1,150 @@
+// SRBF light sets, their JSON, and the environment they form as an image and as reference directions.
+#include "render/environment.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "glsl_mirror.h"
+#include "input_error.h"
+
+namespace hairshade {
+
+std::vector<SrbfLight> studio_lights(int count) {
+    if (count < 1 || count > 128) throw InputError("the number of lights must be 1 .. 128 (got " + std::to_string(count) + ")");
+    std::vector<SrbfLight> base = {
+        {glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)), 0.25f, {9.0f, 8.4f, 7.6f}},    // key, warm, front right
+        {glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)), 0.6f, {0.9f, 1.0f, 1.2f}},    // fill, cool, left
+        {glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f)), 0.2f, {14.0f, 14.0f, 14.0f}}, // rim, behind
+        {glm::vec3(0.0f, 1.0f, 0.0f), 1.4f, {0.35f, 0.45f, 0.65f}},                     // sky
+        {glm::vec3(0.0f, -1.0f, 0.0f), 1.2f, {0.12f, 0.1f, 0.08f}},                     // ground bounce
+    };
+    base.resize(size_t(std::min(count, 5)));
+    // the rest: a Fibonacci spiral of dim, medium-width lights, so that N can grow like a fit's
+    int extra = count - int(base.size());
+    for (int i = 0; i < extra; ++i) {
+        float y = 1.0f - 2.0f * (float(i) + 0.5f) / float(extra);
+        float r = std::sqrt(std::max(0.0f, 1.0f - y * y));
+        float a = 2.3999632f * float(i);
+        float tint = 0.5f + 0.5f * std::sin(1.7f * float(i));
+        base.push_back({glm::vec3(r * std::cos(a), y, r * std::sin(a)), 0.45f,
+                        glm::vec3(0.25f + 0.1f * tint, 0.25f, 0.3f - 0.1f * tint)});
+    }
+    return base;
+}
+
+namespace {
+
+glm::vec3 vec3_field(const nlohmann::json& e, const char* key, const std::string& where) {
+    if (!e.contains(key) || !e[key].is_array() || e[key].size() != 3)
+        throw InputError(where + "." + key + " must be an array of three numbers");
+    glm::vec3 v;
+    for (int c = 0; c < 3; ++c) {
+        if (!e[key][c].is_number()) throw InputError(where + "." + key + " must be an array of three numbers");
+        v[c] = e[key][c].get<float>();
+        if (!std::isfinite(v[c])) throw InputError(where + "." + key + " is not finite");
+    }
+    return v;
+}
+
+} // namespace
+
+std::vector<SrbfLight> lights_from_json(const nlohmann::json& j, const std::string& where) {
+    if (!j.is_object() || !j.contains("srbf") || !j["srbf"].is_array())
+        throw InputError(where + ": expected {\"srbf\": [{\"xi\": [x,y,z], \"lambda\": l, \"L\": [r,g,b]}, ...]}");
+    std::vector<SrbfLight> out;
+    const nlohmann::json& list = j["srbf"];
+    if (list.empty() || list.size() > 128) throw InputError(where + ": 1 .. 128 lights expected, got " + std::to_string(list.size()));
+    for (size_t i = 0; i < list.size(); ++i) {
+        std::string at = where + ".srbf[" + std::to_string(i) + "]";
+        const nlohmann::json& e = list[i];
+        if (!e.is_object()) throw InputError(at + " must be an object");
+        SrbfLight l;
+        l.xi = vec3_field(e, "xi", at);
+        float len = glm::length(l.xi);
+        if (!(len > 1e-6f)) throw InputError(at + ".xi must not be zero");
+        l.xi /= len;
+        if (!e.contains("lambda") || !e["lambda"].is_number()) throw InputError(at + ".lambda must be a number");
+        l.lambda = e["lambda"].get<float>();
+        if (!(l.lambda > 0.0f && l.lambda <= 8.0f)) throw InputError(at + ".lambda must be in (0, 8]");
+        l.L = vec3_field(e, "L", at);
+        if (l.L.x < 0.0f || l.L.y < 0.0f || l.L.z < 0.0f) throw InputError(at + ".L must not be negative");
+        out.push_back(l);
+    }
+    return out;
+}
+
+nlohmann::json lights_to_json(const std::vector<SrbfLight>& lights) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const SrbfLight& l : lights)
+        list.push_back({{"xi", {l.xi.x, l.xi.y, l.xi.z}}, {"lambda", l.lambda}, {"L", {l.L.x, l.L.y, l.L.z}}});
+    return {{"srbf", list}};
+}
+
+glm::vec3 srbf_radiance(const std::vector<SrbfLight>& lights, const glm::vec3& w) {
+    glm::vec3 sum(0.0f);
+    for (const SrbfLight& l : lights) sum += l.L * sl::hs_srbf(w, l.xi, l.lambda);
+    return sum;
+}
+
+Image equirect_image(const std::function<glm::vec3(const glm::vec3&)>& radiance, int width, int height) {
+    Image img(width, height, 3);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            glm::vec3 sum(0.0f);
+            for (int sy = 0; sy < 2; ++sy)
+                for (int sx = 0; sx < 2; ++sx) {
+                    glm::vec2 uv((float(x) + 0.25f + 0.5f * float(sx)) / float(width),
+                                 (float(y) + 0.25f + 0.5f * float(sy)) / float(height));
+                    sum += radiance(sl::hs_equirect_direction(uv));
+                }
+            for (int c = 0; c < 3; ++c) img.at(x, y, c) = 0.25f * sum[c];
+        }
+    return img;
+}
+
+namespace {
+
+// Solid angle of the cube-face rectangle [0, s] x [0, t] at unit distance, and of [a, b] x [c, d].
+double corner_solid_angle(double s, double t) { return std::atan2(s * t, std::sqrt(s * s + t * t + 1.0)); }
+double rect_solid_angle(double a, double b, double c, double d) {
+    return corner_solid_angle(b, d) - corner_solid_angle(a, d) - corner_solid_angle(b, c) + corner_solid_angle(a, c);
+}
+
+glm::vec3 cube_direction(int face, double s, double t) {
+    glm::dvec3 d;
+    switch (face) {
+    case 0: d = {1.0, t, -s}; break;
+    case 1: d = {-1.0, t, s}; break;
+    case 2: d = {s, 1.0, -t}; break;
+    case 3: d = {s, -1.0, t}; break;
+    case 4: d = {s, t, 1.0}; break;
+    default: d = {-s, t, -1.0}; break;
+    }
+    return glm::vec3(glm::normalize(d));
+}
+
+} // namespace
+
+std::vector<EnvDirection> cube_directions(const std::function<glm::vec3(const glm::vec3&)>& radiance, int count) {
+    if (count < 6 || count > 6 * 512 * 512) throw InputError("reference directions must be 6 .. 1572864 (got " + std::to_string(count) + ")");
+    int n = std::max(1, int(std::lround(std::sqrt(double(count) / 6.0))));
+    std::vector<EnvDirection> out;
+    out.reserve(size_t(6) * n * n);
+    for (int face = 0; face < 6; ++face)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                double a = -1.0 + 2.0 * i / n, b = -1.0 + 2.0 * (i + 1) / n;
+                double c = -1.0 + 2.0 * j / n, d = -1.0 + 2.0 * (j + 1) / n;
+                glm::vec3 mean(0.0f);
+                for (int sj = 0; sj < 3; ++sj)
+                    for (int si = 0; si < 3; ++si)
+                        mean += radiance(cube_direction(face, a + (b - a) * (si + 0.5) / 3.0, c + (d - c) * (sj + 0.5) / 3.0));
+                mean /= 9.0f;
+                out.push_back({cube_direction(face, 0.5 * (a + b), 0.5 * (c + d)), mean * float(rect_solid_angle(a, b, c, d))});
+            }
+    return out;
+}
+
+} // namespace hairshade

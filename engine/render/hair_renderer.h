@@ -1,0 +1,56 @@
+// The frame: uploads (hair, lights, tables, environment) and the passes (background, depth pre-pass,
+// shading by xu or reference, MSAA resolve, display encoding), timed with GL timer queries.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "hair/strands.h"
+#include "image/image.h"
+#include "render/camera.h"
+#include "render/environment.h"
+#include "render/render_settings.h"
+#include "scattering/fiber_params.h"
+
+namespace hairshade {
+
+struct FrameStats {
+    bool gpu_timed = false;   // false: the driver has no timer queries, the pass times are 0
+    double background_ms = 0; // GPU times per pass
+    double prepass_ms = 0;    // rasterisation: depth only
+    double shading_ms = 0;    // rasterisation again + the fragment shading
+    double resolve_ms = 0;    // MSAA resolve and display encoding
+    double gpu_ms = 0;        // their sum
+    double wall_ms = 0;       // render() call to finished, on the CPU clock
+    int shading_passes = 0;   // 1 for xu; the reference's direction slices
+    int samples = 0;          // MSAA samples used
+};
+
+class HairRenderer {
+public:
+    // Needs a current GL 4.3 context (gpu/gl_context.h). Compiles the programs and uploads Xu's tables.
+    HairRenderer();
+    ~HairRenderer();
+    HairRenderer(const HairRenderer&) = delete;
+    HairRenderer& operator=(const HairRenderer&) = delete;
+
+    void set_hair(const StrandSet& hair);              // points, segments, per-strand data
+    void set_lights(const std::vector<SrbfLight>& lights);
+    void set_environment(const Image& equirect);       // linear RGB latitude-longitude background
+    void set_reference_directions(const std::vector<EnvDirection>& directions);
+    void set_params(const FiberParams& p);             // a uniform update: no re-upload, no re-bake
+
+    size_t light_count() const;
+    size_t direction_count() const;
+
+    FrameStats render(const Camera& camera, const RenderSettings& settings, const ProgressFn& progress = {});
+
+    // The last frame: linear RGB radiance (resolved), and display-encoded RGB in [0, 1]; top row first.
+    Image read_linear() const;
+    Image read_display() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace hairshade

@@ -1,0 +1,35 @@
+// What a frame is asked for: size, method, sampling, display encoding, switches.
+#pragma once
+#include <functional>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace hairshade {
+
+enum class ShadingMethod { Xu, Reference };
+ShadingMethod parse_method(const std::string& name); // "xu" | "reference"; InputError otherwise
+const char* method_name(ShadingMethod m);
+
+int parse_tone_curve(const std::string& name); // "clamp" | "reinhard" | "aces" -> HS_TONEMAP_*
+
+struct RenderSettings {
+    int width = 256;
+    int height = 256;
+    int samples = 4;                 // MSAA samples (clamped to GL_MAX_SAMPLES)
+    ShadingMethod method = ShadingMethod::Xu;
+    int quadrature_intervals = 4;    // m of seed §3.2, 2 .. 8
+    int reference_directions = 6144; // environment directions of the reference method
+    int reference_chunk = 384;       // directions per reference pass (progress is shown per pass)
+    bool background = true;          // the environment behind the hair
+    float exposure = 0.0f;           // stops
+    int tone_curve = 2;              // HS_TONEMAP_ACES
+    glm::vec3 lobe_gains{1.0f};      // R, TT, TRT
+    float width_scale = 1.0f;        // ribbon width / fibre diameter
+    bool depth_prepass = true;
+};
+
+// Called after each reference pass with (directions done, directions in all).
+using ProgressFn = std::function<void(int, int)>;
+
+} // namespace hairshade

@@ -1,0 +1,274 @@
+// Scene JSON: reading, overrides, and building the hair, lights, camera and settings it describes.
+#include "scene/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "input_error.h"
+#include "scene/params_json.h"
+
+namespace hairshade {
+
+namespace {
+
+using json = nlohmann::json;
+
+const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render"};
+const std::set<std::string> kHairKeys = {"procedural", "file"};
+const std::set<std::string> kProceduralKeys = {"style", "strands", "segments", "radius", "seed", "layers", "wave"};
+const std::set<std::string> kLightKeys = {"preset", "count", "file", "srbf"};
+const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "target", "eye", "fov_deg", "orthographic",
+                                           "ortho_height"};
+const std::set<std::string> kRenderKeys = {"width", "height", "samples", "method", "quadrature_intervals",
+                                           "reference_directions", "reference_chunk", "background", "exposure",
+                                           "tone_curve", "lobe_gains", "width_scale", "depth_prepass"};
+
+std::string joined(const std::set<std::string>& keys) {
+    std::string s;
+    for (const std::string& k : keys) s += (s.empty() ? "" : ", ") + k;
+    return s;
+}
+
+void check_keys(const json& obj, const std::set<std::string>& known, const std::string& where) {
+    if (!obj.is_object()) throw InputError(where + " must be an object");
+    for (const auto& item : obj.items())
+        if (!known.count(item.key()))
+            throw InputError("unknown key '" + where + "." + item.key() + "' (known: " + joined(known) + ")");
+}
+
+const std::set<std::string>* known_keys_under(const std::string& path) {
+    if (path.empty()) return &kTopKeys;
+    if (path == "hair") return &kHairKeys;
+    if (path == "hair.procedural") return &kProceduralKeys;
+    if (path == "lights") return &kLightKeys;
+    if (path == "camera") return &kCameraKeys;
+    if (path == "render") return &kRenderKeys;
+    return nullptr;
+}
+
+template <class T>
+T number(const json& obj, const char* key, T fallback, const std::string& where) {
+    if (!obj.contains(key)) return fallback;
+    const json& v = obj[key];
+    if (!v.is_number()) throw InputError(where + "." + key + " must be a number");
+    double d = v.get<double>();
+    if (!std::isfinite(d)) throw InputError(where + "." + key + " is not finite");
+    if constexpr (std::is_integral_v<T>) {
+        if (d != std::floor(d)) throw InputError(where + "." + key + " must be a whole number");
+    }
+    return T(d);
+}
+
+bool boolean(const json& obj, const char* key, bool fallback, const std::string& where) {
+    if (!obj.contains(key)) return fallback;
+    if (!obj[key].is_boolean()) throw InputError(where + "." + key + " must be true or false");
+    return obj[key].get<bool>();
+}
+
+std::string text(const json& obj, const char* key, const std::string& fallback, const std::string& where) {
+    if (!obj.contains(key)) return fallback;
+    if (!obj[key].is_string()) throw InputError(where + "." + key + " must be a string");
+    return obj[key].get<std::string>();
+}
+
+glm::vec3 vec3_of(const json& v, const std::string& where) {
+    if (!v.is_array() || v.size() != 3) throw InputError(where + " must be [x, y, z]");
+    glm::vec3 out;
+    for (int c = 0; c < 3; ++c) {
+        if (!v[c].is_number() || !std::isfinite(v[c].get<double>())) throw InputError(where + " must be three finite numbers");
+        out[c] = v[c].get<float>();
+    }
+    return out;
+}
+
+std::string resolve(const std::string& path, const std::string& base_dir) {
+    if (path.empty() || path[0] == '/' || base_dir.empty()) return path;
+    return base_dir + "/" + path;
+}
+
+json read_json_file(const std::string& path, const char* what) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot open " + std::string(what) + " " + path);
+    try {
+        return json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw InputError(std::string(what) + " " + path + " is not valid JSON: " + e.what());
+    }
+}
+
+void build_hair(Scene& s, const json& j, const std::string& base_dir) {
+    check_keys(j, kHairKeys, "hair");
+    if (j.contains("file")) {
+        std::string path = resolve(text(j, "file", "", "hair"), base_dir);
+        throw InputError("hair file " + path + ": reading hair files is not implemented yet (the hair geometry issue); "
+                         "use hair.procedural");
+    }
+    json p = j.value("procedural", json::object());
+    check_keys(p, kProceduralKeys, "hair.procedural");
+    ProceduralHair spec;
+    spec.style = text(p, "style", spec.style, "hair.procedural");
+    spec.strands = number(p, "strands", spec.strands, "hair.procedural");
+    spec.segments = number(p, "segments", spec.segments, "hair.procedural");
+    spec.radius = number(p, "radius", spec.radius, "hair.procedural");
+    spec.seed = number<uint32_t>(p, "seed", spec.seed, "hair.procedural");
+    spec.layers = number(p, "layers", spec.layers, "hair.procedural");
+    spec.wave = number(p, "wave", spec.wave, "hair.procedural");
+    s.hair = generate_hair(spec);
+    s.hair_description = "procedural " + spec.style;
+}
+
+void build_lights(Scene& s, const json& j, const std::string& base_dir) {
+    check_keys(j, kLightKeys, "lights");
+    if (j.contains("srbf")) {
+        s.lights = lights_from_json(j, "lights");
+        s.lights_description = "scene SRBF list";
+    } else if (j.contains("file")) {
+        std::string path = resolve(text(j, "file", "", "lights"), base_dir);
+        s.lights = lights_from_json(read_json_file(path, "lights file"), path);
+        s.lights_description = path;
+    } else {
+        std::string preset = text(j, "preset", "studio", "lights");
+        if (preset != "studio") throw InputError("unknown light preset '" + preset + "' (known: studio)");
+        s.lights = studio_lights(number(j, "count", 5, "lights"));
+        s.lights_description = "studio preset";
+    }
+}
+
+void build_camera(Scene& s, const json& j) {
+    check_keys(j, kCameraKeys, "camera");
+    Camera& c = s.camera;
+    c.yaw_deg = number(j, "yaw_deg", c.yaw_deg, "camera");
+    c.pitch_deg = number(j, "pitch_deg", c.pitch_deg, "camera");
+    if (std::abs(c.pitch_deg) > 89.0f) throw InputError("camera.pitch_deg must be within -89 .. 89");
+    c.fov_deg = number(j, "fov_deg", c.fov_deg, "camera");
+    if (!(c.fov_deg > 1.0f && c.fov_deg < 170.0f)) throw InputError("camera.fov_deg must be within 1 .. 170");
+    c.orthographic = boolean(j, "orthographic", c.orthographic, "camera");
+    s.frame_camera = !j.contains("distance") && !j.contains("eye") && !j.contains("ortho_height");
+    if (j.contains("target")) c.target = vec3_of(j["target"], "camera.target");
+    if (j.contains("eye")) c.eye = vec3_of(j["eye"], "camera.eye");
+    c.distance = number(j, "distance", c.distance, "camera");
+    c.ortho_height = number(j, "ortho_height", c.ortho_height, "camera");
+    if (!(c.distance > 0.0f) || !(c.ortho_height > 0.0f)) throw InputError("camera.distance and ortho_height must be positive");
+}
+
+void build_render(Scene& s, const json& j) {
+    check_keys(j, kRenderKeys, "render");
+    RenderSettings& r = s.render;
+    r.width = number(j, "width", r.width, "render");
+    r.height = number(j, "height", r.height, "render");
+    if (r.width < 1 || r.height < 1 || r.width > 16384 || r.height > 16384)
+        throw InputError("render.width and render.height must be 1 .. 16384");
+    r.samples = number(j, "samples", r.samples, "render");
+    if (r.samples < 1 || r.samples > 32) throw InputError("render.samples must be 1 .. 32");
+    r.method = parse_method(text(j, "method", method_name(r.method), "render"));
+    r.quadrature_intervals = number(j, "quadrature_intervals", r.quadrature_intervals, "render");
+    if (r.quadrature_intervals < 2 || r.quadrature_intervals > 8) throw InputError("render.quadrature_intervals must be 2 .. 8");
+    r.reference_directions = number(j, "reference_directions", r.reference_directions, "render");
+    if (r.reference_directions < 6 || r.reference_directions > 1572864) throw InputError("render.reference_directions must be 6 .. 1572864");
+    r.reference_chunk = number(j, "reference_chunk", r.reference_chunk, "render");
+    if (r.reference_chunk < 1) throw InputError("render.reference_chunk must be at least 1");
+    r.background = boolean(j, "background", r.background, "render");
+    r.exposure = number(j, "exposure", r.exposure, "render");
+    if (std::abs(r.exposure) > 30.0f) throw InputError("render.exposure must be within -30 .. 30 stops");
+    r.tone_curve = parse_tone_curve(text(j, "tone_curve", "aces", "render"));
+    if (j.contains("lobe_gains")) {
+        r.lobe_gains = vec3_of(j["lobe_gains"], "render.lobe_gains");
+        if (r.lobe_gains.x < 0.0f || r.lobe_gains.y < 0.0f || r.lobe_gains.z < 0.0f)
+            throw InputError("render.lobe_gains must not be negative");
+    }
+    r.width_scale = number(j, "width_scale", r.width_scale, "render");
+    if (!(r.width_scale > 0.0f && r.width_scale <= 100.0f)) throw InputError("render.width_scale must be in (0, 100]");
+    r.depth_prepass = boolean(j, "depth_prepass", r.depth_prepass, "render");
+}
+
+json parse_value(const std::string& v) {
+    try {
+        return json::parse(v);
+    } catch (const json::parse_error&) {
+    }
+    if (std::count(v.begin(), v.end(), ',') == 2) {
+        json arr = json::array();
+        std::stringstream ss(v);
+        for (std::string part; std::getline(ss, part, ',');) {
+            try {
+                arr.push_back(std::stod(part));
+            } catch (const std::exception&) {
+                throw InputError("'" + v + "' is not three numbers");
+            }
+        }
+        return arr;
+    }
+    return v;
+}
+
+} // namespace
+
+json read_scene_file(const std::string& path) {
+    json j = read_json_file(path, "scene file");
+    if (!j.is_object()) throw InputError("scene file " + path + " must hold a JSON object");
+    return j;
+}
+
+json default_scene_json() {
+    return {{"description", "procedural head of hair under the studio lights"},
+            {"hair", {{"procedural", {{"style", "head"}, {"strands", 10000}, {"segments", 27}, {"radius", 0.006}, {"seed", 1}, {"wave", 0.6}}}}},
+            {"lights", {{"preset", "studio"}, {"count", 5}}},
+            {"params", json::object()},
+            {"camera", {{"yaw_deg", 25.0}, {"pitch_deg", 8.0}, {"fov_deg", 30.0}}},
+            {"render", {{"width", 640}, {"height", 480}}}};
+}
+
+void apply_override(json& scene, const std::string& assignment) {
+    size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == assignment.size())
+        throw InputError("--set expects key=value (got '" + assignment + "')");
+    std::string key = assignment.substr(0, eq);
+    json value = parse_value(assignment.substr(eq + 1));
+    if (key.find('.') == std::string::npos) {
+        if (!find_param(key)) throw InputError("--set " + key + ": " + unknown_param_message(key) +
+                                               "; scene keys take a dotted path such as render.exposure");
+        scene["params"][key] = value;
+        return;
+    }
+    json* node = &scene;
+    std::string path;
+    std::stringstream ss(key);
+    std::vector<std::string> parts;
+    for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+    for (size_t i = 0; i < parts.size(); ++i) {
+        const std::set<std::string>* known = known_keys_under(path);
+        bool params_leaf = path == "params" && i + 1 == parts.size();
+        if (params_leaf) {
+            if (!find_param(parts[i])) throw InputError("--set " + key + ": " + unknown_param_message(parts[i]));
+        } else if (!known || !known->count(parts[i])) {
+            throw InputError("--set " + key + ": unknown key '" + parts[i] + "'" +
+                             (known ? " (known under " + (path.empty() ? std::string("the scene") : path) + ": " + joined(*known) + ")" : ""));
+        }
+        if (i + 1 < parts.size()) {
+            json& child = (*node)[parts[i]];
+            if (child.is_null()) child = json::object();
+            if (!child.is_object()) throw InputError("--set " + key + ": " + parts[i] + " is not an object in the scene");
+            node = &child;
+            path += (path.empty() ? "" : ".") + parts[i];
+        } else {
+            (*node)[parts[i]] = value;
+        }
+    }
+}
+
+Scene build_scene(const json& j, const std::string& base_dir) {
+    check_keys(j, kTopKeys, "scene");
+    Scene s;
+    build_hair(s, j.value("hair", json::object()), base_dir);
+    build_lights(s, j.value("lights", json::object()), base_dir);
+    s.params = params_from_json(j.value("params", json::object()));
+    build_camera(s, j.value("camera", json::object()));
+    build_render(s, j.value("render", json::object()));
+    if (s.frame_camera) frame_bounds(s.camera, bounds_of(s.hair), float(s.render.width) / float(s.render.height));
+    return s;
+}
+
+} // namespace hairshade

@@ -1,0 +1,44 @@
+// Scene files (JSON): the hair, the lights, the scattering parameters, the camera and the render
+// settings, with `key=value` overrides; every key checked, every problem named.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hair/procedural.h"
+#include "render/camera.h"
+#include "render/environment.h"
+#include "render/render_settings.h"
+#include "scattering/fiber_params.h"
+
+namespace hairshade {
+
+struct Scene {
+    StrandSet hair;
+    std::string hair_description;   // for messages and the summary line
+    std::vector<SrbfLight> lights;
+    std::string lights_description;
+    FiberParams params;
+    Camera camera;
+    bool frame_camera = true;       // the camera frames the hair's bounds (no distance/eye given)
+    RenderSettings render;
+};
+
+// Reads a scene file; relative paths inside it are relative to the file. InputError names the file.
+nlohmann::json read_scene_file(const std::string& path);
+
+// The scene every render starts from: the bundled default's content (a head of procedural hair under
+// the studio lights).
+nlohmann::json default_scene_json();
+
+// Applies "key=value": a scattering parameter name ("eta=1.6", "sigma_a=0.3,0.5,1.2") or a dotted path
+// into the scene ("render.exposure=1", "camera.yaw_deg=30", "hair.procedural.strands=500"). The value
+// is read as JSON when it parses, as three numbers when it has two commas, else as a string. Throws
+// InputError for a malformed pair or an unknown key.
+void apply_override(nlohmann::json& scene, const std::string& assignment);
+
+// Builds the scene (generating or reading hair, reading lights). `base_dir` resolves relative paths.
+Scene build_scene(const nlohmann::json& j, const std::string& base_dir);
+
+} // namespace hairshade

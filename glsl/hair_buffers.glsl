@@ -1,0 +1,23 @@
+// GLSL only: the storage buffers and uniforms of the hair passes (layouts mirrored in engine/render/gpu_layout.h).
+#ifndef HAIR_BUFFERS_GLSL
+#define HAIR_BUFFERS_GLSL
+
+struct HsGpuPoint {
+    vec4 position_radius; // world position, fibre radius (world units)
+    vec4 tangent_strand;  // unit tangent root -> tip, strand index (exact as float below 2^24)
+};
+layout(std430, binding = 0) readonly buffer HsPoints { HsGpuPoint hs_points[]; };
+
+struct HsGpuStrand {
+    vec4 modifiers;  // sigma_a scale (rgb), beta_R scale: hs_strand_fiber
+    vec4 major_axis; // the cross-section's major axis (phi = 0), world
+};
+layout(std430, binding = 2) readonly buffer HsStrands { HsGpuStrand hs_strands[]; };
+
+uniform mat4 u_view_projection;
+uniform vec3 u_camera_position;
+uniform vec3 u_camera_forward;
+uniform int u_orthographic;   // 1: every view ray is u_camera_forward
+uniform float u_width_scale;  // ribbon half-width = radius x this
+
+#endif

@@ -1,0 +1,57 @@
+// Per-fragment shading shared by the shaders and the CPU mirror: the fibre frame, per-strand parameters,
+// one SRBF light by Xu's method and one environment direction by the exact model.
+#ifndef HS_SHADING_GLSL
+#define HS_SHADING_GLSL
+#include "hs_xu.glsl"
+
+// World axes of the fibre frame of DESIGN §3: u the tangent (+x), v the cross-section's major axis
+// (phi = 0, +y) and w = u x v (+z).
+struct HsFrame {
+    vec3 u;
+    vec3 v;
+    vec3 w;
+};
+
+// The frame at a fragment: the interpolated tangent, and the strand's major axis made orthogonal to it
+// (any perpendicular when the axis is parallel to the tangent).
+HsFrame hs_fiber_frame(vec3 tangent, vec3 major_axis) {
+    HsFrame fr;
+    fr.u = normalize(tangent);
+    vec3 m = major_axis - dot(major_axis, fr.u) * fr.u;
+    if (dot(m, m) < 1e-8f) {
+        vec3 other = abs(fr.u.x) < 0.9f ? vec3(1.0f, 0.0f, 0.0f) : vec3(0.0f, 1.0f, 0.0f);
+        m = other - dot(other, fr.u) * fr.u;
+    }
+    fr.v = normalize(m);
+    fr.w = cross(fr.u, fr.v);
+    return fr;
+}
+
+vec3 hs_to_fiber(HsFrame fr, vec3 d) { return vec3(dot(d, fr.u), dot(d, fr.v), dot(d, fr.w)); }
+
+// A strand's parameters: the scene's, with sigma_a scaled per channel by modifiers.xyz and beta_R by
+// modifiers.w (what painting edits; Xu et al. 2011 §5).
+HsFiber hs_strand_fiber(HsFiber scene, vec4 modifiers) {
+    HsFiber f = scene;
+    f.sigma_a = scene.sigma_a * vec3(modifiers.x, modifiers.y, modifiers.z);
+    f.beta_R = scene.beta_R * modifiers.w;
+    return f;
+}
+
+// Lobes weighted by per-lobe gains (R, TT, TRT), for lobe switches and debug views.
+vec3 hs_weighted_lobes(HsLobes l, vec3 gains) { return gains.x * l.R + gains.y * l.TT + gains.z * l.TRT; }
+
+// Radiance from one Gaussian SRBF light of amplitude L: L I(wo; xi, lambda)   seed §3
+vec3 hs_shade_srbf_xu(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, float lambda, vec3 L, vec3 gains, int m) {
+    HsLobes l = hs_xu_convolve(f, hs_to_fiber(fr, wo_world), hs_to_fiber(fr, xi_world), lambda, m);
+    return L * hs_weighted_lobes(l, gains);
+}
+
+// Radiance from one environment direction carrying L d_omega: L S(wi, wo) cos theta_i d_omega   DESIGN §3
+vec3 hs_shade_direction_exact(HsFiber f, HsFrame fr, vec3 wo_world, vec3 wi_world, vec3 L_domega, vec3 gains) {
+    vec3 wi = hs_to_fiber(fr, wi_world);
+    float cos_i = hs_safe_sqrt(1.0f - wi.x * wi.x);
+    return L_domega * (cos_i * hs_weighted_lobes(hs_marschner(wi, hs_to_fiber(fr, wo_world), f), gains));
+}
+
+#endif
