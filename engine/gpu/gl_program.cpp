@@ -36,8 +36,8 @@ std::string located_log(const ShaderSource& src, const std::string& log) {
     return out + log.substr(last);
 }
 
-GLuint compile(GLenum stage, const std::string& file) {
-    ShaderSource src = assemble_shader(glsl_directory() + "/" + file, "#version 430 core\n");
+GLuint compile(GLenum stage, const std::string& file, const std::string& preamble) {
+    ShaderSource src = assemble_shader(glsl_directory() + "/" + file, preamble);
     GLuint shader = glCreateShader(stage);
     const char* text = src.text.c_str();
     glShaderSource(shader, 1, &text, nullptr);
@@ -56,12 +56,17 @@ GLuint compile(GLenum stage, const std::string& file) {
 
 } // namespace
 
-GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment_file)
+GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment_file, const std::vector<std::string>& defines)
     : name_(vertex_file + " + " + fragment_file) {
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex_file);
+    std::string preamble = "#version 430 core\n";
+    for (const std::string& d : defines) {
+        preamble += "#define " + d + " 1\n";
+        name_ += " (" + d + ")";
+    }
+    GLuint vs = compile(GL_VERTEX_SHADER, vertex_file, preamble);
     GLuint fs = 0;
     try {
-        fs = compile(GL_FRAGMENT_SHADER, fragment_file);
+        fs = compile(GL_FRAGMENT_SHADER, fragment_file, preamble);
     } catch (...) {
         glDeleteShader(vs);
         throw;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -24,6 +25,14 @@ ShadingMethod parse_method(const std::string& name) {
 }
 
 const char* method_name(ShadingMethod m) { return m == ShadingMethod::Xu ? "xu" : "reference"; }
+
+ShadingPath parse_path(const std::string& name) {
+    if (name == "deferred") return ShadingPath::Deferred;
+    if (name == "forward") return ShadingPath::Forward;
+    throw InputError("unknown shading path '" + name + "' (known: deferred, forward)");
+}
+
+const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
 
 int parse_tone_curve(const std::string& name) {
     if (name == "clamp") return sl::HS_TONEMAP_CLAMP;
@@ -78,21 +87,21 @@ struct PassTimer {
 } // namespace
 
 struct HairRenderer::Impl {
-    GlProgram depth{"hair_ribbon.vert", "hair_depth.frag"};
-    GlProgram xu{"hair_ribbon.vert", "hair_xu.frag"};
-    GlProgram reference{"hair_ribbon.vert", "hair_reference.frag"};
-    GlProgram background{"fullscreen.vert", "background.frag"};
-    GlProgram display{"fullscreen.vert", "display.frag"};
+    // programs, compiled on first use: the pass x method variants
+    std::unique_ptr<GlProgram> visibility, depth_only, background, display;
+    std::unique_ptr<GlProgram> deferred[2], forward[2]; // [0] xu, [1] reference
 
     GlVertexArray vao{gl_create_vertex_array()};
     GlBuffer points, segments, strands, lights, directions; // segments: the index buffer
     size_t segment_count = 0, light_count = 0, direction_count = 0;
     GlTexture tex_C, tex_K_TT, tex_K_TRT, tex_environment;
+    sl::HsFiber fiber{};
 
-    // targets: MSAA colour + depth, the resolved linear image, the display image
+    // targets: MSAA visibility (deferred) or colour (forward) with depth, the linear image, the display image
     int width = 0, height = 0, samples = 0;
     GlRenderbuffer msaa_color, msaa_depth;
-    GlFramebuffer msaa_fbo, linear_fbo, display_fbo;
+    GlTexture vis_tangent, vis_position;
+    GlFramebuffer msaa_fbo, visibility_fbo, linear_fbo, display_fbo;
     GlTexture linear_tex, display_tex;
 
     bool timer_queries = false;
@@ -109,14 +118,39 @@ struct HairRenderer::Impl {
         upload_ssbo(strands, std::vector<gpu::Strand>{});
         upload_ssbo(lights, std::vector<gpu::Light>{});
         upload_ssbo(directions, std::vector<gpu::Direction>{});
-        for (GlProgram* p : {&xu, &reference}) {
+        set_params(FiberParams{});
+    }
+
+    static GlProgram& lazily(std::unique_ptr<GlProgram>& p, const char* vs, const char* fs, std::vector<std::string> defines = {}) {
+        if (!p) {
+            p = std::make_unique<GlProgram>(vs, fs, defines);
             p->set("hs_tex_C", 0);
             p->set("hs_tex_K_TT", 1);
             p->set("hs_tex_K_TRT", 2);
+            p->set("u_environment", 3);
+            p->set("u_linear", 4);
+            p->set("u_visibility_tangent", 5);
+            p->set("u_visibility_position", 6);
         }
-        background.set("u_environment", 3);
-        display.set("u_linear", 4);
-        set_params(FiberParams{});
+        return *p;
+    }
+
+    GlProgram& shading_program(bool deferred_path, ShadingMethod m) {
+        int i = m == ShadingMethod::Reference;
+        std::vector<std::string> defines;
+        if (i) defines.push_back("HS_REFERENCE");
+        GlProgram& p = deferred_path ? lazily(deferred[i], "fullscreen.vert", "hair_deferred.frag", defines)
+                                     : lazily(forward[i], "hair_ribbon.vert", "hair_forward.frag", defines);
+        p.set("u_fiber.eta", fiber.eta);
+        p.set("u_fiber.alpha_R", fiber.alpha_R);
+        p.set("u_fiber.beta_R", fiber.beta_R);
+        p.set("u_fiber.sigma_a", fiber.sigma_a);
+        p.set("u_fiber.eccentricity", fiber.eccentricity);
+        p.set("u_fiber.w_c", fiber.w_c);
+        p.set("u_fiber.delta_eta", fiber.delta_eta);
+        p.set("u_fiber.k_G", fiber.k_G);
+        p.set("u_fiber.delta_h_M", fiber.delta_h_M);
+        return p;
     }
 
     void upload_tables() {
@@ -149,18 +183,7 @@ struct HairRenderer::Impl {
 
     void set_params(const FiberParams& p) {
         validate(p);
-        sl::HsFiber f = sl::hs_fiber_from(p);
-        for (GlProgram* prog : {&xu, &reference}) {
-            prog->set("u_fiber.eta", f.eta);
-            prog->set("u_fiber.alpha_R", f.alpha_R);
-            prog->set("u_fiber.beta_R", f.beta_R);
-            prog->set("u_fiber.sigma_a", f.sigma_a);
-            prog->set("u_fiber.eccentricity", f.eccentricity);
-            prog->set("u_fiber.w_c", f.w_c);
-            prog->set("u_fiber.delta_eta", f.delta_eta);
-            prog->set("u_fiber.k_G", f.k_G);
-            prog->set("u_fiber.delta_h_M", f.delta_h_M);
-        }
+        fiber = sl::hs_fiber_from(p); // uniforms, set when a program is used
     }
 
     void ensure_targets(int w, int h, int s) {
@@ -176,11 +199,28 @@ struct HairRenderer::Impl {
         glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo.get());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color.get());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth.get());
-        check_framebuffer("multisampled target");
+        check_framebuffer("multisampled colour target");
+        vis_tangent = multisample_texture(GL_RGBA32F, w, h, s);
+        vis_position = multisample_texture(GL_RGBA32F, w, h, s);
+        visibility_fbo = GlFramebuffer(gl_create_framebuffer());
+        glBindFramebuffer(GL_FRAMEBUFFER, visibility_fbo.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get(), 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D_MULTISAMPLE, vis_position.get(), 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth.get());
+        const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glDrawBuffers(2, both);
+        check_framebuffer("visibility target");
         linear_tex = make_target_texture(GL_RGBA32F, w, h);
         linear_fbo = attach_texture(linear_tex, "linear target");
         display_tex = make_target_texture(GL_RGBA8, w, h);
         display_fbo = attach_texture(display_tex, "display target");
+    }
+
+    static GlTexture multisample_texture(GLenum format, int w, int h, int s) {
+        GlTexture t(gl_create_texture());
+        glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.get());
+        glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, s, format, w, h, GL_TRUE);
+        return t;
     }
 
     static GlTexture make_target_texture(GLenum format, int w, int h) {
@@ -207,30 +247,6 @@ struct HairRenderer::Impl {
                              [&] { char b[16]; std::snprintf(b, sizeof b, "%04x", status); return std::string(b); }() + ")");
     }
 
-    void set_view_uniforms(GlProgram& p, const Camera& cam, const glm::mat4& vp, const RenderSettings& s) {
-        p.set("u_view_projection", vp);
-        p.set("u_camera_position", cam.eye_position());
-        p.set("u_camera_forward", cam.forward());
-        p.set("u_orthographic", cam.orthographic ? 1 : 0);
-        p.set("u_width_scale", s.width_scale);
-    }
-
-    void bind_hair() {
-        glBindVertexArray(vao.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kPoints, points.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kStrands, strands.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kLights, lights.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDirections, directions.get());
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D_ARRAY, tex_C.get());
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, tex_K_TT.get());
-        glActiveTexture(GL_TEXTURE2);
-        glBindTexture(GL_TEXTURE_2D, tex_K_TRT.get());
-        glActiveTexture(GL_TEXTURE3);
-        glBindTexture(GL_TEXTURE_2D, tex_environment.get());
-    }
-
     // warming: one segment only. llvmpipe compiles a shader variant at its first draw, which would
     // otherwise land in the first frame's timings.
     bool warming = false;
@@ -245,9 +261,9 @@ struct HairRenderer::Impl {
     }
 
     // The frame, after a warm-up of the same passes when the targets or the method are new.
-    int warmed_key = -1;
+    std::tuple<int, int, int, int, int, bool> warmed_key{-1, -1, -1, -1, -1, false};
     FrameStats render(const Camera& cam, const RenderSettings& s, const ProgressFn& progress) {
-        int key = (s.width * 16384 + s.height) * 64 + s.samples * 2 + int(s.method == ShadingMethod::Reference);
+        std::tuple<int, int, int, int, int, bool> key{s.width, s.height, s.samples, int(s.method), int(s.path), s.depth_prepass};
         if (key != warmed_key) {
             warming = true;
             try {
@@ -262,13 +278,20 @@ struct HairRenderer::Impl {
         return render_frame(cam, s, progress);
     }
 
+    // With settings.time_passes: waits for the GPU and returns the wall time since the last mark.
+    std::chrono::steady_clock::time_point last_mark;
+    double wall_mark(const RenderSettings& s) {
+        if (!s.time_passes) return 0.0;
+        glFinish();
+        auto now = std::chrono::steady_clock::now();
+        double ms = std::chrono::duration<double, std::milli>(now - last_mark).count();
+        last_mark = now;
+        return ms;
+    }
+
     FrameStats render_frame(const Camera& cam, const RenderSettings& s, const ProgressFn& progress) {
         auto start = std::chrono::steady_clock::now();
-        if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
-            throw InputError("image size must be 1 .. 16384 on each side (got " + std::to_string(s.width) + "x" +
-                             std::to_string(s.height) + ")");
-        if (s.quadrature_intervals < 2 || s.quadrature_intervals > 8)
-            throw InputError("quadrature_intervals must be 2 .. 8 (got " + std::to_string(s.quadrature_intervals) + ")");
+        check_settings(s);
         GLint max_samples = 1;
         glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
         int samples = std::clamp(s.samples, 1, std::max(1, int(max_samples)));
@@ -278,112 +301,218 @@ struct HairRenderer::Impl {
         stats.gpu_timed = timer_queries;
         for (PassTimer* t : {&t_background, &t_prepass, &t_resolve}) t->enabled = timer_queries;
 
-        glm::mat4 vp = cam.projection(float(s.width) / float(s.height)) * cam.view();
-        glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo.get());
+        View v{cam, cam.projection(float(s.width) / float(s.height)) * cam.view()};
         glViewport(0, 0, s.width, s.height);
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
+        glDisable(GL_SCISSOR_TEST);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDepthMask(GL_TRUE);
-        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-        glClearDepth(1.0);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        bind_hair();
+        bind_resources();
+        last_mark = std::chrono::steady_clock::now();
 
-        // background: the environment at the far plane, depth untouched
-        t_background.begin();
-        if (s.background) {
-            glDisable(GL_DEPTH_TEST);
-            background.use();
-            background.set("u_inverse_view_projection", glm::inverse(vp));
-            background.set("u_camera_forward", cam.forward());
-            background.set("u_orthographic", cam.orthographic ? 1 : 0);
-            draw_fullscreen();
-        }
-        t_background.end();
+        bool deferred_path = s.path == ShadingPath::Deferred;
+        if (deferred_path)
+            visibility_passes(v, s, stats);
+        else
+            forward_passes(v, s, stats, progress);
 
-        // depth pre-pass: every strand, depth only
-        glEnable(GL_DEPTH_TEST);
-        t_prepass.begin();
-        if (s.depth_prepass) {
-            glDepthFunc(GL_LESS);
-            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-            depth.use();
-            set_view_uniforms(depth, cam, vp, s);
-            draw_ribbons();
-            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        }
-        t_prepass.end();
-
-        // shading: only the fragments whose depth won the pre-pass (each sample's front strand)
-        glDepthFunc(s.depth_prepass ? GL_EQUAL : GL_LESS);
-        glDepthMask(s.depth_prepass ? GL_FALSE : GL_TRUE);
-        GlProgram& shade = s.method == ShadingMethod::Xu ? xu : reference;
-        shade.use();
-        set_view_uniforms(shade, cam, vp, s);
-        shade.set("u_lobe_gains", s.lobe_gains);
-        int passes = 1, chunk = 0, total = 0;
-        if (s.method == ShadingMethod::Xu) {
-            shade.set("u_light_count", int(light_count));
-            shade.set("u_quadrature_intervals", s.quadrature_intervals);
-        } else {
-            if (direction_count == 0) throw InputError("the reference method needs the environment's directions");
-            if (!s.depth_prepass) throw InputError("the reference method sums passes and needs the depth pre-pass");
-            total = int(direction_count);
-            chunk = std::max(1, s.reference_chunk);
-            passes = (total + chunk - 1) / chunk;
-        }
-        if (warming) passes = std::min(passes, 2);
-        if (t_shading.size() < size_t(passes)) t_shading.resize(size_t(passes));
-        for (int pass = 0; pass < passes; ++pass) {
-            PassTimer& t = t_shading[size_t(pass)];
-            t.enabled = timer_queries;
-            if (s.method == ShadingMethod::Reference) {
-                int first = pass * chunk;
-                shade.set("u_direction_first", first);
-                shade.set("u_direction_count", std::min(chunk, total - first));
-                if (pass == 1) { // the first slice replaced the background; the rest add to it
-                    glEnable(GL_BLEND);
-                    glBlendFunc(GL_ONE, GL_ONE);
-                }
-            }
-            t.begin();
-            draw_ribbons();
-            t.end();
-            if (progress && s.method == ShadingMethod::Reference && !warming) {
-                glFinish();
-                progress(std::min((pass + 1) * chunk, total), total);
-            }
-        }
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
-        stats.shading_passes = passes;
-
-        // resolve the samples into the linear image, then encode it for display
+        // display encoding of the linear image
         t_resolve.begin();
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo.get());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, linear_fbo.get());
-        glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_FRAMEBUFFER, display_fbo.get());
         glDisable(GL_DEPTH_TEST);
-        display.use();
-        display.set("u_exposure", s.exposure);
-        display.set("u_tone_curve", s.tone_curve);
-        glActiveTexture(GL_TEXTURE4);
-        glBindTexture(GL_TEXTURE_2D, linear_tex.get());
+        glDisable(GL_BLEND);
+        GlProgram& d = lazily(display, "fullscreen.vert", "display.frag");
+        d.use();
+        d.set("u_exposure", s.exposure);
+        d.set("u_tone_curve", s.tone_curve);
         draw_fullscreen();
         t_resolve.end();
         glFinish();
+        stats.resolve_wall_ms += wall_mark(s);
 
         stats.background_ms = t_background.ms();
         stats.prepass_ms = t_prepass.ms();
-        for (int pass = 0; pass < passes; ++pass) stats.shading_ms += t_shading[size_t(pass)].ms();
+        for (int pass = 0; pass < stats.shading_passes; ++pass) stats.shading_ms += t_shading[size_t(pass)].ms();
         stats.resolve_ms = t_resolve.ms();
         stats.gpu_ms = stats.background_ms + stats.prepass_ms + stats.shading_ms + stats.resolve_ms;
         GLenum err = glGetError();
         if (err != GL_NO_ERROR) throw std::runtime_error("GL error 0x" + std::to_string(err) + " during the frame");
         stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         return stats;
+    }
+
+    struct View {
+        const Camera& camera;
+        glm::mat4 view_projection;
+    };
+
+    void check_settings(const RenderSettings& s) const {
+        if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+            throw InputError("image size must be 1 .. 16384 on each side (got " + std::to_string(s.width) + "x" +
+                             std::to_string(s.height) + ")");
+        if (s.quadrature_intervals < 2 || s.quadrature_intervals > 8)
+            throw InputError("quadrature_intervals must be 2 .. 8 (got " + std::to_string(s.quadrature_intervals) + ")");
+        if (s.method == ShadingMethod::Reference && direction_count == 0)
+            throw InputError("the reference method needs the environment's directions");
+        if (s.method == ShadingMethod::Reference && s.path == ShadingPath::Forward && !s.depth_prepass)
+            throw InputError("the reference method sums passes and needs the depth pre-pass");
+    }
+
+    void bind_resources() {
+        glBindVertexArray(vao.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kPoints, points.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kStrands, strands.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kLights, lights.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDirections, directions.get());
+        const std::pair<GLenum, GLuint> textures[] = {
+            {GL_TEXTURE_2D_ARRAY, tex_C.get()},          {GL_TEXTURE_2D, tex_K_TT.get()},
+            {GL_TEXTURE_2D, tex_K_TRT.get()},            {GL_TEXTURE_2D, tex_environment.get()},
+            {GL_TEXTURE_2D, linear_tex.get()},           {GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
+            {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()}};
+        for (int unit = 0; unit < 7; ++unit) {
+            glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+            glBindTexture(textures[unit].first, textures[unit].second);
+        }
+    }
+
+    void set_view_uniforms(GlProgram& p, const View& v, const RenderSettings& s) {
+        p.set("u_view_projection", v.view_projection);
+        p.set("u_inverse_view_projection", glm::inverse(v.view_projection));
+        p.set("u_camera_position", v.camera.eye_position());
+        p.set("u_camera_forward", v.camera.forward());
+        p.set("u_orthographic", v.camera.orthographic ? 1 : 0);
+        p.set("u_width_scale", s.width_scale);
+        p.set("u_viewport", glm::vec2(float(s.width), float(s.height)));
+    }
+
+    void set_method_uniforms(GlProgram& p, const RenderSettings& s) {
+        p.set("u_lobe_gains", s.lobe_gains);
+        p.set("u_light_count", int(light_count));
+        p.set("u_quadrature_intervals", s.quadrature_intervals);
+    }
+
+    // The slices of the shading work: one for xu, direction chunks for the reference.
+    int shading_slices(const RenderSettings& s, int& chunk) const {
+        chunk = std::max(1, s.reference_chunk);
+        if (s.method == ShadingMethod::Xu) return 1;
+        int slices = (int(direction_count) + chunk - 1) / chunk;
+        return warming ? std::min(slices, 2) : slices;
+    }
+
+    // Runs the shading slices with `draw`; slices after the first add to the target.
+    template <class Draw>
+    void shading_passes(GlProgram& p, const RenderSettings& s, FrameStats& stats, const ProgressFn& progress, Draw draw) {
+        int chunk = 0, total = int(direction_count);
+        int slices = shading_slices(s, chunk);
+        if (t_shading.size() < size_t(slices)) t_shading.resize(size_t(slices));
+        for (int slice = 0; slice < slices; ++slice) {
+            if (s.method == ShadingMethod::Reference) {
+                int first = slice * chunk;
+                p.set("u_direction_first", first);
+                p.set("u_direction_count", std::min(chunk, total - first));
+            }
+            if (slice == 1) {
+                glEnable(GL_BLEND);
+                glBlendFunc(GL_ONE, GL_ONE);
+            }
+            PassTimer& t = t_shading[size_t(slice)];
+            t.enabled = timer_queries;
+            t.begin();
+            draw(slice);
+            t.end();
+            if (progress && s.method == ShadingMethod::Reference && !warming) {
+                glFinish();
+                progress(std::min((slice + 1) * chunk, total), total);
+            }
+        }
+        glDisable(GL_BLEND);
+        stats.shading_passes = slices;
+    }
+
+    // Deferred path: the visibility pass (the depth pre-pass, keeping each sample's front strand), then
+    // full-screen shading passes into the linear image, one fragment a pixel.
+    void visibility_passes(const View& v, const RenderSettings& s, FrameStats& stats) {
+        glBindFramebuffer(GL_FRAMEBUFFER, visibility_fbo.get());
+        const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearBufferfv(GL_COLOR, 0, no_hair);
+        glClearBufferfv(GL_COLOR, 1, zero);
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        stats.background_wall_ms = wall_mark(s);
+
+        t_prepass.begin();
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        GlProgram& vis = lazily(visibility, "hair_ribbon.vert", "hair_visibility.frag");
+        vis.use();
+        set_view_uniforms(vis, v, s);
+        draw_ribbons();
+        t_prepass.end();
+        stats.prepass_wall_ms = wall_mark(s);
+
+        glBindFramebuffer(GL_FRAMEBUFFER, linear_fbo.get());
+        glDisable(GL_DEPTH_TEST);
+        GlProgram& shade = shading_program(true, s.method);
+        shade.use();
+        set_view_uniforms(shade, v, s);
+        set_method_uniforms(shade, s);
+        shade.set("u_samples", stats.samples);
+        shading_passes(shade, s, stats, {}, [&](int slice) {
+            shade.set("u_background", slice == 0 && s.background ? 1 : 0);
+            draw_fullscreen();
+        });
+        stats.shading_wall_ms = wall_mark(s);
+    }
+
+    // Forward path: background, optional depth pre-pass, then the strands shaded per fragment into the
+    // MSAA colour target, resolved into the linear image.
+    void forward_passes(const View& v, const RenderSettings& s, FrameStats& stats, const ProgressFn& progress) {
+        glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo.get());
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        t_background.begin();
+        if (s.background) {
+            glDisable(GL_DEPTH_TEST);
+            GlProgram& b = lazily(background, "fullscreen.vert", "background.frag");
+            b.use();
+            set_view_uniforms(b, v, s);
+            draw_fullscreen();
+        }
+        t_background.end();
+        stats.background_wall_ms = wall_mark(s);
+
+        glEnable(GL_DEPTH_TEST);
+        t_prepass.begin();
+        if (s.depth_prepass) {
+            glDepthFunc(GL_LESS);
+            glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+            GlProgram& d = lazily(depth_only, "hair_ribbon.vert", "hair_depth.frag");
+            d.use();
+            set_view_uniforms(d, v, s);
+            draw_ribbons();
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        }
+        t_prepass.end();
+        stats.prepass_wall_ms = wall_mark(s);
+
+        glDepthFunc(s.depth_prepass ? GL_EQUAL : GL_LESS);
+        glDepthMask(s.depth_prepass ? GL_FALSE : GL_TRUE);
+        GlProgram& shade = shading_program(false, s.method);
+        shade.use();
+        set_view_uniforms(shade, v, s);
+        set_method_uniforms(shade, s);
+        shading_passes(shade, s, stats, progress, [&](int) { draw_ribbons(); });
+        glDepthMask(GL_TRUE);
+        stats.shading_wall_ms = wall_mark(s);
+
+        t_resolve.begin();
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo.get());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, linear_fbo.get());
+        glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        t_resolve.end();
+        stats.resolve_wall_ms = wall_mark(s);
     }
 
     Image read(GLuint fbo, GLenum type) const {

@@ -21,6 +21,8 @@ struct FrameStats {
     double resolve_ms = 0;    // MSAA resolve and display encoding
     double gpu_ms = 0;        // their sum
     double wall_ms = 0;       // render() call to finished, on the CPU clock
+    // with RenderSettings::time_passes: each pass's wall time, the GPU waited for after each
+    double background_wall_ms = 0, prepass_wall_ms = 0, shading_wall_ms = 0, resolve_wall_ms = 0;
     int shading_passes = 0;   // 1 for xu; the reference's direction slices
     int samples = 0;          // MSAA samples used
 };

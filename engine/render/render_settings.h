@@ -8,6 +8,12 @@
 namespace hairshade {
 
 enum class ShadingMethod { Xu, Reference };
+// Deferred: a visibility pass keeps each MSAA sample's front strand and a full-screen pass shades each
+// pixel once. Forward: strands are shaded as they are rasterised (after a depth pre-pass, or without
+// one), the comparison path.
+enum class ShadingPath { Deferred, Forward };
+ShadingPath parse_path(const std::string& name); // "deferred" | "forward"
+const char* path_name(ShadingPath p);
 ShadingMethod parse_method(const std::string& name); // "xu" | "reference"; InputError otherwise
 const char* method_name(ShadingMethod m);
 
@@ -26,7 +32,9 @@ struct RenderSettings {
     int tone_curve = 2;              // HS_TONEMAP_ACES
     glm::vec3 lobe_gains{1.0f};      // R, TT, TRT
     float width_scale = 1.0f;        // ribbon width / fibre diameter
-    bool depth_prepass = true;
+    ShadingPath path = ShadingPath::Deferred;
+    bool depth_prepass = true;       // forward path only (the deferred path's visibility pass is its pre-pass)
+    bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
 
 // Called after each reference pass with (directions done, directions in all).

@@ -1,0 +1,122 @@
+// hairshade_render_bench: frame time of the GPU renderer per pass (pre-pass = rasterisation, shading) for
+// a procedural hair, with layered copies behind it to show what the depth pre-pass buys.
+#include <cstdio>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "gpu/gl_context.h"
+#include "hair/procedural.h"
+#include "input_error.h"
+#include "render/hair_renderer.h"
+
+using namespace hairshade;
+
+namespace {
+
+struct Options {
+    std::string style = "head";
+    int strands = 10000, segments = 27, lights = 40, width = 640, height = 480, samples = 4, frames = 3, m = 4;
+    float radius = 0.02f;
+    std::vector<int> layers = {1};
+    bool no_prepass = false, reference = false, compare_prepass = false;
+    int directions = 6144;
+    std::string backend = "auto";
+};
+
+FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int frames) {
+    FrameStats best;
+    for (int f = 0; f < frames; ++f) {
+        FrameStats st = r.render(cam, s);
+        if (f == 0 || st.wall_ms < best.wall_ms) best = st;
+    }
+    return best;
+}
+
+void print_row(const char* label, int layers, size_t segments, const FrameStats& st) {
+    std::printf("%-12s %6d %9zu %10.1f %10.1f %10.1f %10.1f %10.1f %8.2f\n", label, layers, segments, st.prepass_wall_ms,
+                st.shading_wall_ms, st.background_wall_ms + st.resolve_wall_ms, st.gpu_ms, st.wall_ms, 1000.0 / st.wall_ms);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    CLI::App app{"Frame time of the hair renderer, split into rasterisation (depth pre-pass) and shading"};
+    app.add_option("--style", o.style, "procedural style: head or sheet");
+    app.add_option("--strands", o.strands, "strands per layer");
+    app.add_option("--segments", o.segments, "segments per strand");
+    app.add_option("--radius", o.radius, "fibre radius (world units)");
+    app.add_option("--layers", o.layers, "layer counts to measure (sheet: copies 0.5 units behind; head: copies scaled 2% larger)")->expected(1, 8);
+    app.add_option("--lights", o.lights, "SRBF lights (studio preset)");
+    app.add_option("--width", o.width);
+    app.add_option("--height", o.height);
+    app.add_option("--samples", o.samples, "MSAA samples");
+    app.add_option("--m", o.m, "quadrature intervals");
+    app.add_option("--frames", o.frames, "frames per configuration (the fastest is reported)");
+    app.add_flag("--compare-prepass", o.compare_prepass, "also measure the forward path, with and without its depth pre-pass");
+    app.add_flag("--reference", o.reference, "also time the reference method once");
+    app.add_option("--directions", o.directions, "reference directions");
+    app.add_option("--backend", o.backend, "auto, egl or osmesa");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        std::unique_ptr<GlContext> ctx = create_headless_context(parse_backend(o.backend));
+        HairRenderer r;
+        std::vector<SrbfLight> lights = studio_lights(o.lights);
+        r.set_lights(lights);
+        auto radiance = [&](const glm::vec3& w) { return srbf_radiance(lights, w); };
+        r.set_environment(equirect_image(radiance, 512, 256));
+        RenderSettings s;
+        s.width = o.width, s.height = o.height, s.samples = o.samples, s.quadrature_intervals = o.m;
+        s.time_passes = true;
+        std::printf("%s, %s; %dx%d, %dx MSAA, %d lights, m = %d, best of %d frames\n", ctx->kind().c_str(),
+                    ctx->info().renderer.c_str(), o.width, o.height, o.samples, o.lights, o.m, o.frames);
+        std::printf("%-12s %6s %9s %10s %10s %10s %10s %10s %8s\n", "config", "layers", "segments", "prepass ms", "shading ms",
+                    "other ms", "GPU ms", "wall ms", "fps");
+        std::printf("(pass times: wall clock, the GPU waited for after each pass; GPU ms: the timer queries' sum)\n");
+        ProceduralHair spec;
+        spec.style = o.style, spec.strands = o.strands, spec.segments = o.segments, spec.radius = o.radius;
+        StrandSet base = generate_hair(spec);
+        Camera cam;
+        cam.yaw_deg = 25.0f, cam.pitch_deg = 8.0f;
+        cam.orthographic = o.style == "sheet";
+        frame_bounds(cam, bounds_of(base), float(o.width) / float(o.height));
+        for (int layers : o.layers) {
+            StrandSet hair = base;
+            for (int l = 1; l < layers; ++l) {
+                StrandSet copy = base;
+                for (glm::vec3& p : copy.points)
+                    p = o.style == "sheet" ? p + glm::vec3(0.0f, 0.0f, -0.5f * float(l)) : p * (1.0f + 0.02f * float(l));
+                append_strands(hair, copy);
+            }
+            r.set_hair(hair);
+            s.path = ShadingPath::Deferred;
+            print_row("deferred", layers, hair.segment_count(), run(r, cam, s, o.frames));
+            if (o.compare_prepass) {
+                s.path = ShadingPath::Forward;
+                s.depth_prepass = true;
+                print_row("fwd prepass", layers, hair.segment_count(), run(r, cam, s, o.frames));
+                s.depth_prepass = false;
+                print_row("fwd no pre", layers, hair.segment_count(), run(r, cam, s, o.frames));
+                s.depth_prepass = true;
+                s.path = ShadingPath::Deferred;
+            }
+        }
+        if (o.reference) {
+            r.set_hair(base);
+            r.set_reference_directions(cube_directions(radiance, o.directions));
+            RenderSettings ref = s;
+            ref.method = ShadingMethod::Reference;
+            FrameStats xu = run(r, cam, s, o.frames);
+            FrameStats st = r.render(cam, ref, [](int done, int total) { std::fprintf(stderr, "\rreference %d / %d", done, total); });
+            std::fprintf(stderr, "\n");
+            print_row("xu", 1, base.segment_count(), xu);
+            print_row("reference", 1, base.segment_count(), st);
+            std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms, r.direction_count(), o.lights);
+        }
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "hairshade_render_bench: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}
