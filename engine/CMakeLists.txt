@@ -18,6 +18,7 @@ add_library(hairshade_engine STATIC
   render/environment.cpp
   render/camera.cpp
   render/hair_renderer.cpp
+  render/cpu_shading.cpp
   scene/scene.cpp
 )
 target_include_directories(hairshade_engine PUBLIC

@@ -25,8 +25,13 @@ float hs_gc_kappa(float lambda) { return 2.0f / (lambda * lambda); }
 // sqrt that never sees a slightly negative argument from rounding.
 float hs_safe_sqrt(float x) { return sqrt(max(x, 0.0f)); }
 
-// asin that never sees an argument just outside [-1, 1] from rounding.
-float hs_safe_asin(float x) { return asin(clamp(x, -1.0f, 1.0f)); }
+// asin that never sees an argument just outside [-1, 1] from rounding. Written through atan because
+// Mesa lowers GLSL asin to a short polynomial: with asin, llvmpipe's lobes differed from the C++ mirror
+// by up to 3.7e-3 relative (TT alone), with atan they agree to the 1e-3 the GPU tests ask for.
+float hs_safe_asin(float x) {
+    float c = clamp(x, -1.0f, 1.0f);
+    return atan(c, sqrt(max(1.0f - c * c, 0.0f)));
+}
 
 // 1 - e^{-y} for y >= 0, accurate for small y (GLSL has no expm1).
 float hs_one_minus_exp(float y) { return y < 1e-3f ? y * (1.0f - 0.5f * y) : 1.0f - exp(-y); }

@@ -15,7 +15,11 @@ add_executable(hairshade_tests
   unit/test_image.cpp
   gpu/golden.cpp
   gpu/test_contexts.cpp
+  gpu/test_gpu_matches_mirror.cpp
+  gpu/test_golden.cpp
+  gpu/test_backends_agree.cpp
   cli/test_eval_cli.cpp
+  cli/test_render_cli.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(hairshade_tests PRIVATE

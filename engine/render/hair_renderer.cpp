@@ -313,7 +313,7 @@ struct HairRenderer::Impl {
 
         bool deferred_path = s.path == ShadingPath::Deferred;
         if (deferred_path)
-            visibility_passes(v, s, stats);
+            visibility_passes(v, s, stats, progress);
         else
             forward_passes(v, s, stats, progress);
 
@@ -432,7 +432,7 @@ struct HairRenderer::Impl {
 
     // Deferred path: the visibility pass (the depth pre-pass, keeping each sample's front strand), then
     // full-screen shading passes into the linear image, one fragment a pixel.
-    void visibility_passes(const View& v, const RenderSettings& s, FrameStats& stats) {
+    void visibility_passes(const View& v, const RenderSettings& s, FrameStats& stats, const ProgressFn& progress) {
         glBindFramebuffer(GL_FRAMEBUFFER, visibility_fbo.get());
         const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         glClearBufferfv(GL_COLOR, 0, no_hair);
@@ -458,7 +458,7 @@ struct HairRenderer::Impl {
         set_view_uniforms(shade, v, s);
         set_method_uniforms(shade, s);
         shade.set("u_samples", stats.samples);
-        shading_passes(shade, s, stats, {}, [&](int slice) {
+        shading_passes(shade, s, stats, progress, [&](int slice) {
             shade.set("u_background", slice == 0 && s.background ? 1 : 0);
             draw_fullscreen();
         });

@@ -1,0 +1,26 @@
+// CPU mirror of the fragment shading: the same hs_shading.glsl functions the shaders call.
+#include "render/cpu_shading.h"
+
+#include "glsl_mirror.h"
+
+namespace hairshade {
+
+glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
+                       const glm::vec3& gains, int m) {
+    sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);
+    sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
+    glm::vec3 sum(0.0f);
+    for (const SrbfLight& l : lights) sum += sl::hs_shade_srbf_xu(f, fr, g.wo, l.xi, l.lambda, l.L, gains, m);
+    return sum;
+}
+
+glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
+                              const glm::vec3& gains) {
+    sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);
+    sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
+    glm::vec3 sum(0.0f);
+    for (const EnvDirection& d : dirs) sum += sl::hs_shade_direction_exact(f, fr, g.wo, d.direction, d.radiance_solid_angle, gains);
+    return sum;
+}
+
+} // namespace hairshade

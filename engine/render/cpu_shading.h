@@ -1,0 +1,30 @@
+// The CPU mirror of one hair sample's shading (the shaders' glsl/hs_shading.glsl compiled as C++), for
+// tests that check GPU readbacks pixel by pixel.
+#pragma once
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "render/environment.h"
+#include "scattering/fiber_params.h"
+
+namespace hairshade {
+
+// What a sample sees: its strand's modifiers and major axis, its tangent and the direction to the eye.
+struct SampleGeometry {
+    glm::vec4 modifiers{1.0f};
+    glm::vec3 major_axis{0.0f, 0.0f, 1.0f};
+    glm::vec3 tangent{1.0f, 0.0f, 0.0f};
+    glm::vec3 wo{0.0f, 0.0f, 1.0f};
+};
+
+// Method xu: sum over the lights of L_j I(wo; xi_j, lambda_j), lobes weighted by gains.
+glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
+                       const glm::vec3& gains, int m);
+
+// Method reference: sum over the directions of L dw S cos theta_i.
+glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
+                              const glm::vec3& gains);
+
+} // namespace hairshade

@@ -1,0 +1,161 @@
+// `hairshade render` as a user runs it: a tiny PNG and EXR, and bad input of each kind (message, exit 2, no file).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace hairshade {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every run renders a small head, so that the cases that get as far as rendering take a fraction of a second.
+const std::string kSmallScene =
+    "--width 64 --height 48 --set hair.procedural.strands=300 --set hair.procedural.segments=8";
+
+struct RenderRun {
+    int code = -1; // the exit status; -1 when the child did not exit normally (a crash)
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& file) {
+    std::ifstream s(file);
+    return std::string((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
+}
+
+// A fresh empty folder under the test temp dir for one case's output.
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::path(::testing::TempDir()) / "render_cli" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// Runs `[env] hairshade render <kSmallScene> <args>`; stdout and stderr go to files beside (not in) `out_dir`.
+RenderRun run_render(const std::string& args, const fs::path& out_dir, const std::string& env = "") {
+    const fs::path log = out_dir.parent_path() / (out_dir.filename().string() + ".log");
+    const std::string out = log.string() + ".out", err = log.string() + ".err";
+    const std::string cmd = env + (env.empty() ? "" : " ") + HAIRSHADE_BIN + " render " + kSmallScene + " " + args +
+                            " > " + out + " 2> " + err;
+    const int status = std::system(cmd.c_str());
+    RenderRun r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+std::vector<std::string> entries_of(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+void expect_rendered(const RenderRun& r, const fs::path& file) {
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("frame:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("64x48"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(file.string()), std::string::npos) << r.out;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    EXPECT_EQ(entries_of(file.parent_path()), std::vector<std::string>{file.filename().string()})
+        << "only the image should be left in the output folder";
+}
+
+TEST(RenderCli, WritesATinyPng) {
+    const fs::path dir = fresh_dir("png");
+    const fs::path file = dir / "x.png";
+    RenderRun r = run_render("--out " + file.string(), dir);
+    expect_rendered(r, file);
+    Image img = read_image(file.string());
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 48);
+    EXPECT_GE(img.channels, 3);
+    float lo = 1.0f, hi = 0.0f;
+    for (float v : img.pixels) lo = std::min(lo, v), hi = std::max(hi, v);
+    EXPECT_GT(hi - lo, 0.1f) << "a flat image";
+}
+
+TEST(RenderCli, WritesATinyLinearExr) {
+    const fs::path dir = fresh_dir("exr");
+    const fs::path file = dir / "x.exr";
+    RenderRun r = run_render("--out " + file.string(), dir);
+    expect_rendered(r, file);
+    Image img = read_image(file.string());
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 48);
+    ASSERT_GE(img.channels, 3);
+    size_t off_8bit_grid = 0; // linear float: values that are no multiple of 1/255
+    for (float v : img.pixels) {
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << v;
+        if (std::abs(v * 255.0f - std::round(v * 255.0f)) > 1e-3f) ++off_8bit_grid;
+    }
+    EXPECT_GT(off_8bit_grid, img.pixels.size() / 2) << "the EXR looks 8-bit quantised, not linear float";
+}
+
+struct BadCase {
+    const char* name;    // the case's output folder
+    std::string args;    // after the small scene; OUT stands for the case's output folder
+    const char* message; // a key phrase stderr must contain
+    std::string env = "";
+};
+
+std::string with_out_dir(std::string args, const fs::path& dir) {
+    for (size_t at; (at = args.find("OUT")) != std::string::npos;) args.replace(at, 3, dir.string());
+    return args;
+}
+
+TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
+    const fs::path scenes = fresh_dir("scenes");
+    std::ofstream(scenes / "broken.json") << "{\"hair\": ";
+    std::ofstream(scenes / "unknown_key.json") << R"({"hair": {"procedural": {"strands": 300}}, "colour": 1})";
+    const std::string broken = (scenes / "broken.json").string(), unknown = (scenes / "unknown_key.json").string();
+
+    const BadCase cases[] = {
+        {"missing_scene", "--scene " + (scenes / "missing.json").string() + " --out OUT/x.png", "cannot open scene file"},
+        {"invalid_json", "--scene " + broken + " --out OUT/x.png", "not valid JSON"},
+        {"unknown_scene_key", "--scene " + unknown + " --out OUT/x.png", "unknown key 'scene.colour'"},
+        {"unknown_param", "--set nosuchparam=1 --out OUT/x.png", "unknown parameter 'nosuchparam'"},
+        {"param_out_of_range", "--set eta=7 --out OUT/x.png", "'eta' = 7"},
+        {"unknown_render_key", "--set render.nosuch=1 --out OUT/x.png", "unknown key 'nosuch'"},
+        {"jpeg_output", "--out OUT/x.jpg", ".png or .exr"},
+        {"missing_out_dir", "--out OUT/missing/x.png", "does not exist"},
+        {"unknown_backend", "--backend vulkan --out OUT/x.png", "vulkan"},
+        {"environment_map", "--env map.exr --out OUT/x.png", "environment maps"},
+        {"hair_file", "--hair some.hair --out OUT/x.png", "hair file"},
+        {"zero_lights", "--lights 0 --out OUT/x.png", "--lights"},
+        {"zero_width", "--width 0 --out OUT/x.png", "--width"},
+        // Mesa then reports 3.3 for every context it makes, so EGL and OSMesa both fail the 4.3 core check
+        {"no_gl43_context", "--out OUT/x.png", "no usable OpenGL 4.3 context", "MESA_GL_VERSION_OVERRIDE=3.3"},
+        // the forward path's reference method sums passes over the pre-pass depth (the deferred path has its own)
+        {"reference_without_prepass",
+         "--method reference --set render.shading_path=forward --set render.depth_prepass=false --out OUT/x.png",
+         "needs the depth pre-pass"},
+    };
+    for (const BadCase& c : cases) {
+        SCOPED_TRACE(c.name);
+        const fs::path dir = fresh_dir(c.name);
+        RenderRun r = run_render(with_out_dir(c.args, dir), dir, c.env);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << r.err;
+        EXPECT_TRUE(entries_of(dir).empty()) << "left in the output folder: " << joined(entries_of(dir));
+    }
+}
+
+} // namespace
+} // namespace hairshade

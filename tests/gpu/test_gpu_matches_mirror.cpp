@@ -1,0 +1,178 @@
+// The GPU's linear readback against the CPU mirror, pixel by pixel, where each pixel's tangent and view
+// direction are known: straight strands tilted in depth under an orthographic camera.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "gpu/gl_context.h"
+#include "render/cpu_shading.h"
+#include "render/hair_renderer.h"
+
+namespace hairshade {
+namespace {
+
+constexpr int kSize = 64;
+constexpr int kStrands = 8;
+constexpr float kPixel = 0.25f;             // world units a pixel: the view is 16 units high
+constexpr float kRadius = 2.6f * kPixel;    // ribbons 5.2 pixels wide: the central rows are fully covered
+
+// Strand k runs across the image at pixel row 4 + 8k, its tangent tilted by a_k out of the image plane
+// (and its major axis, modifiers varied per strand).
+struct Sheet {
+    StrandSet hair;
+    std::vector<glm::vec3> tangents;
+};
+
+Sheet tilted_strands() {
+    Sheet s;
+    s.hair.strand_start.push_back(0);
+    for (int k = 0; k < kStrands; ++k) {
+        float a = glm::radians(-70.0f + 20.0f * float(k)); // -70 .. 70 degrees towards / away from the eye
+        glm::vec3 t(std::cos(a), 0.0f, std::sin(a));
+        float y = 8.0f - (4.0f + 8.0f * float(k)) * kPixel; // pixel row centre (row 0 at the top)
+        y -= 0.5f * kPixel;
+        glm::vec3 c(0.0f, y, 0.0f);
+        s.hair.points.push_back(c - 30.0f * t);
+        s.hair.points.push_back(c + 30.0f * t);
+        s.hair.radius.push_back(kRadius);
+        s.hair.radius.push_back(kRadius);
+        s.hair.strand_start.push_back(uint32_t(s.hair.points.size()));
+        s.hair.major_axis.push_back(glm::normalize(glm::vec3(0.0f, std::cos(0.4f * float(k)), std::sin(0.4f * float(k)))));
+        s.hair.modifiers.push_back(glm::vec4(0.5f + 0.2f * float(k), 1.0f, 1.5f - 0.1f * float(k), 0.8f + 0.06f * float(k)));
+        s.tangents.push_back(t);
+    }
+    finalize_strands(s.hair, "test strands");
+    return s;
+}
+
+Camera front_orthographic() {
+    Camera c;
+    c.orthographic = true;
+    c.target = glm::vec3(0.0f);
+    c.eye = glm::vec3(0.0f, 0.0f, 30.0f);
+    c.ortho_height = kSize * kPixel;
+    c.near_plane = 1.0f;
+    c.far_plane = 60.0f;
+    return c;
+}
+
+struct Comparison {
+    int compared = 0;
+    double worst = 0.0;
+};
+
+// Pixels of the strands' central rows (1 row either side of the centre), columns 8 .. 55.
+template <class Expected>
+Comparison compare_rows(const Image& gpu, Expected expected, float floor) {
+    Comparison c;
+    for (int k = 0; k < kStrands; ++k) {
+        glm::vec3 want = expected(k);
+        for (int row = 3 + 8 * k; row <= 5 + 8 * k; ++row)
+            for (int x = 8; x < kSize - 8; ++x)
+                for (int ch = 0; ch < 3; ++ch) {
+                                if (want[ch] < floor) continue;
+                    double rel = std::abs(gpu.at(x, row, ch) - want[ch]) / want[ch];
+                    c.worst = std::max(c.worst, rel);
+                    ++c.compared;
+                }
+    }
+    std::printf("[ mirror   ] worst relative difference %.2e over %d channel values\n", c.worst, c.compared);
+    return c;
+}
+
+class GpuMirror : public ::testing::Test {
+protected:
+    void SetUp() override {
+        context_ = create_headless_context(Backend::Egl);
+        renderer_ = std::make_unique<HairRenderer>();
+        sheet_ = tilted_strands();
+        renderer_->set_hair(sheet_.hair);
+        settings_.width = settings_.height = kSize;
+        settings_.background = false;
+    }
+    SampleGeometry geometry(int k) const {
+        SampleGeometry g;
+        g.modifiers = sheet_.hair.modifiers[size_t(k)];
+        g.major_axis = sheet_.hair.major_axis[size_t(k)];
+        g.tangent = sheet_.tangents[size_t(k)];
+        g.wo = glm::vec3(0.0f, 0.0f, 1.0f); // orthographic: towards the eye everywhere
+        return g;
+    }
+    std::unique_ptr<GlContext> context_;
+    std::unique_ptr<HairRenderer> renderer_;
+    Sheet sheet_;
+    RenderSettings settings_;
+};
+
+TEST_F(GpuMirror, XuMatchesCpuPerPixel) {
+    FiberParams p;
+    p.eccentricity = 0.9; // exercises the per-strand major axis
+    std::vector<SrbfLight> lights = studio_lights(8);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    renderer_->render(front_orthographic(), settings_);
+    Image gpu = renderer_->read_linear();
+    float peak = 0.0f;
+    std::vector<glm::vec3> want;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    }
+    ASSERT_GT(peak, 0.01f);
+    Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2); // most channels are above the floor
+    EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
+    // and the pixels between strands are empty: the rows really are each strand's own
+    EXPECT_EQ(gpu.at(32, 0, 0), 0.0f);
+}
+
+TEST_F(GpuMirror, EachLobeAloneMatchesCpu) {
+    FiberParams p;
+    std::vector<SrbfLight> lights = studio_lights(5);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    for (glm::vec3 gains : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}) {
+        settings_.lobe_gains = gains;
+        renderer_->render(front_orthographic(), settings_);
+        Image gpu = renderer_->read_linear();
+        std::vector<glm::vec3> want;
+        float peak = 0.0f;
+        for (int k = 0; k < kStrands; ++k) {
+            want.push_back(shade_xu_cpu(p, geometry(k), lights, gains, settings_.quadrature_intervals));
+            peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+        }
+        ASSERT_GT(peak, 0.0f);
+        Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+        EXPECT_GT(c.compared, 0);
+        EXPECT_LT(c.worst, 1e-3) << "lobe gains " << gains.x << " " << gains.y << " " << gains.z;
+    }
+}
+
+TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
+    FiberParams p;
+    std::vector<SrbfLight> lights = studio_lights(5);
+    auto radiance = [&](const glm::vec3& w) { return srbf_radiance(lights, w); };
+    std::vector<EnvDirection> dirs = cube_directions(radiance, 384); // 8 x 8 a face: a test, not an accuracy judgement
+    renderer_->set_params(p);
+    renderer_->set_reference_directions(dirs);
+    settings_.method = ShadingMethod::Reference;
+    settings_.reference_chunk = 100; // several additive passes
+    int calls = 0;
+    renderer_->render(front_orthographic(), settings_, [&](int, int) { ++calls; });
+    EXPECT_EQ(calls, 4);
+    Image gpu = renderer_->read_linear();
+    std::vector<glm::vec3> want;
+    float peak = 0.0f;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(shade_reference_cpu(p, geometry(k), dirs, settings_.lobe_gains));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    }
+    ASSERT_GT(peak, 0.01f);
+    Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+    EXPECT_LT(c.worst, 1e-3);
+}
+
+} // namespace
+} // namespace hairshade
