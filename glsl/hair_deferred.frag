@@ -1,6 +1,7 @@
-// Deferred shading pass: one fragment a pixel, whatever the hair's depth. Each MSAA sample's front strand
-// is shaded (once for samples of the same strand) and the pixel gets the samples' mean; samples with no
-// hair see the environment when u_background is 1.
+// Deferred shading pass: one fragment a pixel, whatever the hair's depth. The front strands of the pixel's
+// MSAA samples are shaded, at most u_max_shades distinct ones (consecutive samples of one strand share a
+// shade; samples past the limit take the mean of the shaded ones), and the pixel gets the samples' mean;
+// samples with no hair see the environment when u_background is 1.
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
 
@@ -8,6 +9,7 @@ layout(location = 0) out vec4 o_radiance;
 uniform sampler2DMS u_visibility_tangent;  // xyz tangent, w strand (-1: no hair)
 uniform sampler2DMS u_visibility_position; // xyz world position
 uniform int u_samples;
+uniform int u_max_shades;                  // 1 .. u_samples
 uniform int u_background;                  // add the environment behind uncovered samples
 uniform sampler2D u_environment;
 uniform mat4 u_inverse_view_projection;
@@ -27,7 +29,7 @@ vec3 hs_background(vec2 pixel) {
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 sum = vec3(0.0);
-    int empty = 0;
+    int empty = 0, shaded_samples = 0, pending = 0, shades = 0;
     int last_strand = -1;
     vec3 last_radiance = vec3(0.0);
     for (int s = 0; s < u_samples; ++s) {
@@ -38,12 +40,19 @@ void main() {
             continue;
         }
         if (strand != last_strand) {
+            if (shades == u_max_shades) {
+                ++pending;
+                continue;
+            }
             vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
             last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world));
             last_strand = strand;
+            ++shades;
         }
         sum += last_radiance;
+        ++shaded_samples;
     }
+    if (pending > 0) sum += float(pending) / float(shaded_samples) * sum;
     if (empty > 0 && u_background == 1) sum += float(empty) * hs_background(gl_FragCoord.xy);
     o_radiance = vec4(sum / float(u_samples), 1.0);
 }

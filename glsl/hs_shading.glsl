@@ -42,9 +42,14 @@ HsFiber hs_strand_fiber(HsFiber scene, vec4 modifiers) {
 vec3 hs_weighted_lobes(HsLobes l, vec3 gains) { return gains.x * l.R + gains.y * l.TT + gains.z * l.TRT; }
 
 // Radiance from one Gaussian SRBF light of amplitude L: L I(wo; xi, lambda)   seed §3
+// A lobe whose gain is 0 is not evaluated (debug views, and the per-lobe cost in benchmarks).
 vec3 hs_shade_srbf_xu(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, float lambda, vec3 L, vec3 gains, int m) {
-    HsLobes l = hs_xu_convolve(f, hs_to_fiber(fr, wo_world), hs_to_fiber(fr, xi_world), lambda, m);
-    return L * hs_weighted_lobes(l, gains);
+    HsXuGeometry geo = hs_xu_geometry(hs_to_fiber(fr, wo_world), hs_to_fiber(fr, xi_world), lambda);
+    vec3 sum = vec3(0.0f);
+    if (gains.x > 0.0f) sum += gains.x * hs_xu_lobe(0, f, geo, m);
+    if (gains.y > 0.0f) sum += gains.y * hs_xu_lobe(1, f, geo, m);
+    if (gains.z > 0.0f) sum += gains.z * hs_xu_lobe(2, f, geo, m);
+    return L * sum;
 }
 
 // Radiance from one environment direction carrying L d_omega: L S(wi, wo) cos theta_i d_omega   DESIGN §3

@@ -458,6 +458,7 @@ struct HairRenderer::Impl {
         set_view_uniforms(shade, v, s);
         set_method_uniforms(shade, s);
         shade.set("u_samples", stats.samples);
+        shade.set("u_max_shades", std::clamp(s.max_shades, 1, stats.samples));
         shading_passes(shade, s, stats, progress, [&](int slice) {
             shade.set("u_background", slice == 0 && s.background ? 1 : 0);
             draw_fullscreen();

@@ -33,6 +33,7 @@ struct RenderSettings {
     glm::vec3 lobe_gains{1.0f};      // R, TT, TRT
     float width_scale = 1.0f;        // ribbon width / fibre diameter
     ShadingPath path = ShadingPath::Deferred;
+    int max_shades = 4;              // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
     bool depth_prepass = true;       // forward path only (the deferred path's visibility pass is its pre-pass)
     bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };

@@ -24,7 +24,7 @@ const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "
                                            "ortho_height"};
 const std::set<std::string> kRenderKeys = {"width", "height", "samples", "method", "quadrature_intervals",
                                            "reference_directions", "reference_chunk", "background", "exposure",
-                                           "tone_curve", "lobe_gains", "width_scale", "shading_path", "depth_prepass"};
+                                           "tone_curve", "lobe_gains", "width_scale", "shading_path", "max_shades", "depth_prepass"};
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -182,6 +182,8 @@ void build_render(Scene& s, const json& j) {
     r.width_scale = number(j, "width_scale", r.width_scale, "render");
     if (!(r.width_scale > 0.0f && r.width_scale <= 100.0f)) throw InputError("render.width_scale must be in (0, 100]");
     r.path = parse_path(text(j, "shading_path", path_name(r.path), "render"));
+    r.max_shades = number(j, "max_shades", r.max_shades, "render");
+    if (r.max_shades < 1 || r.max_shades > 32) throw InputError("render.max_shades must be 1 .. 32");
     r.depth_prepass = boolean(j, "depth_prepass", r.depth_prepass, "render");
 }
 

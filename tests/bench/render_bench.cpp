@@ -21,6 +21,8 @@ struct Options {
     std::vector<int> layers = {1};
     bool no_prepass = false, reference = false, compare_prepass = false;
     int directions = 6144;
+    std::vector<float> gains = {1.0f, 1.0f, 1.0f};
+    int max_shades = 4;
     std::string backend = "auto";
 };
 
@@ -58,6 +60,8 @@ int main(int argc, char** argv) {
     app.add_flag("--reference", o.reference, "also time the reference method once");
     app.add_option("--directions", o.directions, "reference directions");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
+    app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
+    app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
     CLI11_PARSE(app, argc, argv);
     try {
         std::unique_ptr<GlContext> ctx = create_headless_context(parse_backend(o.backend));
@@ -69,6 +73,8 @@ int main(int argc, char** argv) {
         RenderSettings s;
         s.width = o.width, s.height = o.height, s.samples = o.samples, s.quadrature_intervals = o.m;
         s.time_passes = true;
+        s.max_shades = o.max_shades;
+        s.lobe_gains = glm::vec3(o.gains[0], o.gains[1], o.gains[2]);
         std::printf("%s, %s; %dx%d, %dx MSAA, %d lights, m = %d, best of %d frames\n", ctx->kind().c_str(),
                     ctx->info().renderer.c_str(), o.width, o.height, o.samples, o.lights, o.m, o.frames);
         std::printf("%-12s %6s %9s %10s %10s %10s %10s %10s %8s\n", "config", "layers", "segments", "prepass ms", "shading ms",
