@@ -18,7 +18,7 @@ namespace hairshade {
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
-    cmd->add_option("--scene", o.scene, "scene file (JSON; see data/scenes/default.json); without it the bundled default");
+    cmd->add_option("--scene", o.scene, "scene file (JSON; see data/scenes/default.json, which is used without it)");
     cmd->add_option("--hair", o.hair, "hair: procedural:head or procedural:sheet (hair files come with the hair issue)");
     cmd->add_option("--env", o.env, "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
     cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")->check(CLI::Range(1, 128));
@@ -51,7 +51,7 @@ std::string directory_of(const std::string& path) {
 }
 
 nlohmann::json scene_with_options(const RenderOptions& o) {
-    nlohmann::json j = o.scene.empty() ? default_scene_json() : read_scene_file(o.scene);
+    nlohmann::json j = read_scene_file(o.scene.empty() ? default_scene_path() : o.scene);
     if (!o.hair.empty()) {
         const std::string prefix = "procedural:";
         if (o.hair.rfind(prefix, 0) == 0) {
@@ -94,7 +94,7 @@ int run_render(const RenderOptions& o) {
     std::string ext = lower_extension(o.out);
     if (ext != ".png" && ext != ".exr") throw InputError("--out " + o.out + ": the output must be .png or .exr");
     nlohmann::json j = scene_with_options(o);
-    Scene scene = build_scene(j, o.scene.empty() ? "." : directory_of(o.scene));
+    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene));
     const RenderSettings& rs = scene.render;
 
     std::unique_ptr<GlContext> context = make_context(o.backend, rs.width, rs.height);

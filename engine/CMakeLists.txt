@@ -26,4 +26,5 @@ target_include_directories(hairshade_engine PUBLIC
   ${PROJECT_SOURCE_DIR}/glsl)
 target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads
   hairshade_glad PkgConfig::OIIO OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS})
-target_compile_definitions(hairshade_engine PUBLIC HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl")
+target_compile_definitions(hairshade_engine PUBLIC HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl"
+  HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -131,6 +131,15 @@ vec3 hs_azimuthal_exact(int p, float phi, float eta1, float eta2, vec3 sigma_a, 
          + hs_interval_roots(2, target, hc, 1.0f, eta1, eta2, sigma_a, eta, sin_td);
 }
 
+// N_TRT(0), the same sum as hs_azimuthal_exact(2, 0, ...) with one root solve instead of three:
+// psi_2 is odd in h and A(2, h) / |dphi/dh| even, so the roots of psi_2 = 0 are h = 0 and, when
+// eta' < 2, a pair +-h_o of equal contributions (h_o in (h_c, 1)).
+vec3 hs_azimuthal_trt_forward(float eta1, float eta2, vec3 sigma_a, float eta, float sin_td) {
+    vec3 n = hs_root_contribution(2, 0.0f, eta1, eta2, sigma_a, eta, sin_td);
+    if (eta1 >= 2.0f) return n;
+    return n + 2.0f * hs_interval_roots(2, 0.0f, hs_caustic_h(eta1), 1.0f, eta1, eta2, sigma_a, eta, sin_td);
+}
+
 // Where the glint rule puts the TRT caustic: h_c, its strength t, its width in h, its azimuth phi_c.
 struct HsCaustic {
     float h;

@@ -102,7 +102,7 @@ vec3 hs_xu_azimuthal_TRT(HsFiber f, HsAzimuthalSample a) {
     hs_absorption_taylor(2.0f * hs_absorption_path(f.sigma_a, eta, sin_td), eta1, c0, c2, c4);
     vec3 k = hs_table_K_TRT(hs_k_coord(eta, a.theta_d));
     vec3 energy = 0.5f * (c0 * k[0] + c2 * k[1] + c4 * k[2]);
-    vec3 n0 = hs_azimuthal_exact(2, 0.0f, eta1, eta2, f.sigma_a, eta, sin_td);
+    vec3 n0 = hs_azimuthal_trt_forward(eta1, eta2, f.sigma_a, eta, sin_td);
     HsCaustic caustic = hs_caustic(eta1, f);
     energy = max(energy + hs_glint_energy_change(caustic, eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
 

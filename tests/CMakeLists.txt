@@ -12,9 +12,11 @@ add_executable(hairshade_tests
   unit/test_xu.cpp
   unit/test_reference.cpp
   unit/test_glsl.cpp
+  unit/test_display_and_scene.cpp
   unit/test_image.cpp
   gpu/golden.cpp
   gpu/test_contexts.cpp
+  gpu/test_gl_program.cpp
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp

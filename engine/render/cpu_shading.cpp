@@ -23,4 +23,8 @@ glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, con
     return sum;
 }
 
+glm::vec3 display_encode_cpu(const glm::vec3& linear, float exposure, int tone_curve) {
+    return sl::hs_display_encode(linear, exposure, tone_curve);
+}
+
 } // namespace hairshade

@@ -27,4 +27,7 @@ glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std:
 glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
                               const glm::vec3& gains);
 
+// The display pass: exposure (stops), tone curve (HS_TONEMAP_*), sRGB.
+glm::vec3 display_encode_cpu(const glm::vec3& linear, float exposure, int tone_curve);
+
 } // namespace hairshade

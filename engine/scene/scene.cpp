@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -215,13 +216,9 @@ json read_scene_file(const std::string& path) {
     return j;
 }
 
-json default_scene_json() {
-    return {{"description", "procedural head of hair under the studio lights"},
-            {"hair", {{"procedural", {{"style", "head"}, {"strands", 10000}, {"segments", 27}, {"radius", 0.006}, {"seed", 1}, {"wave", 0.6}}}}},
-            {"lights", {{"preset", "studio"}, {"count", 5}}},
-            {"params", json::object()},
-            {"camera", {{"yaw_deg", 25.0}, {"pitch_deg", 8.0}, {"fov_deg", 30.0}}},
-            {"render", {{"width", 640}, {"height", 480}}}};
+std::string default_scene_path() {
+    const char* env = std::getenv("HAIRSHADE_DATA_DIR");
+    return (env && *env ? std::string(env) : std::string(HAIRSHADE_DATA_DIR)) + "/scenes/default.json";
 }
 
 void apply_override(json& scene, const std::string& assignment) {

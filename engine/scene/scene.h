@@ -28,9 +28,8 @@ struct Scene {
 // Reads a scene file; relative paths inside it are relative to the file. InputError names the file.
 nlohmann::json read_scene_file(const std::string& path);
 
-// The scene every render starts from: the bundled default's content (a head of procedural hair under
-// the studio lights).
-nlohmann::json default_scene_json();
+// The bundled default scene, data/scenes/default.json ($HAIRSHADE_DATA_DIR/scenes/default.json when set).
+std::string default_scene_path();
 
 // Applies "key=value": a scattering parameter name ("eta=1.6", "sigma_a=0.3,0.5,1.2") or a dotted path
 // into the scene ("render.exposure=1", "camera.yaw_deg=30", "hair.procedural.strands=500"). The value

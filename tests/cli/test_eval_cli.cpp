@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -16,8 +18,10 @@ struct EvalRun {
 };
 
 EvalRun run_eval(const std::string& request, const std::string& args = "") {
-    std::string dir = ::testing::TempDir();
-    std::string in = dir + "/eval_in.json", out = dir + "/eval_out.txt", err = dir + "/eval_err.txt";
+    // names unique to this process and call: ctest runs the tests of this file in parallel processes
+    static int calls = 0;
+    std::string dir = ::testing::TempDir() + "/eval_" + std::to_string(getpid()) + "_" + std::to_string(++calls);
+    std::string in = dir + "_in.json", out = dir + "_out.txt", err = dir + "_err.txt";
     std::ofstream(in) << request;
     std::string cmd = std::string(HAIRSHADE_BIN) + " eval " + args + " < " + in + " > " + out + " 2> " + err;
     int status = std::system(cmd.c_str());

@@ -157,5 +157,29 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
     }
 }
 
+// --backend glfw renders in a hidden window (a display is needed: Xvfb here) and gives the EGL image.
+TEST(RenderCli, GlfwHiddenWindowUnderXvfbMatchesEgl) {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("glfw_vs_egl");
+    RenderRun egl = run_render("--backend egl --out " + (dir / "egl.exr").string(), dir);
+    ASSERT_EQ(egl.code, 0) << egl.err;
+    RenderRun glfw = run_render("--backend glfw --out " + (dir / "glfw.exr").string(), dir, "xvfb-run -a");
+    ASSERT_EQ(glfw.code, 0) << glfw.err;
+    EXPECT_NE(glfw.out.find("glfw"), std::string::npos) << glfw.out;
+    Image a = read_image((dir / "egl.exr").string()), b = read_image((dir / "glfw.exr").string());
+    ImageComparison c = compare_images(b, a, 1e-5f, 0.0);
+    EXPECT_TRUE(c.matches) << c.message;
+}
+
+// Without a display, --backend glfw says so and exits 2.
+TEST(RenderCli, GlfwWithoutADisplayExitsTwo) {
+    const fs::path dir = fresh_dir("glfw_no_display");
+    RenderRun r = run_render("--backend glfw --out " + (dir / "x.png").string(), dir, "env -u DISPLAY -u WAYLAND_DISPLAY");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("display"), std::string::npos) << r.err;
+    EXPECT_TRUE(entries_of(dir).empty());
+}
+
 } // namespace
 } // namespace hairshade

@@ -174,5 +174,39 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
     EXPECT_LT(c.worst, 1e-3);
 }
 
+// The display pass is the mirror's hs_display_encode of the linear image, to 8-bit rounding.
+TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
+    std::vector<SrbfLight> lights = studio_lights(5);
+    renderer_->set_lights(lights);
+    for (int curve : {0, 1, 2}) {
+        settings_.tone_curve = curve;
+        settings_.exposure = 0.7f;
+        renderer_->render(front_orthographic(), settings_);
+        Image linear = renderer_->read_linear(), display = renderer_->read_display();
+        float worst = 0.0f;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                glm::vec3 v(linear.at(x, y, 0), linear.at(x, y, 1), linear.at(x, y, 2));
+                glm::vec3 e = display_encode_cpu(v, settings_.exposure, curve);
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(display.at(x, y, c) - e[c]));
+            }
+        EXPECT_LE(worst, 0.6f / 255.0f) << "tone curve " << curve; // rounding to 8 bits, plus float noise
+    }
+}
+
+// The background is the environment in each pixel's view direction (orthographic: -z everywhere).
+TEST_F(GpuMirror, BackgroundIsTheEnvironmentBehind) {
+    std::vector<SrbfLight> lights = studio_lights(5);
+    lights[2].xi = glm::vec3(0.0f, 0.0f, -1.0f); // the rim light straight behind the sheet, for a bright sky there
+    auto radiance = [&](const glm::vec3& w) { return srbf_radiance(lights, w); };
+    renderer_->set_environment(equirect_image(radiance, 512, 256));
+    settings_.background = true;
+    renderer_->render(front_orthographic(), settings_);
+    Image linear = renderer_->read_linear();
+    glm::vec3 want = radiance(glm::vec3(0.0f, 0.0f, -1.0f));
+    ASSERT_GT(want.x, 1.0f);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(linear.at(32, 0, c), want[c], 0.01f * want[c]) << "channel " << c;
+}
+
 } // namespace
 } // namespace hairshade

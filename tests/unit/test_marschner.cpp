@@ -86,6 +86,25 @@ TEST(Azimuth, RootFinderFindsEveryRoot) {
     EXPECT_EQ(n, 1);
 }
 
+// The one-solve N_TRT(0) that Xu's TRT fit uses equals the three-interval root sum, and the scan.
+TEST(Azimuth, TrtForwardShortcutEqualsEveryRootSum) {
+    glm::vec3 sigma(0.2f, 0.5f, 1.0f);
+    for (float eta : {1.2f, 1.41f, 1.55f, 1.8f, 1.99f, 2.0f, 2.3f, 2.8f})
+        for (float sin_td : {0.0f, 0.3f, 0.6f, 0.85f}) {
+            float eta1 = sl::hs_bravais_eta1(eta, sin_td), eta2 = sl::hs_bravais_eta2(eta, sin_td);
+            glm::vec3 all = sl::hs_azimuthal_exact(2, 0.0f, eta1, eta2, sigma, eta, sin_td);
+            glm::vec3 one = sl::hs_azimuthal_trt_forward(eta1, eta2, sigma, eta, sin_td);
+            int n = 0;
+            glm::dvec3 scan = scan_roots(2, 0.0, eta1, eta2, sigma, eta, sin_td, n);
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(one[c], all[c], 1e-5f * std::max(all[c], 1e-6f)) << "eta " << eta << " sin_td " << sin_td;
+                // (at eta' = 2 the root h = 0 is the caustic: N is singular and the scan's value is its own)
+                if (std::abs(eta1 - 2.0f) > 0.02f)
+                    EXPECT_NEAR(one[c], scan[c], 2e-3 * std::max(1e-3, scan[c])) << "eta " << eta << " sin_td " << sin_td;
+            }
+        }
+}
+
 // The integral of N_p over phi equals (1/2) the integral of A(p, h) over h (change of variables, every root).
 TEST(Azimuth, EnergyOfEachLobeIsHalfTheAttenuationIntegral) {
     glm::vec3 sigma(0.0f, 0.3f, 1.5f);
