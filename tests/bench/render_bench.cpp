@@ -97,7 +97,20 @@ int main(int argc, char** argv) {
             }
             r.set_hair(hair);
             s.path = ShadingPath::Deferred;
-            print_row("deferred", layers, hair.segment_count(), run(r, cam, s, o.frames));
+            FrameStats st = run(r, cam, s, o.frames);
+            print_row("deferred", layers, hair.segment_count(), st);
+            // what the shading cost is per: the pixels the hair covers (no background: they are the non-zero ones)
+            RenderSettings count = s;
+            count.background = false;
+            count.time_passes = false;
+            r.render(cam, count);
+            Image linear = r.read_linear();
+            size_t covered = 0;
+            for (int y = 0; y < linear.height; ++y)
+                for (int x = 0; x < linear.width; ++x)
+                    covered += linear.at(x, y, 0) + linear.at(x, y, 1) + linear.at(x, y, 2) > 0.0f;
+            std::printf("%-12s hair covers %zu pixels (%.0f%%): %.0f ns of shading per (covered pixel, light)\n", "", covered,
+                        100.0 * double(covered) / (double(o.width) * o.height), 1e6 * st.shading_wall_ms / (double(covered) * o.lights));
             if (o.compare_prepass) {
                 s.path = ShadingPath::Forward;
                 s.depth_prepass = true;
