@@ -1,5 +1,7 @@
 // hairshade_render_bench: frame time of the GPU renderer per pass (pre-pass = rasterisation, shading) for
 // a procedural hair, with layered copies behind it to show what the depth pre-pass buys.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -19,7 +21,7 @@ struct Options {
     int strands = 10000, segments = 27, lights = 40, width = 640, height = 480, samples = 4, frames = 3, m = 4;
     float radius = 0.02f;
     std::vector<int> layers = {1};
-    bool no_prepass = false, reference = false, compare_prepass = false;
+    bool no_prepass = false, reference = false, compare_prepass = false, quality = false;
     int directions = 6144;
     std::vector<float> gains = {1.0f, 1.0f, 1.0f};
     int max_shades = 4;
@@ -33,6 +35,20 @@ FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int 
         if (f == 0 || st.wall_ms < best.wall_ms) best = st;
     }
     return best;
+}
+
+// Relative L1 and RMS differences of `a` from `b` over the pixels where b has hair (b > 0: no background).
+struct ImageError {
+    double l1 = 0, rms = 0;
+};
+ImageError image_error(const Image& a, const Image& b) {
+    double diff = 0, base = 0, diff2 = 0, base2 = 0;
+    for (size_t i = 0; i < b.pixels.size(); ++i) {
+        double d = double(a.pixels[i]) - b.pixels[i];
+        diff += std::abs(d), base += std::abs(b.pixels[i]);
+        diff2 += d * d, base2 += double(b.pixels[i]) * b.pixels[i];
+    }
+    return {diff / std::max(base, 1e-30), std::sqrt(diff2 / std::max(base2, 1e-30))};
 }
 
 void print_row(const char* label, int layers, size_t segments, const FrameStats& st) {
@@ -59,6 +75,7 @@ int main(int argc, char** argv) {
     app.add_flag("--compare-prepass", o.compare_prepass, "also measure the forward path, with and without its depth pre-pass");
     app.add_flag("--reference", o.reference, "also time the reference method once");
     app.add_option("--directions", o.directions, "reference directions");
+    app.add_flag("--quality", o.quality, "image error: max_shades 1, 2 and m = 2, 3 against max_shades 4, m = 4; with --reference, xu against the reference");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
     app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
@@ -121,6 +138,24 @@ int main(int argc, char** argv) {
                 s.path = ShadingPath::Deferred;
             }
         }
+        if (o.quality) {
+            r.set_hair(base);
+            RenderSettings q = s;
+            q.background = false;
+            q.max_shades = 4, q.quadrature_intervals = 4;
+            FrameStats base_time = run(r, cam, q, o.frames);
+            Image full = r.read_linear();
+            std::printf("%-22s %10s %12s %12s\n", "against shades 4, m 4", "shading ms", "relative L1", "relative RMS");
+            std::printf("%-22s %10.1f %12s %12s\n", "max_shades 4, m 4", base_time.shading_wall_ms, "-", "-");
+            for (auto [shades, m] : {std::pair{2, 4}, std::pair{1, 4}, std::pair{4, 3}, std::pair{4, 2}, std::pair{1, 3}}) {
+                q.max_shades = shades, q.quadrature_intervals = m;
+                FrameStats t = run(r, cam, q, o.frames);
+                ImageError e = image_error(r.read_linear(), full);
+                char label[64];
+                std::snprintf(label, sizeof label, "max_shades %d, m %d", shades, m);
+                std::printf("%-22s %10.1f %12.4f %12.4f\n", label, t.shading_wall_ms, e.l1, e.rms);
+            }
+        }
         if (o.reference) {
             r.set_hair(base);
             r.set_reference_directions(cube_directions(radiance, o.directions));
@@ -132,6 +167,17 @@ int main(int argc, char** argv) {
             print_row("xu", 1, base.segment_count(), xu);
             print_row("reference", 1, base.segment_count(), st);
             std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms, r.direction_count(), o.lights);
+            if (o.quality) {
+                // the images' difference on the hair alone (background off in both)
+                RenderSettings a = s, b = ref;
+                a.background = b.background = false;
+                a.time_passes = b.time_passes = false;
+                r.render(cam, b);
+                Image ref_image = r.read_linear();
+                r.render(cam, a);
+                ImageError e = image_error(r.read_linear(), ref_image);
+                std::printf("xu against reference on the hair: relative L1 %.3f, relative RMS %.3f\n", e.l1, e.rms);
+            }
         }
     } catch (const InputError& e) {
         std::fprintf(stderr, "hairshade_render_bench: %s\n", e.what());
