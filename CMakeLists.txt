@@ -26,6 +26,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
+find_package(Ceres REQUIRED)
 
 include(cmake/glad.cmake)
 

@@ -2,6 +2,7 @@
 add_executable(hairshade
   main.cpp
   eval_command.cpp
+  fit_env_command.cpp
   glfw_context.cpp
   render_command.cpp
 )

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "eval_command.h"
+#include "fit_env_command.h"
 #include "input_error.h"
 #include "render_command.h"
 #include "scattering/fiber_params.h"
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
     hairshade::RenderOptions render_options;
     CLI::App* render = hairshade::add_render_command(app, render_options);
 
+    hairshade::FitEnvOptions fit_env_options;
+    CLI::App* fit_env = hairshade::add_fit_env_command(app, fit_env_options);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -62,7 +66,8 @@ int main(int argc, char** argv) {
         }
         if (*params) return list_params();
         if (*render) return hairshade::run_render(render_options);
-        std::cerr << "hairshade: the editor is not built yet; use a subcommand (render, eval, params)\n" << app.help();
+        if (*fit_env) return hairshade::run_fit_env(fit_env_options);
+        std::cerr << "hairshade: the editor is not built yet; use a subcommand (render, fit-env, eval, params)\n" << app.help();
         return 2;
     } catch (const hairshade::InputError& e) {
         std::cerr << "hairshade: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "render/hair_renderer.h"
+#include "render/scene_upload.h"
 #include "scene/scene.h"
 
 namespace hairshade {
@@ -64,15 +66,17 @@ nlohmann::json scene_with_options(const RenderOptions& o) {
     }
     if (!o.env.empty()) {
         std::string ext = lower_extension(o.env);
-        if (ext == ".exr" || ext == ".hdr")
-            throw InputError("--env " + o.env + ": environment maps are read and fitted by the environment-lighting "
-                             "issue, not yet; give a lights file (.json)");
-        j["lights"] = {{"file", o.env}};
+        // paths on the command line are the user's: relative to the working directory
+        std::string path = o.env[0] == '/' ? o.env : std::filesystem::absolute(o.env).string();
+        if (ext == ".json")
+            j["lights"] = {{"file", path}};
+        else
+            j["lights"] = {{"env", path}}; // a map, fitted
     }
     if (o.lights > 0) {
         nlohmann::json& lights = j["lights"];
         if (lights.contains("file") || lights.contains("srbf"))
-            throw InputError("--lights sets the number of preset lights, but this scene's lights are a fixed list");
+            throw InputError("--lights sets the number of SRBFs fitted (or of the preset), but this scene's lights are a fixed list");
         lights["count"] = o.lights;
     }
     if (!o.method.empty()) j["render"]["method"] = o.method;
@@ -94,17 +98,27 @@ int run_render(const RenderOptions& o) {
     std::string ext = lower_extension(o.out);
     if (ext != ".png" && ext != ".exr") throw InputError("--out " + o.out + ": the output must be .png or .exr");
     nlohmann::json j = scene_with_options(o);
-    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene));
+    FitProgressFn fit_progress;
+    if (!o.quiet)
+        fit_progress = [last = std::string()](const std::string& stage, double fraction) mutable {
+            if (stage.rfind("choose: ", 0) == 0) {
+                std::fprintf(stderr, "\r%-60s\r%s\n", "", stage.c_str() + 8);
+                return;
+            }
+            // a line a stage and every 10%, not every callback
+            std::string now = stage + std::to_string(int(10.0 * fraction));
+            if (now == last) return;
+            last = now;
+            std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%", stage.c_str(), int(100.0 * fraction));
+            if (stage == "measure" && fraction >= 1.0) std::fprintf(stderr, "\n");
+        };
+    // the context first: choosing the number of lights (lights.count "auto") renders
+    std::unique_ptr<GlContext> context = make_context(o.backend, 64, 64);
+    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress);
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "hairshade: warning: %s\n", w.c_str());
     const RenderSettings& rs = scene.render;
-
-    std::unique_ptr<GlContext> context = make_context(o.backend, rs.width, rs.height);
     HairRenderer renderer;
-    renderer.set_hair(scene.hair);
-    renderer.set_lights(scene.lights);
-    renderer.set_params(scene.params);
-    auto radiance = [&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); };
-    renderer.set_environment(equirect_image(radiance, 512, 256));
-    if (rs.method == ShadingMethod::Reference) renderer.set_reference_directions(cube_directions(radiance, rs.reference_directions));
+    upload_scene(renderer, scene);
 
     ProgressFn progress;
     if (!o.quiet && rs.method == ShadingMethod::Reference)
@@ -125,6 +139,7 @@ int run_render(const RenderOptions& o) {
                     st.gpu_ms, st.background_ms, st.prepass_ms, st.shading_ms, st.resolve_ms, st.wall_ms);
     else
         std::printf("frame: wall %.1f ms (this driver has no timer queries)\n", st.wall_ms);
+    std::printf("lights: %s\n", scene.lights_description.c_str());
     std::printf("wrote %s (%dx%d)\n", o.out.c_str(), rs.width, rs.height);
     return 0;
 }

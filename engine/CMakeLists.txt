@@ -3,6 +3,7 @@ add_library(hairshade_engine STATIC
   scattering/fiber_params.cpp
   scattering/marschner.cpp
   srbf/srbf.cpp
+  srbf/fit.cpp
   approx/xu_tables.cpp
   approx/xu.cpp
   reference/convolution.cpp
@@ -12,19 +13,23 @@ add_library(hairshade_engine STATIC
   gpu/egl_context.cpp
   gpu/osmesa_context.cpp
   image/image.cpp
+  image/env_map.cpp
   gpu/gl_program.cpp
   hair/strands.cpp
   hair/procedural.cpp
   render/environment.cpp
+  srbf/fit_cache.cpp
   render/camera.cpp
   render/hair_renderer.cpp
   render/cpu_shading.cpp
+  render/scene_upload.cpp
+  render/choose_lights.cpp
   scene/scene.cpp
 )
 target_include_directories(hairshade_engine PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/glsl)
 target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads
-  hairshade_glad PkgConfig::OIIO OpenGL::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+  hairshade_glad PkgConfig::OIIO OpenGL::EGL PkgConfig::OSMESA Ceres::ceres ${CMAKE_DL_LIBS})
 target_compile_definitions(hairshade_engine PUBLIC HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl"
   HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

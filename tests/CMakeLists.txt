@@ -6,6 +6,7 @@ add_executable(hairshade_tests
   unit/test_gaussian.cpp
   unit/test_circular.cpp
   unit/test_srbf.cpp
+  unit/test_srbf_fit.cpp
   unit/test_params.cpp
   unit/test_marschner.cpp
   unit/test_xu_tables.cpp
@@ -14,14 +15,17 @@ add_executable(hairshade_tests
   unit/test_glsl.cpp
   unit/test_display_and_scene.cpp
   unit/test_image.cpp
+  unit/test_env_map.cpp
   gpu/golden.cpp
   gpu/test_contexts.cpp
   gpu/test_gl_program.cpp
+  gpu/test_environment_lights.cpp
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
   cli/test_eval_cli.cpp
   cli/test_render_cli.cpp
+  cli/test_fit_env_cli.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(hairshade_tests PRIVATE

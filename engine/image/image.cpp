@@ -63,6 +63,15 @@ void require_plain_2d(const std::string& path, const OIIO::ImageSpec& spec) {
                                "x" + std::to_string(spec.nchannels) + ")");
 }
 
+ImageFileInfo file_info(const OIIO::ImageInput& input) {
+    const OIIO::TypeDesc format = input.spec().format;
+    ImageFileInfo info;
+    info.format = input.format_name();
+    info.bits_per_channel = int(format.size() * 8);
+    info.floating_point = format.is_floating_point();
+    return info;
+}
+
 enum class FileKind { png, exr };
 
 std::string lowercase(std::string text) {
@@ -214,13 +223,16 @@ std::string comparison_message(const Image& actual, const ImageComparison& r, fl
 
 } // namespace
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path) { return read_image(path, nullptr); }
+
+Image read_image(const std::string& path, ImageFileInfo* info) {
     require_existing_file(path);
     const OIIO::ImageSpec config = unassociated_alpha_config();
     auto input = OIIO::ImageInput::open(path, &config);
     if (!input) fail_reading(path, OIIO::geterror());
     const OIIO::ImageSpec& spec = input->spec();
     require_plain_2d(path, spec);
+    if (info) *info = file_info(*input);
     Image image(spec.width, spec.height, spec.nchannels);
     const bool read = input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
     if (!read || input->has_error()) fail_reading(path, input->geterror());

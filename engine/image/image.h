@@ -23,6 +23,15 @@ struct Image {
 // Throws InputError naming the file and OIIO's reason for a missing, unreadable or corrupt file.
 Image read_image(const std::string& path);
 
+// What a file stores, as opposed to the floats read_image returns.
+struct ImageFileInfo {
+    std::string format;          // OpenImageIO's format name: "openexr", "png", "hdr", ...
+    int bits_per_channel = 0;    // of the stored samples: 8, 16, 32, ...
+    bool floating_point = false; // half, float or double samples (else integer, e.g. 8-bit PNG)
+};
+// read_image, and (when info is not null) what the file stores.
+Image read_image(const std::string& path, ImageFileInfo* info);
+
 // Writes by extension: .png as 8-bit (the values must already be display-encoded; clamped to [0, 1]
 // and rounded), .exr as 32-bit float (linear, all channels). The file is written to a temporary name
 // in the same directory and renamed when complete, so a failure leaves no partial file. Throws

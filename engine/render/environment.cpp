@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glsl_mirror.h"
+#include "image/env_map.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -144,6 +145,45 @@ std::vector<EnvDirection> cube_directions(const std::function<glm::vec3(const gl
                 mean /= 9.0f;
                 out.push_back({cube_direction(face, 0.5 * (a + b), 0.5 * (c + d)), mean * float(rect_solid_angle(a, b, c, d))});
             }
+    return out;
+}
+
+namespace {
+
+// The cube face and texel (i, j) of n x n a face that direction d falls in (cube_direction's inverse).
+int cube_bin(const glm::vec3& d, int n) {
+    glm::vec3 a = glm::abs(d);
+    int face;
+    double s, t;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x > 0 ? 0 : 1;
+        s = (d.x > 0 ? -d.z : d.z) / a.x, t = d.y / a.x;
+    } else if (a.y >= a.z) {
+        face = d.y > 0 ? 2 : 3;
+        s = d.x / a.y, t = (d.y > 0 ? -d.z : d.z) / a.y;
+    } else {
+        face = d.z > 0 ? 4 : 5;
+        s = (d.z > 0 ? d.x : -d.x) / a.z, t = d.y / a.z;
+    }
+    int i = std::clamp(int((s + 1.0) * 0.5 * n), 0, n - 1), j = std::clamp(int((t + 1.0) * 0.5 * n), 0, n - 1);
+    return (face * n + j) * n + i;
+}
+
+} // namespace
+
+std::vector<EnvDirection> cube_directions(const EnvironmentMap& map, int count) {
+    std::vector<EnvDirection> out = cube_directions([](const glm::vec3&) { return glm::vec3(0.0f); }, count);
+    int n = int(std::lround(std::sqrt(double(out.size()) / 6.0)));
+    std::vector<glm::dvec3> power(out.size(), glm::dvec3(0.0));
+    const Image& img = map.radiance;
+    for (int y = 0; y < img.height; ++y) {
+        double omega = map.texel_solid_angle(y);
+        for (int x = 0; x < img.width; ++x) {
+            glm::dvec3 L(img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2));
+            power[size_t(cube_bin(map.texel_direction(x, y), n))] += L * omega;
+        }
+    }
+    for (size_t k = 0; k < out.size(); ++k) out[k].radiance_solid_angle = glm::vec3(power[k]);
     return out;
 }
 

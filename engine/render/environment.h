@@ -47,4 +47,9 @@ struct EnvDirection {
 // reference); their solid angles sum to 4 pi.
 std::vector<EnvDirection> cube_directions(const std::function<glm::vec3(const glm::vec3&)>& radiance, int count);
 
+// The same directions for a latitude-longitude map: every map texel's power (radiance x solid angle)
+// goes to the cube texel its direction falls in, so that no texel is missed or sampled twice.
+struct EnvironmentMap;
+std::vector<EnvDirection> cube_directions(const EnvironmentMap& map, int count);
+
 } // namespace hairshade

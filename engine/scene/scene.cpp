@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -10,6 +11,8 @@
 
 #include "input_error.h"
 #include "scene/params_json.h"
+#include "render/choose_lights.h"
+#include "srbf/fit_cache.h"
 
 namespace hairshade {
 
@@ -20,7 +23,7 @@ using json = nlohmann::json;
 const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render"};
 const std::set<std::string> kHairKeys = {"procedural", "file"};
 const std::set<std::string> kProceduralKeys = {"style", "strands", "segments", "radius", "seed", "layers", "wave"};
-const std::set<std::string> kLightKeys = {"preset", "count", "file", "srbf"};
+const std::set<std::string> kLightKeys = {"preset", "count", "file", "srbf", "env", "rotation_deg", "seed", "fit_width", "repair", "budget"};
 const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "target", "eye", "fov_deg", "orthographic",
                                            "ortho_height"};
 const std::set<std::string> kRenderKeys = {"width", "height", "samples", "method", "quadrature_intervals",
@@ -121,9 +124,56 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
     s.hair_description = "procedural " + spec.style;
 }
 
-void build_lights(Scene& s, const json& j, const std::string& base_dir) {
+// lights.env: the map, rotated, fitted with N SRBFs (through the cache)   seed §2
+void fit_environment(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
+    std::string path = resolve(text(j, "env", "", "lights"), base_dir);
+    bool repair = boolean(j, "repair", false, "lights");
+    auto map = std::make_shared<EnvironmentMap>(load_environment_map(path, repair ? RepairPolicy::Repair : RepairPolicy::Reject));
+    map->rotation_deg = number(j, "rotation_deg", 0.0f, "lights");
+    if (std::abs(map->rotation_deg) > 360.0f) throw InputError("lights.rotation_deg must be within -360 .. 360");
+    SrbfFitOptions o;
+    o.seed = number<uint32_t>(j, "seed", o.seed, "lights");
+    o.fit_width = number(j, "fit_width", o.fit_width, "lights");
+    if (o.fit_width < 8 || o.fit_width > 1024 || o.fit_width % 2) throw InputError("lights.fit_width must be even, 8 .. 1024");
+    std::string chosen;
+    if (j.contains("count") && j["count"].is_string()) {
+        if (j["count"].get<std::string>() != "auto") throw InputError("lights.count must be 1 .. 128 or \"auto\"");
+        double budget = number(j, "budget", kDefaultLightBudget, "lights");
+        if (!(budget > 0.0 && budget < 1.0)) throw InputError("lights.budget must be in (0, 1)");
+        LightCountChoice c = choose_light_count(*map, s.params, budget, o, [&](const LightCountTrial& t) {
+            char line[160];
+            std::snprintf(line, sizeof line, "choose: N = %d gives a hair error of %.1f%% against the reference (budget %.0f%%)",
+                          t.lights, 100.0 * t.image_error, 100.0 * budget);
+            if (progress) progress(line, 1.0);
+        });
+        o.lights = c.lights;
+        char why[128];
+        std::snprintf(why, sizeof why, "; N chosen for a %.0f%% budget: hair error %.1f%%", 100.0 * budget, 100.0 * c.image_error);
+        chosen = why;
+    } else {
+        o.lights = number(j, "count", 40, "lights");
+    }
+    if (o.lights < 1 || o.lights > 128) throw InputError("lights.count must be 1 .. 128 or \"auto\" (got " + std::to_string(o.lights) + ")");
+    o.progress = progress;
+    bool cached = false;
+    SrbfFitResult fit = fit_srbf_lights_cached(*map, o, default_fit_cache_dir(), &cached);
+    s.lights = fit.lights;
+    char what[256];
+    std::snprintf(what, sizeof what, "%s fitted with %d SRBFs (%s; radiance error %.1f%%, diffuse %.1f%%, glossy %.1f%%)",
+                  path.c_str(), o.lights, cached ? "cached" : "new fit", 100.0 * fit.radiance_rel_l2,
+                  100.0 * fit.diffuse_rel_error, 100.0 * fit.glossy_rel_error);
+    s.lights_description = what + chosen;
+    s.warnings.insert(s.warnings.end(), map->warnings.begin(), map->warnings.end());
+    s.environment = map;
+}
+
+void build_lights(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
     check_keys(j, kLightKeys, "lights");
-    if (j.contains("srbf")) {
+    int sources = int(j.contains("srbf")) + int(j.contains("file")) + int(j.contains("env")) + int(j.contains("preset"));
+    if (sources > 1) throw InputError("lights: give one of env, file, srbf or preset");
+    if (j.contains("env")) {
+        fit_environment(s, j, base_dir, progress);
+    } else if (j.contains("srbf")) {
         s.lights = lights_from_json(j, "lights");
         s.lights_description = "scene SRBF list";
     } else if (j.contains("file")) {
@@ -259,12 +309,12 @@ void apply_override(json& scene, const std::string& assignment) {
     }
 }
 
-Scene build_scene(const json& j, const std::string& base_dir) {
+Scene build_scene(const json& j, const std::string& base_dir, const FitProgressFn& fit_progress) {
     check_keys(j, kTopKeys, "scene");
     Scene s;
     build_hair(s, j.value("hair", json::object()), base_dir);
-    build_lights(s, j.value("lights", json::object()), base_dir);
-    s.params = params_from_json(j.value("params", json::object()));
+    s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
+    build_lights(s, j.value("lights", json::object()), base_dir, fit_progress);
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));
     if (s.frame_camera) frame_bounds(s.camera, bounds_of(s.hair), float(s.render.width) / float(s.render.height));

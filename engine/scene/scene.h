@@ -1,12 +1,15 @@
 // Scene files (JSON): the hair, the lights, the scattering parameters, the camera and the render
 // settings, with `key=value` overrides; every key checked, every problem named.
 #pragma once
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "hair/procedural.h"
+#include "image/env_map.h"
 #include "render/camera.h"
 #include "render/environment.h"
 #include "render/render_settings.h"
@@ -19,6 +22,10 @@ struct Scene {
     std::string hair_description;   // for messages and the summary line
     std::vector<SrbfLight> lights;
     std::string lights_description;
+    // The environment map the lights were fitted to (lights.env), for the background and the reference;
+    // null when the lights are a preset or a list (the environment is then their sum).
+    std::shared_ptr<const EnvironmentMap> environment;
+    std::vector<std::string> warnings; // the map's (8-bit, repaired or clamped texels)
     FiberParams params;
     Camera camera;
     bool frame_camera = true;       // the camera frames the hair's bounds (no distance/eye given)
@@ -37,7 +44,12 @@ std::string default_scene_path();
 // InputError for a malformed pair or an unknown key.
 void apply_override(nlohmann::json& scene, const std::string& assignment);
 
-// Builds the scene (generating or reading hair, reading lights). `base_dir` resolves relative paths.
-Scene build_scene(const nlohmann::json& j, const std::string& base_dir);
+// Called while lights are fitted: a stage and its fraction done; while N is chosen, a whole line that
+// starts with "choose: ".
+using FitProgressFn = std::function<void(const std::string& stage, double fraction)>;
+
+// Builds the scene (generating or reading hair, reading lights or fitting them to the environment map,
+// through the fit cache). `base_dir` resolves relative paths.
+Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const FitProgressFn& fit_progress = {});
 
 } // namespace hairshade

@@ -119,7 +119,8 @@ TEST(Scene, OverridesReachTheirKeysAndUnknownKeysAreNamed) {
     apply_override(j, "camera.yaw_deg=40");
     apply_override(j, "hair.procedural.strands=200");
     apply_override(j, "render.tone_curve=reinhard");
-    Scene s = build_scene(j, ".");
+    const std::string scenes = default_scene_path().substr(0, default_scene_path().find_last_of('/'));
+    Scene s = build_scene(j, scenes);
     EXPECT_DOUBLE_EQ(s.params.eta, 1.6);
     EXPECT_DOUBLE_EQ(s.params.sigma_a[2], 1.2);
     EXPECT_FLOAT_EQ(s.render.exposure, 1.5f);
@@ -130,7 +131,7 @@ TEST(Scene, OverridesReachTheirKeysAndUnknownKeysAreNamed) {
         nlohmann::json k = j;
         try {
             apply_override(k, a);
-            build_scene(k, ".");
+            build_scene(k, scenes);
         } catch (const InputError& e) {
             return std::string(e.what());
         }

@@ -1,0 +1,16 @@
+// Hands a built scene to the renderer: hair, lights, parameters, the background and the reference's directions.
+#pragma once
+#include "render/hair_renderer.h"
+#include "scene/scene.h"
+
+namespace hairshade {
+
+// The environment is the scene's map when its lights were fitted to one (rotated as the scene says),
+// else the sum of its SRBF lights. The reference's directions are uploaded only when the scene's
+// method is the reference.
+void upload_scene(HairRenderer& renderer, const Scene& scene);
+
+// The background image: the map (rotation baked in) or the lights' sum, latitude-longitude.
+Image environment_background(const Scene& scene);
+
+} // namespace hairshade

@@ -1,0 +1,56 @@
+// Fitting N Gaussian SRBF lights (Xu's form, DESIGN §3) to an environment map, and the fit's error measures.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "image/env_map.h"
+#include "render/environment.h"
+
+namespace hairshade {
+
+struct SrbfFitOptions {
+    int lights = 0;          // N, 1 .. 128
+    uint32_t seed = 1;       // k-means++ seeding; the same seed gives bit-identical lights
+    int fit_width = 128;     // the map is box-downsampled to this width (height width / 2) for fitting
+    int max_iterations = 100; // Levenberg-Marquardt iterations in all (0: the initialisation only)
+    // Called with a stage name ("downsample", "initialise", "amplitudes", "optimise", "measure") and the
+    // fraction of that stage done, 0 .. 1. Optional.
+    std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+// The glossy kernel of the error measures: a normalised Gaussian SRBF of this bandwidth about the normal.
+constexpr double kGlossyMeasureLambda = 0.3;
+
+// Relative L2 errors of a light set against a map; each 0 for a perfect fit.
+struct SrbfFitErrors {
+    double radiance_rel_l2 = 0.0;   // sqrt(sum Omega |fit - map|^2 / sum Omega |map|^2) over texels and RGB, full resolution,
+                                    // the fit taken as its mean over each texel
+    double diffuse_rel_error = 0.0; // same over 256 normals of the cosine (irradiance) convolutions
+    double glossy_rel_error = 0.0;  // same over 256 normals of the kGlossyMeasureLambda SRBF convolutions
+};
+
+struct SrbfFitResult {
+    std::vector<SrbfLight> lights;
+    double radiance_rel_l2 = 0.0;
+    double diffuse_rel_error = 0.0;
+    double glossy_rel_error = 0.0;
+    // radiance_rel_l2 at the fitting resolution (texel means against the downsampled map): what the
+    // optimisation lowers. The full-resolution one also counts detail finer than the fitting map's texels
+    // (a sun's disc, a softbox's edge), which no fit at that resolution can follow.
+    double fit_radiance_rel_l2 = 0.0;
+    double seconds = 0.0; // wall time of the fit (downsampling, initialisation, optimisation; not the measures)
+    int iterations = 0;   // Levenberg-Marquardt iterations taken
+};
+
+// Weighted k-means on the sphere (weights luminance x solid angle, k-means++ seeding from `seed`), widths
+// from the clusters' spread, amplitudes by non-negative least squares, then Ceres Levenberg-Marquardt over
+// all centres, bandwidths and RGB amplitudes (amplitudes >= 0) on residuals sqrt(Omega) (fit - map).
+// Throws InputError for N outside 1 .. 128, fit_width < 8 or max_iterations < 0.
+SrbfFitResult fit_srbf_lights(const EnvironmentMap& map, const SrbfFitOptions& options);
+
+// The error measures of any light set against a map (the fit's own, or e.g. a preset's).
+SrbfFitErrors measure_srbf_fit(const EnvironmentMap& map, const std::vector<SrbfLight>& lights);
+
+} // namespace hairshade
