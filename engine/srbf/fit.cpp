@@ -126,7 +126,7 @@ void fill_quadrature(const MapTexel& t, int order, TexelQuadrature<Capacity>& q)
 
 // The rule a light needs over a texel: 2 x 2 for lights wider than the texel (fourth order in size / lambda)
 // and for texels beyond 4 lambda of the light, where G < e^-16; else n x n with n = 4, 8, 16 down to half,
-// a quarter, an eighth of a texel (the narrowest, by the bounds): the points stay about lambda / 2 apart or
+// a quarter, a sixth of a texel (the narrowest, by the bounds): the points stay about lambda / 2 apart or
 // closer. (With points lambda apart a fit puts narrow lights between them and overstates their energy.)
 int quadrature_order(const MapTexel& t, const Vec3& xi, double lambda) {
     if (lambda >= t.size) return 2;
@@ -197,11 +197,13 @@ struct LambdaRange {
     double min, max;
 };
 
-// The narrowest light: an eighth of a texel height of a map of `height` rows. A source narrower than the
+// The narrowest light: a sixth of a texel height of a map of `height` rows. A source narrower than the
 // fitting map's texels (the sun, 0.5 degrees) is then fitted with its energy: a wider floor spreads it over
 // the neighbouring texels (in longitude a texel is only sin theta as wide as high), and least squares then
 // gives it more than its energy: up to twice at a texel, 15-20% at a quarter texel (the Blender interior).
-LambdaRange lambda_range(int height) { return {kPi / ((getenv("LDIV") ? atof(getenv("LDIV")) : 8.0) * height), kMaxLambda}; }
+// A narrower floor lets the fit of a map without a sun put spikes where the map has none (Blender studio,
+// 128 lights: full-resolution error 0.70, 0.96, 1.18 at a quarter, a sixth, an eighth).
+LambdaRange lambda_range(int height) { return {kPi / (6.0 * height), kMaxLambda}; }
 
 // What the optimisation works on: the fitting map's texels, the bandwidth bounds and the map's scale.
 struct FitProblem {
@@ -631,7 +633,6 @@ RoundOutcome solve_round(const FitProblem& p, std::vector<FitLight>& lights, int
     options.callbacks.push_back(&callback);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
-    if (getenv("FITDEBUG")) { fprintf(stderr, "%s\n", summary.BriefReport().c_str()); if (getenv("ITERS")) for (auto& it : summary.iterations) fprintf(stderr, "  it %d cost %.6g ok %d radius %.3g step %.3g grad %.3g rel %.3g ls %d\n", it.iteration, it.cost, int(it.step_is_successful), it.trust_region_radius, it.step_norm, it.gradient_max_norm, it.relative_decrease, it.linear_solver_iterations); }
 
     for (size_t j = 0; j < lights.size(); ++j) lights[j] = fit_light(round[j]);
     const double decrease = summary.initial_cost > 0.0 ? (summary.initial_cost - summary.final_cost) / summary.initial_cost : 0.0;
@@ -669,7 +670,8 @@ int revive_dead_lights(const FitProblem& p, std::vector<FitLight>& lights) {
 }
 
 // Levenberg-Marquardt in rounds of at most kRoundIterations (each round's lights re-centred and its supports
-// redrawn), the first few starting by moving dead lights, until a round gains almost nothing.
+// redrawn, the amplitudes re-solved before it), the first few starting by moving dead lights, until a round
+// gains almost nothing; then the amplitudes once more.
 int optimise(const FitProblem& p, std::vector<FitLight>& lights, int budget, const Progress& progress) {
     int done = 0;
     for (int round = 0; round < kMaxRounds && done < budget; ++round) {
@@ -680,10 +682,6 @@ int optimise(const FitProblem& p, std::vector<FitLight>& lights, int budget, con
         if (round > 0) fit_amplitudes(p.texels, lights, nullptr);
         const RoundOutcome outcome = solve_round(p, lights, std::min(kRoundIterations, budget - done), done, budget, progress);
         done += outcome.iterations;
-        if (getenv("FITDEBUG")) { auto r = fit_residuals(p, lights); double c = 0; for (size_t i = 0; i < r.size(); ++i) c += 0.5 * p.texels[i].solid_angle * glm::dot(r[i], r[i]); fprintf(stderr, "round %d revived %d it %d decrease %g true cost %g\n", round, int(revived), outcome.iterations, outcome.relative_decrease, c);
-            std::vector<size_t> idx(r.size()); for (size_t i = 0; i < r.size(); ++i) idx[i] = i;
-            std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return p.texels[a].solid_angle * glm::dot(r[a], r[a]) > p.texels[b].solid_angle * glm::dot(r[b], r[b]); });
-            for (int k = 0; k < 4; ++k) { const auto& t = p.texels[idx[k]]; fprintf(stderr, "   texel %zu (%.3f %.3f %.3f) map %g fit-res %g %g %g\n", idx[k], t.centre.x, t.centre.y, t.centre.z, t.radiance.y, r[idx[k]].x, r[idx[k]].y, r[idx[k]].z); } }
         if (!revived && (outcome.iterations == 0 || outcome.relative_decrease < kRoundProgress)) break;
     }
     if (done > 0) fit_amplitudes(p.texels, lights, nullptr);

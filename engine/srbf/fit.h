@@ -27,8 +27,11 @@ constexpr double kGlossyMeasureLambda = 0.3;
 struct SrbfFitErrors {
     double radiance_rel_l2 = 0.0;   // sqrt(sum Omega |fit - map|^2 / sum Omega |map|^2) over texels and RGB, full resolution,
                                     // the fit taken as its mean over each texel
-    double diffuse_rel_error = 0.0; // same over 256 normals of the cosine (irradiance) convolutions
-    double glossy_rel_error = 0.0;  // same over 256 normals of the kGlossyMeasureLambda SRBF convolutions
+    // The same over 256 Fibonacci normals of the map's and the fit's convolutions with max(0, n.w) / pi
+    // (diffuse) and with the normalised kGlossyMeasureLambda SRBF (glossy), both by the same quadrature
+    // over the map's texels at 256 x 128 (the map's own resolution if smaller).
+    double diffuse_rel_error = 0.0;
+    double glossy_rel_error = 0.0;
 };
 
 struct SrbfFitResult {
@@ -44,10 +47,15 @@ struct SrbfFitResult {
     int iterations = 0;   // Levenberg-Marquardt iterations taken
 };
 
-// Weighted k-means on the sphere (weights luminance x solid angle, k-means++ seeding from `seed`), widths
-// from the clusters' spread, amplitudes by non-negative least squares, then Ceres Levenberg-Marquardt over
-// all centres, bandwidths and RGB amplitudes (amplitudes >= 0) on residuals sqrt(Omega) (fit - map).
-// Throws InputError for N outside 1 .. 128, fit_width < 8 or max_iterations < 0.
+// On the map box-downsampled to fit_width: weighted k-means on the sphere (weights luminance x solid angle,
+// k-means++ seeding from `seed`), widths from the clusters' spread, amplitudes by non-negative least
+// squares; then Ceres Levenberg-Marquardt over all centres, bandwidths and RGB amplitudes (>= 0) on the
+// residuals sqrt(Omega) (fit - map) per texel and channel, the fit taken as its mean over each texel.
+// It runs single-threaded in rounds over sparse supports (the texels each light can reach), with the
+// amplitudes re-solved between rounds and lights that carry no energy moved to where the fit falls
+// shortest. Lambda lies in [a sixth of a fitting texel, 4]. Deterministic for a given map and options.
+// Throws InputError for N outside 1 .. 128, fit_width odd or < 8, max_iterations < 0, a map that is not
+// 2:1 RGB or has NaN / infinite texels.
 SrbfFitResult fit_srbf_lights(const EnvironmentMap& map, const SrbfFitOptions& options);
 
 // The error measures of any light set against a map (the fit's own, or e.g. a preset's).

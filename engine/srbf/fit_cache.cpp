@@ -17,7 +17,7 @@ namespace hairshade {
 
 namespace {
 
-constexpr int kCacheFormat = 1; // bump when the fit or the file changes meaning
+constexpr int kCacheFormat = 2; // bump when the fit or the file changes meaning (2: the final fitter of issue 4's first stop)
 
 struct Fnv1a {
     uint64_t h = 1469598103934665603ull;
@@ -32,7 +32,7 @@ struct Fnv1a {
 nlohmann::json result_to_json(const SrbfFitResult& r, const SrbfFitOptions& o) {
     nlohmann::json j = lights_to_json(r.lights);
     j["fit"] = {{"lights", o.lights}, {"seed", o.seed}, {"fit_width", o.fit_width}, {"iterations", r.iterations},
-                {"seconds", r.seconds}, {"radiance_rel_l2", r.radiance_rel_l2},
+                {"seconds", r.seconds}, {"radiance_rel_l2", r.radiance_rel_l2}, {"fit_radiance_rel_l2", r.fit_radiance_rel_l2},
                 {"diffuse_rel_error", r.diffuse_rel_error}, {"glossy_rel_error", r.glossy_rel_error}};
     return j;
 }
@@ -47,6 +47,7 @@ bool read_cached(const std::string& path, size_t lights, SrbfFitResult& out) {
         out.iterations = f.at("iterations").get<int>();
         out.seconds = f.at("seconds").get<double>();
         out.radiance_rel_l2 = f.at("radiance_rel_l2").get<double>();
+        out.fit_radiance_rel_l2 = f.at("fit_radiance_rel_l2").get<double>();
         out.diffuse_rel_error = f.at("diffuse_rel_error").get<double>();
         out.glossy_rel_error = f.at("glossy_rel_error").get<double>();
         return out.lights.size() == lights;
