@@ -292,4 +292,15 @@ Image difference_image(const Image& a, const Image& b, float scale) {
     return difference;
 }
 
+RelativeDifference relative_difference(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+        throw std::invalid_argument("relative_difference: the images' shapes differ");
+    double diff = 0.0, base = 0.0, diff2 = 0.0, base2 = 0.0;
+    for (size_t i = 0; i < b.pixels.size(); ++i) {
+        double d = double(a.pixels[i]) - b.pixels[i], v = b.pixels[i];
+        diff += std::abs(d), base += std::abs(v), diff2 += d * d, base2 += v * v;
+    }
+    return {diff / std::max(base, 1e-30), std::sqrt(diff2 / std::max(base2, 1e-30))};
+}
+
 } // namespace hairshade

@@ -53,6 +53,14 @@ struct ImageComparison {
 };
 ImageComparison compare_images(const Image& actual, const Image& expected, float threshold, double allowed_fraction);
 
+// Relative differences of `a` from `b` over all pixels and channels: sum |a - b| / sum |b| (L1) and
+// sqrt(sum (a - b)^2 / sum b^2) (RMS). Shapes must match (std::invalid_argument otherwise).
+struct RelativeDifference {
+    double l1 = 0.0;
+    double rms = 0.0;
+};
+RelativeDifference relative_difference(const Image& a, const Image& b);
+
 // |a - b| per channel times `scale`, clamped to [0, 1] (NaN differences give 1), for writing next to a
 // failed comparison. Throws std::invalid_argument when the shapes differ.
 Image difference_image(const Image& a, const Image& b, float scale);

@@ -2,6 +2,7 @@
 // an error budget of the reference method under the same environment map.
 #pragma once
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "image/env_map.h"
@@ -14,6 +15,21 @@ namespace hairshade {
 // measurement in scripts/reports/environment_fit.md (xu's own error against the reference is 1.7% with
 // exact lights; the fitted lights add to it).
 constexpr double kDefaultLightBudget = 0.05;
+
+// The probe both the choice and the report (tests/bench/env_study.cpp) measure with: a procedural head
+// (1,500 strands) at width x 3/4 width, the given fibre, background off, rendered once by the reference
+// under the map; error_with(lights) is xu's relative L1 over the hair against it. Needs a current GL
+// 4.3 context for its whole life.
+class HairErrorProbe {
+public:
+    HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width = 96, int reference_directions = 6144);
+    ~HairErrorProbe();
+    double error_with(const std::vector<SrbfLight>& lights);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 struct LightCountTrial {
     int lights;

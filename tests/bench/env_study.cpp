@@ -1,5 +1,6 @@
 // hairshade_env_study: the SRBF fit's error against N for environment maps, with fit time, and the hair
 // image error against the reference for the same N (scripts/env_fit_report.py plots its CSV).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -7,49 +8,12 @@
 #include <CLI/CLI.hpp>
 
 #include "gpu/gl_context.h"
-#include "hair/procedural.h"
 #include "input_error.h"
-#include "render/hair_renderer.h"
+#include "render/choose_lights.h"
 #include "srbf/fit_cache.h"
 
 using namespace hairshade;
 
-namespace {
-
-double relative_l1(const Image& a, const Image& b) {
-    double diff = 0.0, base = 0.0;
-    for (size_t i = 0; i < b.pixels.size(); ++i) diff += std::abs(double(a.pixels[i]) - b.pixels[i]), base += std::abs(double(b.pixels[i]));
-    return diff / std::max(base, 1e-30);
-}
-
-// The probe of render/choose_lights.cpp at a size of our own: a head, the default parameters.
-struct Probe {
-    HairRenderer renderer;
-    Camera camera;
-    RenderSettings settings;
-    Image reference;
-    Probe(const EnvironmentMap& map, int width) {
-        ProceduralHair h;
-        h.strands = 1500, h.segments = 16, h.radius = 0.04f, h.wave = 0.6f;
-        StrandSet hair = generate_hair(h);
-        camera.yaw_deg = 25.0f, camera.pitch_deg = 8.0f;
-        settings.width = width, settings.height = width * 3 / 4, settings.background = false;
-        frame_bounds(camera, bounds_of(hair), 4.0f / 3.0f);
-        renderer.set_hair(hair);
-        renderer.set_reference_directions(cube_directions(map, settings.reference_directions));
-        RenderSettings ref = settings;
-        ref.method = ShadingMethod::Reference;
-        renderer.render(camera, ref);
-        reference = renderer.read_linear();
-    }
-    double error_with(const std::vector<SrbfLight>& lights) {
-        renderer.set_lights(lights);
-        renderer.render(camera, settings);
-        return relative_l1(renderer.read_linear(), reference);
-    }
-};
-
-} // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::string> maps, hair_maps;
@@ -70,7 +34,7 @@ int main(int argc, char** argv) {
             std::string label = path.substr(path.find_last_of('/') + 1);
             if (path.find("data/envmaps/") != std::string::npos) label = "bundled-" + label;
             bool hair = std::find(hair_maps.begin(), hair_maps.end(), path) != hair_maps.end();
-            std::unique_ptr<Probe> probe = hair ? std::make_unique<Probe>(map, probe_width) : nullptr;
+            std::unique_ptr<HairErrorProbe> probe = hair ? std::make_unique<HairErrorProbe>(map, FiberParams{}, probe_width) : nullptr;
             for (int n : counts) {
                 SrbfFitOptions o;
                 o.lights = n;

@@ -37,20 +37,6 @@ FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int 
     return best;
 }
 
-// Relative L1 and RMS differences of `a` from `b` over the pixels where b has hair (b > 0: no background).
-struct ImageError {
-    double l1 = 0, rms = 0;
-};
-ImageError image_error(const Image& a, const Image& b) {
-    double diff = 0, base = 0, diff2 = 0, base2 = 0;
-    for (size_t i = 0; i < b.pixels.size(); ++i) {
-        double d = double(a.pixels[i]) - b.pixels[i];
-        diff += std::abs(d), base += std::abs(b.pixels[i]);
-        diff2 += d * d, base2 += double(b.pixels[i]) * b.pixels[i];
-    }
-    return {diff / std::max(base, 1e-30), std::sqrt(diff2 / std::max(base2, 1e-30))};
-}
-
 void print_row(const char* label, int layers, size_t segments, const FrameStats& st) {
     std::printf("%-12s %6d %9zu %10.1f %10.1f %10.1f %10.1f %10.1f %8.2f\n", label, layers, segments, st.prepass_wall_ms,
                 st.shading_wall_ms, st.background_wall_ms + st.resolve_wall_ms, st.gpu_ms, st.wall_ms, 1000.0 / st.wall_ms);
@@ -150,7 +136,7 @@ int main(int argc, char** argv) {
             for (auto [shades, m] : {std::pair{2, 4}, std::pair{1, 4}, std::pair{4, 3}, std::pair{4, 2}, std::pair{1, 3}}) {
                 q.max_shades = shades, q.quadrature_intervals = m;
                 FrameStats t = run(r, cam, q, o.frames);
-                ImageError e = image_error(r.read_linear(), full);
+                RelativeDifference e = relative_difference(r.read_linear(), full); // on the hair: background off
                 char label[64];
                 std::snprintf(label, sizeof label, "max_shades %d, m %d", shades, m);
                 std::printf("%-22s %10.1f %12.4f %12.4f\n", label, t.shading_wall_ms, e.l1, e.rms);
@@ -175,7 +161,7 @@ int main(int argc, char** argv) {
                 r.render(cam, b);
                 Image ref_image = r.read_linear();
                 r.render(cam, a);
-                ImageError e = image_error(r.read_linear(), ref_image);
+                RelativeDifference e = relative_difference(r.read_linear(), ref_image);
                 std::printf("xu against reference on the hair: relative L1 %.3f, relative RMS %.3f\n", e.l1, e.rms);
             }
         }

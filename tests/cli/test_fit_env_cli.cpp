@@ -1,6 +1,8 @@
 // `hairshade fit-env` as a user runs it: a lights file with the fit's errors, and bad input (message, exit 2, no file).
 #include <gtest/gtest.h>
 
+#include "cli_run.h"
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -22,45 +24,10 @@
 namespace hairshade {
 namespace {
 
-namespace fs = std::filesystem;
+using namespace cli_test;
 
-struct FitRun {
-    int code = -1; // the exit status; -1 when the child did not exit normally (a crash)
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const fs::path& file) {
-    std::ifstream s(file);
-    return std::string((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
-}
-
-// A fresh empty folder under the test temp dir for one case.
-fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::path(::testing::TempDir()) / "fit_env_cli" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-// Runs `hairshade fit-env <args>`; stdout and stderr go to files beside (not in) `dir`.
-FitRun run_fit_env(const std::string& args, const fs::path& dir) {
-    const std::string log = (dir.parent_path() / (dir.filename().string() + ".log")).string();
-    const std::string cmd = std::string(HAIRSHADE_BIN) + " fit-env " + args + " > " + log + ".out 2> " + log + ".err";
-    const int status = std::system(cmd.c_str());
-    FitRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(log + ".out");
-    r.err = slurp(log + ".err");
-    return r;
-}
-
-std::vector<std::string> entries_of(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
+fs::path fresh_dir(const std::string& name) { return cli_test::fresh_dir("fit_env_cli", name); }
+CliRun run_fit_env(const std::string& args, const fs::path& dir) { return run_hairshade("fit-env " + args, dir); }
 
 // A small map of three coloured lights, written as EXR into `dir`.
 fs::path write_small_map(const fs::path& dir, int width = 64, int height = 32) {
@@ -75,7 +42,7 @@ fs::path write_small_map(const fs::path& dir, int width = 64, int height = 32) {
 TEST(FitEnvCli, WritesLightsWithTheFitsErrorsAndAPreview) {
     const fs::path in = fresh_dir("ok_in"), dir = fresh_dir("ok");
     const fs::path map = write_small_map(in), out = dir / "lights.json", preview = dir / "fit.exr";
-    const FitRun r = run_fit_env("--in " + map.string() + " --lights 3 --seed 7 --out " + out.string() + " --preview " +
+    const CliRun r = run_fit_env("--in " + map.string() + " --lights 3 --seed 7 --out " + out.string() + " --preview " +
                                      preview.string(),
                                  dir);
     ASSERT_EQ(r.code, 0) << r.err;
@@ -103,7 +70,7 @@ TEST(FitEnvCli, WritesLightsWithTheFitsErrorsAndAPreview) {
     EXPECT_EQ(p.height, 32);
 }
 
-void expect_refused(const FitRun& r, const fs::path& dir, const std::string& message) {
+void expect_refused(const CliRun& r, const fs::path& dir, const std::string& message) {
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_TRUE(entries_of(dir).empty()) << "nothing may be written";
@@ -138,7 +105,7 @@ TEST(FitEnvCli, RefusesNanTexelsUnlessAskedToRepair) {
     write_image(map.string(), img);
     const std::string args = "--in " + map.string() + " --lights 2 --out " + (dir / "l.json").string();
     expect_refused(run_fit_env(args, dir), dir, "NaN");
-    const FitRun repaired = run_fit_env(args + " --repair --quiet", dir);
+    const CliRun repaired = run_fit_env(args + " --repair --quiet", dir);
     EXPECT_EQ(repaired.code, 0) << repaired.err;
     EXPECT_NE(repaired.err.find("repaired"), std::string::npos) << repaired.err;
     EXPECT_TRUE(fs::exists(dir / "l.json"));

@@ -1,6 +1,8 @@
 // `hairshade render` as a user runs it: a tiny PNG and EXR, and bad input of each kind (message, exit 2, no file).
 #include <gtest/gtest.h>
 
+#include "cli_run.h"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -16,49 +18,17 @@
 namespace hairshade {
 namespace {
 
-namespace fs = std::filesystem;
-
 // Every run renders a small head, so that the cases that get as far as rendering take a fraction of a second.
 const std::string kSmallScene =
     "--width 64 --height 48 --set hair.procedural.strands=300 --set hair.procedural.segments=8";
 
-struct RenderRun {
-    int code = -1; // the exit status; -1 when the child did not exit normally (a crash)
-    std::string out;
-    std::string err;
-};
+using namespace cli_test;
 
-std::string slurp(const fs::path& file) {
-    std::ifstream s(file);
-    return std::string((std::istreambuf_iterator<char>(s)), std::istreambuf_iterator<char>());
-}
+fs::path fresh_dir(const std::string& name) { return cli_test::fresh_dir("render_cli", name); }
 
-// A fresh empty folder under the test temp dir for one case's output.
-fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::path(::testing::TempDir()) / "render_cli" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-// Runs `[env] hairshade render <kSmallScene> <args>`; stdout and stderr go to files beside (not in) `out_dir`.
-RenderRun run_render(const std::string& args, const fs::path& out_dir, const std::string& env = "") {
-    const fs::path log = out_dir.parent_path() / (out_dir.filename().string() + ".log");
-    const std::string out = log.string() + ".out", err = log.string() + ".err";
-    const std::string cmd = env + (env.empty() ? "" : " ") + HAIRSHADE_BIN + " render " + kSmallScene + " " + args +
-                            " > " + out + " 2> " + err;
-    const int status = std::system(cmd.c_str());
-    RenderRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
-
-std::vector<std::string> entries_of(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    return names;
+// Runs `[prefix] hairshade render <kSmallScene> <args>`.
+CliRun run_render(const std::string& args, const fs::path& out_dir, const std::string& prefix = "") {
+    return run_hairshade("render " + kSmallScene + " " + args, out_dir, prefix);
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -67,7 +37,7 @@ std::string joined(const std::vector<std::string>& names) {
     return s;
 }
 
-void expect_rendered(const RenderRun& r, const fs::path& file) {
+void expect_rendered(const CliRun& r, const fs::path& file) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("frame:"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("64x48"), std::string::npos) << r.out;
@@ -80,7 +50,7 @@ void expect_rendered(const RenderRun& r, const fs::path& file) {
 TEST(RenderCli, WritesATinyPng) {
     const fs::path dir = fresh_dir("png");
     const fs::path file = dir / "x.png";
-    RenderRun r = run_render("--out " + file.string(), dir);
+    CliRun r = run_render("--out " + file.string(), dir);
     expect_rendered(r, file);
     Image img = read_image(file.string());
     EXPECT_EQ(img.width, 64);
@@ -94,7 +64,7 @@ TEST(RenderCli, WritesATinyPng) {
 TEST(RenderCli, WritesATinyLinearExr) {
     const fs::path dir = fresh_dir("exr");
     const fs::path file = dir / "x.exr";
-    RenderRun r = run_render("--out " + file.string(), dir);
+    CliRun r = run_render("--out " + file.string(), dir);
     expect_rendered(r, file);
     Image img = read_image(file.string());
     EXPECT_EQ(img.width, 64);
@@ -151,7 +121,7 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
     for (const BadCase& c : cases) {
         SCOPED_TRACE(c.name);
         const fs::path dir = fresh_dir(c.name);
-        RenderRun r = run_render(with_out_dir(c.args, dir), dir, c.env);
+        CliRun r = run_render(with_out_dir(c.args, dir), dir, c.env);
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << r.err;
         EXPECT_TRUE(entries_of(dir).empty()) << "left in the output folder: " << joined(entries_of(dir));
@@ -163,9 +133,9 @@ TEST(RenderCli, GlfwHiddenWindowUnderXvfbMatchesEgl) {
     if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
         GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
     const fs::path dir = fresh_dir("glfw_vs_egl");
-    RenderRun egl = run_render("--backend egl --out " + (dir / "egl.exr").string(), dir);
+    CliRun egl = run_render("--backend egl --out " + (dir / "egl.exr").string(), dir);
     ASSERT_EQ(egl.code, 0) << egl.err;
-    RenderRun glfw = run_render("--backend glfw --out " + (dir / "glfw.exr").string(), dir, "xvfb-run -a");
+    CliRun glfw = run_render("--backend glfw --out " + (dir / "glfw.exr").string(), dir, "xvfb-run -a");
     ASSERT_EQ(glfw.code, 0) << glfw.err;
     EXPECT_NE(glfw.out.find("glfw"), std::string::npos) << glfw.out;
     Image a = read_image((dir / "egl.exr").string()), b = read_image((dir / "glfw.exr").string());
@@ -176,7 +146,7 @@ TEST(RenderCli, GlfwHiddenWindowUnderXvfbMatchesEgl) {
 // Without a display, --backend glfw says so and exits 2.
 TEST(RenderCli, GlfwWithoutADisplayExitsTwo) {
     const fs::path dir = fresh_dir("glfw_no_display");
-    RenderRun r = run_render("--backend glfw --out " + (dir / "x.png").string(), dir, "env -u DISPLAY -u WAYLAND_DISPLAY");
+    CliRun r = run_render("--backend glfw --out " + (dir / "x.png").string(), dir, "env -u DISPLAY -u WAYLAND_DISPLAY");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("display"), std::string::npos) << r.err;
     EXPECT_TRUE(entries_of(dir).empty());
