@@ -39,13 +39,14 @@ struct HsGpuLight {
     vec4 radiance;  // RGB amplitude L_j
 };
 layout(std430, binding = 3) readonly buffer HsLights { HsGpuLight hs_lights[]; };
+uniform int u_light_first; // this pass's slice of the lights (the renderer keeps it within llvmpipe's loop limit)
 uniform int u_light_count;
 uniform int u_quadrature_intervals; // m of seed §3.2
 
-// sum over the SRBF lights of L_j I(wo; xi_j, lambda_j)   seed §3
+// sum over this pass's SRBF lights of L_j I(wo; xi_j, lambda_j)   seed §3
 vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo) {
     vec3 sum = vec3(0.0);
-    for (int j = 0; j < u_light_count; ++j) {
+    for (int j = u_light_first; j < u_light_first + u_light_count; ++j) {
         HsGpuLight l = hs_lights[j];
         sum += hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains,
                                 u_quadrature_intervals);

@@ -47,33 +47,39 @@ def main() -> int:
     (reports / "environment_fit.csv").write_text(out)
     rows = list(csv.DictReader(io.StringIO(out)))
 
-    fig, ax = plt.subplots(1, 3, figsize=(16, 4.8))
+    fig, axes = plt.subplots(2, 3, figsize=(16, 9))
+    ax = axes.flatten()
+    panels = [("radiance_rel_l2", "relative L2 of the radiance, full resolution"),
+              ("fit_radiance_rel_l2", "relative L2 of the radiance, fitting resolution (128x64)"),
+              ("diffuse_rel_error", "relative error of the diffuse (cosine) convolution"),
+              ("glossy_rel_error", "relative error of the glossy (SRBF, lambda = 0.3) convolution"),
+              ("fit_seconds", "fit time, seconds (2 cores)")]
     # the study labels the bundled map bundled-studio.exr, apart from Blender's studio.exr
     for name in dict.fromkeys(r["map"] for r in rows):
         rs = [r for r in rows if r["map"] == name]
         n = [int(r["lights"]) for r in rs]
         label = name.replace(".exr", "")
-        ax[0].plot(n, [float(r["radiance_rel_l2"]) for r in rs], marker="o", label=label)
-        ax[1].plot(n, [float(r["fit_seconds"]) for r in rs], marker="o", label=label)
+        style = dict(marker="o", label=label, lw=2.5 if name.startswith("bundled") else 1.2)
+        for i, (key, _) in enumerate(panels):
+            ax[i].plot(n, [float(r[key]) for r in rs], **style)
+    for i, (key, title) in enumerate(panels):
+        ax[i].set_title(title, fontsize=10)
+        ax[i].set_yscale("log")
     for r_map in hair_maps:
         name = ("bundled-" if r_map == str(bundled) else "") + Path(r_map).name
         rs = [r for r in rows if r["map"] == name and r["hair_image_error"] not in ("nan", "")]
         tag = "bundled studio" if r_map == str(bundled) else name.replace(".exr", "")
-        ax[2].plot([int(r["lights"]) for r in rs], [float(r["hair_image_error"]) for r in rs], marker="o", label=f"{tag}: hair vs reference")
-        ax[2].plot([int(r["lights"]) for r in rs], [float(r["diffuse_rel_error"]) for r in rs], ls="--", label=f"{tag}: diffuse fit error")
+        ax[5].plot([int(r["lights"]) for r in rs], [float(r["hair_image_error"]) for r in rs], marker="o", label=f"{tag}: hair vs reference")
+        ax[5].plot([int(r["lights"]) for r in rs], [float(r["diffuse_rel_error"]) for r in rs], ls="--", label=f"{tag}: diffuse fit error")
+    ax[5].axhline(0.05, color="gray", ls=":", label="default budget (5%)")
+    ax[5].set_yscale("log")
     for a in ax:
         a.set_xscale("log", base=2)
         a.set_xlabel("N (SRBF lights)")
-        a.grid(True, alpha=0.3)
-    ax[0].set_ylabel("relative L2 of the radiance (solid-angle weighted)")
-    ax[0].set_title("fit error of the radiance")
-    ax[1].set_ylabel("seconds (2 cores)")
-    ax[1].set_yscale("log")
-    ax[1].set_title("fit time")
-    ax[2].set_ylabel("relative L1 over the hair / relative L2")
-    ax[2].set_title("hair image (xu) against the reference")
+        a.grid(True, alpha=0.3, which="both")
+    ax[5].set_title("hair image (xu) against the reference: relative L1 over the hair", fontsize=10)
     ax[0].legend(fontsize=7, ncol=2)
-    ax[2].legend(fontsize=7)
+    ax[5].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(reports / "environment_fit.png", dpi=110)
     print(f"wrote {reports / 'environment_fit.csv'} and {reports / 'environment_fit.png'}", file=sys.stderr)

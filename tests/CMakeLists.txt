@@ -20,6 +20,7 @@ add_executable(hairshade_tests
   gpu/test_contexts.cpp
   gpu/test_gl_program.cpp
   gpu/test_environment_lights.cpp
+  gpu/test_loop_budget.cpp
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp

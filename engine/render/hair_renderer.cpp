@@ -34,6 +34,12 @@ ShadingPath parse_path(const std::string& name) {
 
 const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
 
+int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades) {
+    constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
+    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : 80.0;
+    return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
+}
+
 int parse_tone_curve(const std::string& name) {
     if (name == "clamp") return sl::HS_TONEMAP_CLAMP;
     if (name == "reinhard") return sl::HS_TONEMAP_REINHARD;
@@ -388,29 +394,37 @@ struct HairRenderer::Impl {
 
     void set_method_uniforms(GlProgram& p, const RenderSettings& s) {
         p.set("u_lobe_gains", s.lobe_gains);
-        p.set("u_light_count", int(light_count));
         p.set("u_quadrature_intervals", s.quadrature_intervals);
     }
 
-    // The slices of the shading work: one for xu, direction chunks for the reference.
-    int shading_slices(const RenderSettings& s, int& chunk) const {
-        chunk = std::max(1, s.reference_chunk);
-        if (s.method == ShadingMethod::Xu) return 1;
-        int slices = (int(direction_count) + chunk - 1) / chunk;
+    // The slices of the shading work: chunks of the SRBF lights (xu) or of the directions (reference),
+    // no larger than the loop budget allows (loop_budget_items) for `shades` shades an invocation.
+    int shading_slices(const RenderSettings& s, int shades, int& chunk) const {
+        int budget = s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades);
+        int items = int(s.method == ShadingMethod::Xu ? light_count : direction_count);
+        chunk = s.method == ShadingMethod::Xu ? budget : std::min(std::max(1, s.reference_chunk), budget);
+        int slices = std::max(1, (items + chunk - 1) / chunk);
         return warming ? std::min(slices, 2) : slices;
     }
 
     // Runs the shading slices with `draw`; slices after the first add to the target.
     template <class Draw>
-    void shading_passes(GlProgram& p, const RenderSettings& s, FrameStats& stats, const ProgressFn& progress, Draw draw) {
-        int chunk = 0, total = int(direction_count);
-        int slices = shading_slices(s, chunk);
+    void shading_passes(GlProgram& p, const RenderSettings& s, int shades, FrameStats& stats, const ProgressFn& progress,
+                        Draw draw) {
+        int chunk = 0, total = int(s.method == ShadingMethod::Xu ? light_count : direction_count);
+        int slices = shading_slices(s, shades, chunk);
+        if (slices > 1 && s.path == ShadingPath::Forward && !s.depth_prepass)
+            throw InputError("this many lights or directions take " + std::to_string(slices) +
+                             " additive shading passes, which need the depth pre-pass on the forward path");
         if (t_shading.size() < size_t(slices)) t_shading.resize(size_t(slices));
         for (int slice = 0; slice < slices; ++slice) {
+            int first = slice * chunk, count = std::max(0, std::min(chunk, total - first));
             if (s.method == ShadingMethod::Reference) {
-                int first = slice * chunk;
                 p.set("u_direction_first", first);
-                p.set("u_direction_count", std::min(chunk, total - first));
+                p.set("u_direction_count", count);
+            } else {
+                p.set("u_light_first", first);
+                p.set("u_light_count", count);
             }
             if (slice == 1) {
                 glEnable(GL_BLEND);
@@ -459,7 +473,7 @@ struct HairRenderer::Impl {
         set_method_uniforms(shade, s);
         shade.set("u_samples", stats.samples);
         shade.set("u_max_shades", std::clamp(s.max_shades, 1, stats.samples));
-        shading_passes(shade, s, stats, progress, [&](int slice) {
+        shading_passes(shade, s, std::clamp(s.max_shades, 1, stats.samples), stats, progress, [&](int slice) {
             shade.set("u_background", slice == 0 && s.background ? 1 : 0);
             draw_fullscreen();
         });
@@ -504,7 +518,7 @@ struct HairRenderer::Impl {
         shade.use();
         set_view_uniforms(shade, v, s);
         set_method_uniforms(shade, s);
-        shading_passes(shade, s, stats, progress, [&](int) { draw_ribbons(); });
+        shading_passes(shade, s, 1, stats, progress, [&](int) { draw_ribbons(); });
         glDepthMask(GL_TRUE);
         stats.shading_wall_ms = wall_mark(s);
 

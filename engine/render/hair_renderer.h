@@ -23,7 +23,7 @@ struct FrameStats {
     double wall_ms = 0;       // render() call to finished, on the CPU clock
     // with RenderSettings::time_passes: each pass's wall time, the GPU waited for after each
     double background_wall_ms = 0, prepass_wall_ms = 0, shading_wall_ms = 0, resolve_wall_ms = 0;
-    int shading_passes = 0;   // 1 for xu; the reference's direction slices
+    int shading_passes = 0;   // additive slices of the lights (xu) or directions (reference)
     int samples = 0;          // MSAA samples used
 };
 

@@ -26,7 +26,7 @@ struct RenderSettings {
     ShadingMethod method = ShadingMethod::Xu;
     int quadrature_intervals = 4;    // m of seed §3.2, 2 .. 8
     int reference_directions = 6144; // environment directions of the reference method
-    int reference_chunk = 384;       // directions per reference pass (progress is shown per pass)
+    int reference_chunk = 384;       // directions per reference pass at most (progress is shown per pass)
     bool background = true;          // the environment behind the hair
     float exposure = 0.0f;           // stops
     int tone_curve = 2;              // HS_TONEMAP_ACES
@@ -35,10 +35,19 @@ struct RenderSettings {
     ShadingPath path = ShadingPath::Deferred;
     int max_shades = 4;              // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
     bool depth_prepass = true;       // forward path only (the deferred path's visibility pass is its pre-pass)
+    int pass_items = 0;              // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
     bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
 
 // Called after each reference pass with (directions done, directions in all).
 using ProgressFn = std::function<void(int, int)>;
+
+// llvmpipe (Mesa's gallivm) ends the loops of a shader invocation after 65,535 iterations of all its
+// loops together (LP_MAX_TGSI_LOOP_ITERATIONS), silently: 128 copies of one SRBF light gave 72 times its
+// image. The renderer therefore splits the lights (xu) and the directions (reference) into additive
+// passes of at most this many items for `shades` shades an invocation. Measured worst loop iterations
+// (tests/bench/loop_budget.cpp): about 270 m a light (m = 4: 1,090, m = 8: 2,180) and 64 a direction, a
+// shade; the budget keeps a pass within two thirds of the limit with costs of 300 m and 80.
+int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades);
 
 } // namespace hairshade

@@ -18,3 +18,8 @@ target_link_libraries(hairshade_make_studio_map PRIVATE hairshade_engine)
 # hairshade_env_study: SRBF fit error and hair image error against N (scripts/env_fit_report.py).
 add_executable(hairshade_env_study env_study.cpp)
 target_link_libraries(hairshade_env_study PRIVATE hairshade_engine CLI11::CLI11)
+
+# hairshade_loop_budget: how many lights or directions one shading pass can take before llvmpipe's loop
+# limit cuts it short (the basis of loop_budget_items in engine/render/render_settings.h).
+add_executable(hairshade_loop_budget loop_budget.cpp)
+target_link_libraries(hairshade_loop_budget PRIVATE hairshade_engine)

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     try {
         std::unique_ptr<GlContext> ctx = create_headless_context(Backend::Auto);
-        std::printf("map,lights,fit_seconds,radiance_rel_l2,diffuse_rel_error,glossy_rel_error,hair_image_error\n");
+        std::printf("map,lights,fit_seconds,radiance_rel_l2,fit_radiance_rel_l2,diffuse_rel_error,glossy_rel_error,hair_image_error\n");
         for (const std::string& path : maps) {
             EnvironmentMap map = load_environment_map(path, RepairPolicy::Reject);
             // the file's name; the project's own maps (data/envmaps) as bundled-NAME, apart from Blender's
@@ -40,8 +40,8 @@ int main(int argc, char** argv) {
                 o.lights = n;
                 SrbfFitResult r = fit_srbf_lights_cached(map, o, default_fit_cache_dir());
                 double hair_error = probe ? probe->error_with(r.lights) : NAN;
-                std::printf("%s,%d,%.3f,%.5f,%.5f,%.5f,%.5f\n", label.c_str(), n, r.seconds,
-                            r.radiance_rel_l2, r.diffuse_rel_error, r.glossy_rel_error, hair_error);
+                std::printf("%s,%d,%.3f,%.5f,%.5f,%.5f,%.5f,%.5f\n", label.c_str(), n, r.seconds,
+                            r.radiance_rel_l2, r.fit_radiance_rel_l2, r.diffuse_rel_error, r.glossy_rel_error, hair_error);
                 std::fflush(stdout);
                 std::fprintf(stderr, "%s N = %d: %.1f s\n", path.c_str(), n, r.seconds);
             }
