@@ -21,7 +21,9 @@ namespace hairshade {
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
     cmd->add_option("--scene", o.scene, "scene file (JSON; see data/scenes/default.json, which is used without it)");
-    cmd->add_option("--hair", o.hair, "hair: procedural:head or procedural:sheet (hair files come with the hair issue)");
+    cmd->add_option("--hair", o.hair,
+                    "hair: a file (.hair, Cem Yuksel's; .data, USC-HairSalon's) or procedural:STYLE, STYLE one of head, "
+                    "straight, wavy, curly, sheet (the scene's other hair.procedural keys kept)");
     cmd->add_option("--env", o.env, "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
     cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")->check(CLI::Range(1, 128));
     cmd->add_option("--method", o.method, "shading method: xu (default) or reference (exact model over the environment's directions)")
@@ -61,7 +63,8 @@ nlohmann::json scene_with_options(const RenderOptions& o) {
             procedural["style"] = o.hair.substr(prefix.size());
             j["hair"] = {{"procedural", procedural}};
         } else {
-            j["hair"] = {{"file", o.hair}};
+            // paths on the command line are the user's: relative to the working directory
+            j["hair"] = {{"file", o.hair[0] == '/' ? o.hair : std::filesystem::absolute(o.hair).string()}};
         }
     }
     if (!o.env.empty()) {

@@ -17,6 +17,7 @@ add_library(hairshade_engine STATIC
   gpu/gl_program.cpp
   hair/strands.cpp
   hair/procedural.cpp
+  hair/hair_file.cpp
   render/environment.cpp
   srbf/fit_cache.cpp
   render/camera.cpp

@@ -16,17 +16,21 @@ add_executable(hairshade_tests
   unit/test_display_and_scene.cpp
   unit/test_image.cpp
   unit/test_env_map.cpp
+  unit/test_hair_file.cpp
+  unit/test_hairstyles.cpp
   gpu/golden.cpp
   gpu/test_contexts.cpp
   gpu/test_gl_program.cpp
   gpu/test_environment_lights.cpp
   gpu/test_loop_budget.cpp
+  gpu/test_level_of_detail.cpp
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
   cli/test_eval_cli.cpp
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp
+  cli/test_hair_cli.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(hairshade_tests PRIVATE

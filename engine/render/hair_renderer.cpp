@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -100,6 +101,13 @@ struct HairRenderer::Impl {
     GlVertexArray vao{gl_create_vertex_array()};
     GlBuffer points, segments, strands, lights, directions; // segments: the index buffer
     size_t segment_count = 0, light_count = 0, direction_count = 0;
+    // level of detail: the index buffer holds the strands in a fixed random order, so that its first
+    // segments_before[k] segments are k strands spread over the whole hair
+    std::vector<size_t> segments_before;
+    float median_radius = 0.0f;
+    Bounds hair_bounds;
+    size_t frame_segments = 0;    // drawn this frame
+    float frame_width_scale = 1.0f;
     GlTexture tex_C, tex_K_TT, tex_K_TRT, tex_environment;
     sl::HsFiber fiber{};
 
@@ -257,7 +265,7 @@ struct HairRenderer::Impl {
     // otherwise land in the first frame's timings.
     bool warming = false;
     void draw_ribbons() {
-        size_t n = warming ? std::min<size_t>(segment_count, 1) : segment_count;
+        size_t n = warming ? std::min<size_t>(frame_segments, 1) : frame_segments;
         if (n) glDrawElements(GL_TRIANGLES, GLsizei(6 * n), GL_UNSIGNED_INT, nullptr);
     }
     void draw_fullscreen() {
@@ -307,6 +315,7 @@ struct HairRenderer::Impl {
         stats.gpu_timed = timer_queries;
         for (PassTimer* t : {&t_background, &t_prepass, &t_resolve}) t->enabled = timer_queries;
 
+        choose_level_of_detail(cam, s, stats);
         View v{cam, cam.projection(float(s.width) / float(s.height)) * cam.view()};
         glViewport(0, 0, s.width, s.height);
         glDisable(GL_BLEND);
@@ -346,6 +355,25 @@ struct HairRenderer::Impl {
         if (err != GL_NO_ERROR) throw std::runtime_error("GL error 0x" + std::to_string(err) + " during the frame");
         stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         return stats;
+    }
+
+    // The strands this frame draws: all, or with settings.lod_min_width_px a subset widened by its inverse
+    // fraction when the median fibre is thinner than that on screen (at the hair's centre).
+    void choose_level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) {
+        size_t strands = segments_before.empty() ? 0 : segments_before.size() - 1;
+        float fraction = 1.0f;
+        if (s.lod_min_width_px > 0.0f && strands > 0) {
+            float view_height = cam.orthographic ? cam.ortho_height
+                                                 : 2.0f * glm::length(hair_bounds.center() - cam.eye_position()) *
+                                                       std::tan(glm::radians(cam.fov_deg) * 0.5f);
+            float width_px = 2.0f * median_radius * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
+            fraction = std::clamp(width_px / s.lod_min_width_px, std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
+        }
+        size_t drawn = std::clamp<size_t>(size_t(std::lround(double(fraction) * double(strands))), std::min<size_t>(strands, 1), strands);
+        stats.strands_drawn = drawn;
+        stats.lod_fraction = strands ? float(double(drawn) / double(strands)) : 1.0f;
+        frame_segments = strands ? segments_before[drawn] : 0;
+        frame_width_scale = s.width_scale / stats.lod_fraction;
     }
 
     struct View {
@@ -388,7 +416,7 @@ struct HairRenderer::Impl {
         p.set("u_camera_position", v.camera.eye_position());
         p.set("u_camera_forward", v.camera.forward());
         p.set("u_orthographic", v.camera.orthographic ? 1 : 0);
-        p.set("u_width_scale", s.width_scale);
+        p.set("u_width_scale", frame_width_scale);
         p.set("u_viewport", glm::vec2(float(s.width), float(s.height)));
     }
 
@@ -557,15 +585,23 @@ HairRenderer::~HairRenderer() = default;
 void HairRenderer::set_hair(const StrandSet& hair) {
     std::vector<glm::vec3> tangents = strand_tangents(hair);
     std::vector<gpu::Point> points(hair.points.size());
-    std::vector<uint32_t> indices; // two triangles a segment over vertices 2p + side
-    indices.reserve(6 * hair.segment_count());
-    for (size_t k = 0; k < hair.strand_count(); ++k) {
+    for (size_t k = 0; k < hair.strand_count(); ++k)
         for (uint32_t i = hair.strand_start[k]; i < hair.strand_start[k + 1]; ++i) {
             points[i].position_radius = glm::vec4(hair.points[i], hair.radius[i]);
             points[i].tangent_strand = glm::vec4(tangents[i], float(k));
-            if (i + 1 < hair.strand_start[k + 1])
-                for (uint32_t v : {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1}) indices.push_back(v);
         }
+    // the strands in a fixed random order (Fisher-Yates over a seeded mt19937) for level of detail
+    std::vector<uint32_t> order(hair.strand_count());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = uint32_t(k);
+    std::mt19937 rng(0x1a2b3c4du);
+    for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
+    std::vector<uint32_t> indices; // two triangles a segment over vertices 2p + side
+    indices.reserve(6 * hair.segment_count());
+    impl_->segments_before.assign(1, 0);
+    for (uint32_t k : order) {
+        for (uint32_t i = hair.strand_start[k]; i + 1 < hair.strand_start[k + 1]; ++i)
+            for (uint32_t v : {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1}) indices.push_back(v);
+        impl_->segments_before.push_back(indices.size() / 6);
     }
     std::vector<gpu::Strand> strands(hair.strand_count());
     for (size_t k = 0; k < strands.size(); ++k) {
@@ -580,6 +616,12 @@ void HairRenderer::set_hair(const StrandSet& hair) {
     glBindVertexArray(0);
     upload_ssbo(impl_->strands, strands);
     impl_->segment_count = indices.size() / 6;
+    std::vector<float> radii = hair.radius;
+    if (!radii.empty()) {
+        std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+        impl_->median_radius = radii[radii.size() / 2];
+    }
+    impl_->hair_bounds = bounds_of(hair);
 }
 
 void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {

@@ -25,6 +25,8 @@ struct FrameStats {
     double background_wall_ms = 0, prepass_wall_ms = 0, shading_wall_ms = 0, resolve_wall_ms = 0;
     int shading_passes = 0;   // additive slices of the lights (xu) or directions (reference)
     int samples = 0;          // MSAA samples used
+    size_t strands_drawn = 0; // after level of detail
+    float lod_fraction = 1.0f; // strands drawn / strands; their width is scaled by its inverse
 };
 
 class HairRenderer {

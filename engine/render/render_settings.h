@@ -35,6 +35,11 @@ struct RenderSettings {
     ShadingPath path = ShadingPath::Deferred;
     int max_shades = 4;              // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
     bool depth_prepass = true;       // forward path only (the deferred path's visibility pass is its pre-pass)
+    // Level of detail: when the fibres are on average thinner than lod_min_width_px on screen, draw a
+    // fixed random subset of the strands (at least lod_min_fraction of them) widened to keep their
+    // projected area. 0 turns it off (tests/bench/lod_study.cpp measures its error and speed).
+    float lod_min_width_px = 0.0f;
+    float lod_min_fraction = 0.05f;
     int pass_items = 0;              // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
     bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };

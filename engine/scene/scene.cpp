@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "hair/hair_file.h"
 #include "input_error.h"
 #include "scene/params_json.h"
 #include "render/choose_lights.h"
@@ -21,8 +22,9 @@ namespace {
 using json = nlohmann::json;
 
 const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render"};
-const std::set<std::string> kHairKeys = {"procedural", "file"};
-const std::set<std::string> kProceduralKeys = {"style", "strands", "segments", "radius", "seed", "layers", "wave"};
+const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
+const std::set<std::string> kProceduralKeys = {"style",  "strands",      "segments",    "radius",    "seed", "layers",
+                                               "wave",   "wave_periods", "curl_radius", "curl_turns"};
 const std::set<std::string> kLightKeys = {"preset", "count", "file", "srbf", "env", "rotation_deg", "seed", "fit_width", "repair", "budget"};
 const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "target", "eye", "fov_deg", "orthographic",
                                            "ortho_height"};
@@ -103,13 +105,26 @@ json read_json_file(const std::string& path, const char* what) {
     }
 }
 
+// hair.file (with hair.radius, hair.scale) or hair.procedural
 void build_hair(Scene& s, const json& j, const std::string& base_dir) {
     check_keys(j, kHairKeys, "hair");
     if (j.contains("file")) {
+        if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
         std::string path = resolve(text(j, "file", "", "hair"), base_dir);
-        throw InputError("hair file " + path + ": reading hair files is not implemented yet (the hair geometry issue); "
-                         "use hair.procedural");
+        HairFileOptions options;
+        options.scale = number(j, "scale", options.scale, "hair");
+        if (!(options.scale > 0.0f)) throw InputError("hair.scale must be positive");
+        options.radius = number(j, "radius", options.radius, "hair");
+        if (j.contains("radius") && !(options.radius > 0.0f && options.radius <= 1.0f))
+            throw InputError("hair.radius must be in (0, 1] world units");
+        options.warnings = &s.warnings;
+        s.hair = read_hair_file(path, options);
+        s.hair_description = "hair file " + path;
+        return;
     }
+    for (const char* key : {"radius", "scale"})
+        if (j.contains(key))
+            throw InputError(std::string("hair.") + key + " applies to hair.file; procedural hair has hair.procedural.radius");
     json p = j.value("procedural", json::object());
     check_keys(p, kProceduralKeys, "hair.procedural");
     ProceduralHair spec;
@@ -119,7 +134,10 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
     spec.radius = number(p, "radius", spec.radius, "hair.procedural");
     spec.seed = number<uint32_t>(p, "seed", spec.seed, "hair.procedural");
     spec.layers = number(p, "layers", spec.layers, "hair.procedural");
-    spec.wave = number(p, "wave", spec.wave, "hair.procedural");
+    if (p.contains("wave")) spec.wave = number(p, "wave", 0.0f, "hair.procedural");
+    spec.wave_periods = number(p, "wave_periods", spec.wave_periods, "hair.procedural");
+    spec.curl_radius = number(p, "curl_radius", spec.curl_radius, "hair.procedural");
+    spec.curl_turns = number(p, "curl_turns", spec.curl_turns, "hair.procedural");
     s.hair = generate_hair(spec);
     s.hair_description = "procedural " + spec.style;
 }

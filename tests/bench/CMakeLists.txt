@@ -15,6 +15,10 @@ target_link_libraries(hairshade_render_bench PRIVATE hairshade_engine CLI11::CLI
 add_executable(hairshade_make_studio_map make_studio_map.cpp)
 target_link_libraries(hairshade_make_studio_map PRIVATE hairshade_engine)
 
+# hairshade_make_hair: writes the bundled hair data/hair/curly.hair (procedural curly, deterministic).
+add_executable(hairshade_make_hair make_hair.cpp)
+target_link_libraries(hairshade_make_hair PRIVATE hairshade_engine)
+
 # hairshade_env_study: SRBF fit error and hair image error against N (scripts/env_fit_report.py).
 add_executable(hairshade_env_study env_study.cpp)
 target_link_libraries(hairshade_env_study PRIVATE hairshade_engine CLI11::CLI11)
@@ -23,3 +27,8 @@ target_link_libraries(hairshade_env_study PRIVATE hairshade_engine CLI11::CLI11)
 # limit cuts it short (the basis of loop_budget_items in engine/render/render_settings.h).
 add_executable(hairshade_loop_budget loop_budget.cpp)
 target_link_libraries(hairshade_loop_budget PRIVATE hairshade_engine)
+
+# hairshade_lod_study: strands drawn, time and image error of level of detail at shrinking image sizes.
+add_executable(hairshade_lod_study lod_study.cpp)
+target_link_libraries(hairshade_lod_study PRIVATE hairshade_engine)
+

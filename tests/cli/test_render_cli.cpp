@@ -108,7 +108,8 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"unknown_backend", "--backend vulkan --out OUT/x.png", "vulkan"},
         {"missing_environment_map", "--env /nowhere/map.exr --out OUT/x.png", "/nowhere/map.exr"},
         {"non_2_to_1_environment_map", "--env " + std::string(HAIRSHADE_SOURCE_DIR) + "/tests/golden/head_default.png --out OUT/x.png", "twice as wide"},
-        {"hair_file", "--hair some.hair --out OUT/x.png", "hair file"},
+        // kSmallScene sets hair.procedural keys, which a hair file does not take
+        {"hair_file_and_procedural_keys", "--hair some.hair --out OUT/x.png", "hair.file or hair.procedural, not both"},
         {"zero_lights", "--lights 0 --out OUT/x.png", "--lights"},
         {"zero_width", "--width 0 --out OUT/x.png", "--width"},
         // Mesa then reports 3.3 for every context it makes, so EGL and OSMesa both fail the 4.3 core check

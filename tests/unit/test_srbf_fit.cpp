@@ -163,5 +163,44 @@ TEST(SrbfFit, PerfectLightsMeasureZeroError) {
     EXPECT_NEAR(none.diffuse_rel_error, 1.0, 1e-12);
 }
 
+// The eight Blender maps (bash scripts/extract_blender_hdris.sh; scripts/test.sh extracts them): on each,
+// the fitting-resolution radiance error (what the fit minimises) falls from 1 to 4 to 16 lights, the
+// diffuse error is lower at 16 than at 1 (not at every step: on interior it rises from 0.26 to 0.34 at
+// N = 4, as the radiance fit trades it away), and a refit with the same seed is bit-identical. Fitted on
+// 64 x 32 to keep the test short.
+TEST(SrbfFitBlender, ErrorFallsWithNOnEveryRealMapAndRefitsAreIdentical) {
+    std::filesystem::path dir;
+    if (const char* d = std::getenv("HAIRSHADE_HDRI_DIR"); d && *d) dir = d;
+    else dir = std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/root") / ".cache/hairshade/hdri";
+    const char* names[] = {"city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset"};
+    for (const char* name : names)
+        if (!std::filesystem::exists(dir / (std::string(name) + ".exr")))
+            GTEST_SKIP() << "the Blender HDRIs are not in " << dir << "; extract them with: bash scripts/extract_blender_hdris.sh";
+    for (const char* name : names) {
+        const EnvironmentMap map = load_environment_map((dir / (std::string(name) + ".exr")).string());
+        double previous_fit = 1e300, diffuse_at_one = 0.0;
+        for (int n : {1, 4, 16}) {
+            SrbfFitOptions options;
+            options.lights = n;
+            options.fit_width = 64;
+            const SrbfFitResult fit = fit_srbf_lights(map, options);
+            std::printf("[ %-9s] N = %2d: radiance at the fitting resolution %.4f, diffuse %.4f, glossy %.4f (%.2f s)\n",
+                        name, n, fit.fit_radiance_rel_l2, fit.diffuse_rel_error, fit.glossy_rel_error, fit.seconds);
+            EXPECT_LT(fit.fit_radiance_rel_l2, previous_fit) << name << ", " << n << " lights";
+            if (n == 1) diffuse_at_one = fit.diffuse_rel_error;
+            if (n == 16) EXPECT_LT(fit.diffuse_rel_error, 0.5 * diffuse_at_one) << name;
+            previous_fit = fit.fit_radiance_rel_l2;
+            if (n == 4 && std::string(name) == "sunset") {
+                const SrbfFitResult again = fit_srbf_lights(map, options);
+                for (size_t i = 0; i < fit.lights.size(); ++i) {
+                    EXPECT_EQ(fit.lights[i].xi, again.lights[i].xi) << i;
+                    EXPECT_EQ(fit.lights[i].lambda, again.lights[i].lambda) << i;
+                    EXPECT_EQ(fit.lights[i].L, again.lights[i].L) << i;
+                }
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace hairshade

@@ -173,6 +173,31 @@ TEST(XuAccuracy, WideLightsStayClose) {
     EXPECT_LT(worst, 0.25);
 }
 
+// Needle lights (lambda = 0.01; the fit's narrowest is about 0.008) are as close as lambda = 0.05, the
+// narrowest the accuracy report validated: on the same 60 random light and view directions, the summed
+// relative L1 of xu's total against the reference was 0.1156 at 0.01, 0.1155 at 0.05 (and 0.0541 at 0.5,
+// left out for time). The fit report's jump at N = 128 was not Xu's method but llvmpipe's loop limit.
+TEST(XuAccuracy, NarrowLightsStayClose) {
+    std::mt19937 rng(3);
+    auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> dirs;
+    for (int i = 0; i < 60; ++i) dirs.push_back({fiber_direction(u(-1, 1), u(-3, 3)), fiber_direction(u(-1, 1), u(-3, 3))});
+    FiberParams p;
+    auto error_at = [&](double lambda) {
+        double l1 = 0.0, total = 0.0;
+        for (const auto& [wo, xi] : dirs) {
+            double xu = luminance(convolve_xu(p, wo, xi, lambda).total());
+            double ref = luminance(convolve_reference(p, wo, xi, lambda).lobes.total());
+            l1 += std::abs(xu - ref), total += ref;
+        }
+        return l1 / total;
+    };
+    double narrow = error_at(0.01), mid = error_at(0.05);
+    std::printf("xu vs reference, 60 samples: relative L1 %.4f at lambda 0.01, %.4f at 0.05\n", narrow, mid);
+    EXPECT_LT(narrow, 1.05 * mid);
+    EXPECT_LT(narrow, 0.13);
+}
+
 TEST(XuAccuracy, MoreIntervalsChangeLittleForSmoothIntegrands) {
     FiberParams p;
     glm::dvec3 wo = fiber_direction(0.2, 0.3), xi = fiber_direction(-0.1, 2.5);
