@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "render/hair_renderer.h"
+#include "render/self_shadowing.h"
 #include "render/scene_upload.h"
 #include "scene/scene.h"
 
@@ -35,6 +36,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     cmd->add_option("--set", o.overrides, "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2) or a scene key (render.exposure=1, camera.yaw_deg=40); repeatable")
         ->take_all();
     cmd->add_option("--out", o.out, "output image, .png or .exr (written atomically)")->required();
+    cmd->add_flag("--shadows", o.shadows, "self-shadowing on (the effective transmittance of each light; the same as --set shadows.enabled=true)");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
     return cmd;
 }
@@ -83,6 +85,7 @@ nlohmann::json scene_with_options(const RenderOptions& o) {
         lights["count"] = o.lights;
     }
     if (!o.method.empty()) j["render"]["method"] = o.method;
+    if (o.shadows) j["shadows"]["enabled"] = true;
     if (o.width > 0) j["render"]["width"] = o.width;
     if (o.height > 0) j["render"]["height"] = o.height;
     for (const std::string& s : o.overrides) apply_override(j, s);
@@ -122,6 +125,17 @@ int run_render(const RenderOptions& o) {
     const RenderSettings& rs = scene.render;
     HairRenderer renderer;
     upload_scene(renderer, scene);
+    SelfShadowing shadowing;
+    if (scene.shadows.enabled) {
+        std::string last; // a line a stage and every 10%, not every callback
+        shadowing.update(scene.hair, scene.lights, scene.shadows, [&](const std::string& stage, float f) {
+            std::string now = stage + std::to_string(int(10.0f * f));
+            if (o.quiet || now == last) return;
+            last = now;
+            std::fprintf(stderr, "\rself-shadowing: %-14s %3d%%%s", stage.c_str(), int(100.0f * f), f >= 1.0f ? "\n" : "");
+        });
+        renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
+    }
 
     ProgressFn progress;
     if (!o.quiet && rs.method == ShadingMethod::Reference)
@@ -143,6 +157,13 @@ int run_render(const RenderOptions& o) {
     else
         std::printf("frame: wall %.1f ms (this driver has no timer queries)\n", st.wall_ms);
     std::printf("lights: %s\n", scene.lights_description.c_str());
+    if (scene.shadows.enabled) {
+        const DensityVolume& v = shadowing.volume();
+        const TransmittanceGrid& g = shadowing.grid();
+        std::printf("shadows: extinction %.2f; density %dx%dx%d (%d levels) in %.2f s, transmittance %dx%dx%d x %d lights in %.2f s\n",
+                    scene.shadows.extinction, v.dims.x, v.dims.y, v.dims.z, v.level_count(), shadowing.density_seconds(),
+                    g.dims.x, g.dims.y, g.dims.z, g.lights, shadowing.transmittance_seconds());
+    }
     std::printf("wrote %s (%dx%d)\n", o.out.c_str(), rs.width, rs.height);
     return 0;
 }

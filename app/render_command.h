@@ -19,6 +19,7 @@ struct RenderOptions {
     std::string backend = "auto";
     std::vector<std::string> overrides;
     std::string out;
+    bool shadows = false;
     bool quiet = false;
 };
 

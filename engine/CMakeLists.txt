@@ -17,6 +17,8 @@ add_library(hairshade_engine STATIC
   gpu/gl_program.cpp
   hair/strands.cpp
   hair/procedural.cpp
+  hair/density_volume.cpp
+  hair/transmittance.cpp
   hair/hair_file.cpp
   render/environment.cpp
   srbf/fit_cache.cpp
@@ -25,6 +27,7 @@ add_library(hairshade_engine STATIC
   render/cpu_shading.cpp
   render/scene_upload.cpp
   render/choose_lights.cpp
+  render/self_shadowing.cpp
   scene/scene.cpp
 )
 target_include_directories(hairshade_engine PUBLIC

@@ -45,7 +45,7 @@ void main() {
                 continue;
             }
             vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
-            last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world));
+            last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world), world);
             last_strand = strand;
             ++shades;
         }

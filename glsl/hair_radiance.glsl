@@ -5,9 +5,16 @@
 #include "hair_buffers.glsl"
 #include "hs_tables_gl.glsl"
 #include "hs_shading.glsl"
+#include "hs_density_gl.glsl"
+#include "hs_srbf.glsl"
 
 uniform HsFiber u_fiber;   // the scene's parameters, radians
 uniform vec3 u_lobe_gains; // R, TT, TRT
+uniform int u_shadows;     // 1: self-shadowing (Ren et al. 2010's effective transmittance)
+uniform int u_view;        // 0: the shaded hair; 1: the transmittance alone (light-power weighted mean)
+uniform float u_inverse_power; // view 1: 1 / (sum of the lights' (or directions') luminance power)
+
+float hs_luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 HsFiber hs_fiber_of(int strand) { return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers); }
 HsFrame hs_frame_of(int strand, vec3 tangent) { return hs_fiber_frame(tangent, hs_strands[strand].major_axis.xyz); }
@@ -24,12 +31,22 @@ layout(std430, binding = 4) readonly buffer HsDirections { HsGpuDirection hs_dir
 uniform int u_direction_first;
 uniform int u_direction_count;
 
-// sum over this pass's directions of L dw S cos theta_i   DESIGN §3
-vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo) {
+uniform vec3 u_density_origin; // the density pyramid (hs_density) and sigma of T = exp(-sigma tau)
+uniform float u_density_voxel;
+uniform float u_extinction;
+
+// sum over this pass's directions of L dw S cos theta_i, each shadowed by its thin-ray transmittance
+// T(x, w) = exp(-sigma tau) when self-shadowing is on   DESIGN §3, Ren et al. 2010 §4
+vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     vec3 sum = vec3(0.0);
+    HsDensityGrid g = hs_density_grid(u_density_origin, u_density_voxel);
     for (int k = u_direction_first; k < u_direction_first + u_direction_count; ++k) {
         HsGpuDirection d = hs_directions[k];
-        sum += hs_shade_direction_exact(f, fr, wo, d.direction.xyz, d.radiance.rgb, u_lobe_gains);
+        float t = u_shadows == 1 ? hs_transmittance(g, world, d.direction.xyz, 0.0, u_extinction, HS_SHADOW_MAX_STEPS) : 1.0;
+        if (u_view == 1)
+            sum += vec3(t * hs_luminance(d.radiance.rgb) * u_inverse_power);
+        else
+            sum += t * hs_shade_direction_exact(f, fr, wo, d.direction.xyz, d.radiance.rgb, u_lobe_gains);
     }
     return sum;
 }
@@ -43,13 +60,33 @@ uniform int u_light_first; // this pass's slice of the lights (the renderer keep
 uniform int u_light_count;
 uniform int u_quadrature_intervals; // m of seed §3.2
 
-// sum over this pass's SRBF lights of L_j I(wo; xi_j, lambda_j)   seed §3
-vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo) {
+// The effective transmittance of every light at the grid's voxel centres (engine/hair/transmittance.h):
+// a 3D texture of four lights a texel (RGBA), light j in z block j / 4; GL_LINEAR, clamped to the edge
+// in x and y and by hand within its block in z, so no block bleeds into the next.
+uniform sampler3D u_transmittance;
+uniform vec3 u_grid_origin;
+uniform vec3 u_grid_dims;
+uniform float u_grid_voxel;
+uniform int u_grid_blocks;
+
+float hs_light_transmittance(vec3 world, int j) {
+    vec3 uvw = hs_grid_uvw(world, u_grid_origin, u_grid_dims, u_grid_voxel);
+    float z = clamp(uvw.z, 0.5 / u_grid_dims.z, 1.0 - 0.5 / u_grid_dims.z);
+    return texture(u_transmittance, vec3(uvw.xy, (float(j / 4) + z) / float(u_grid_blocks)))[j & 3];
+}
+
+// sum over this pass's SRBF lights of L_j I(wo; xi_j, lambda_j), each times its effective transmittance
+// T~(x, xi_j, lambda_j) when self-shadowing is on   seed §3, Ren et al. 2010 §4
+vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     vec3 sum = vec3(0.0);
     for (int j = u_light_first; j < u_light_first + u_light_count; ++j) {
         HsGpuLight l = hs_lights[j];
-        sum += hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains,
-                                u_quadrature_intervals);
+        float t = u_shadows == 1 ? hs_light_transmittance(world, j) : 1.0;
+        if (u_view == 1)
+            sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
+        else
+            sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains,
+                                        u_quadrature_intervals);
     }
     return sum;
 }

@@ -12,6 +12,8 @@ add_executable(hairshade_tests
   unit/test_xu_tables.cpp
   unit/test_xu.cpp
   unit/test_reference.cpp
+  unit/test_transmittance.cpp
+  gpu/test_transmittance_gpu.cpp
   unit/test_glsl.cpp
   unit/test_display_and_scene.cpp
   unit/test_image.cpp
@@ -24,6 +26,7 @@ add_executable(hairshade_tests
   gpu/test_environment_lights.cpp
   gpu/test_loop_budget.cpp
   gpu/test_level_of_detail.cpp
+  gpu/test_shadows.cpp
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp

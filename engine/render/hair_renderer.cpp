@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,14 @@ ShadingMethod parse_method(const std::string& name) {
 
 const char* method_name(ShadingMethod m) { return m == ShadingMethod::Xu ? "xu" : "reference"; }
 
+RenderView parse_view(const std::string& name) {
+    if (name == "shaded") return RenderView::Shaded;
+    if (name == "transmittance") return RenderView::Transmittance;
+    throw InputError("unknown view '" + name + "' (expected shaded or transmittance)");
+}
+
+const char* view_name(RenderView v) { return v == RenderView::Shaded ? "shaded" : "transmittance"; }
+
 ShadingPath parse_path(const std::string& name) {
     if (name == "deferred") return ShadingPath::Deferred;
     if (name == "forward") return ShadingPath::Forward;
@@ -35,9 +44,12 @@ ShadingPath parse_path(const std::string& name) {
 
 const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
 
-int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades) {
+// Rec. 709 luminance, as glsl/hair_radiance.glsl's hs_luminance.
+static double luminance_of(const glm::vec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+
+int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
     constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
-    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : 80.0;
+    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
     return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
 }
 
@@ -118,6 +130,22 @@ struct HairRenderer::Impl {
     GlFramebuffer msaa_fbo, visibility_fbo, linear_fbo, display_fbo;
     GlTexture linear_tex, display_tex;
 
+    // self-shadowing: the density pyramid and the transmittance grid (1-texel stand-ins until set)
+    GlTexture tex_density, tex_transmittance;
+    bool has_shadowing = false;
+    size_t shadow_lights = 0;
+    glm::vec3 density_origin{0.0f}, grid_origin{0.0f}, grid_dims{1.0f};
+    float density_voxel = 1.0f, grid_voxel = 1.0f, extinction = 0.0f;
+    int grid_blocks = 1;
+    double light_power = 0.0, direction_power = 0.0; // luminance, for the transmittance view
+
+    // picking (strands_in_disc): the strand ids of four samples a pixel, copied out of the visibility target
+    std::unique_ptr<GlProgram> strand_ids;
+    GlTexture ids_tex;
+    GlFramebuffer ids_fbo;
+    int ids_width = 0, ids_height = 0;
+    bool last_frame_deferred = false;
+
     bool timer_queries = false;
     PassTimer t_background, t_prepass, t_resolve;
     std::vector<PassTimer> t_shading;
@@ -133,6 +161,60 @@ struct HairRenderer::Impl {
         upload_ssbo(lights, std::vector<gpu::Light>{});
         upload_ssbo(directions, std::vector<gpu::Direction>{});
         set_params(FiberParams{});
+        clear_shadowing();
+    }
+
+    static GlTexture texture_3d(GLenum internal, int w, int h, int d, GLenum format, const float* data, GLint min_filter, GLint wrap) {
+        GlTexture t(gl_create_texture());
+        glBindTexture(GL_TEXTURE_3D, t.get());
+        glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), w, h, d, 0, format, GL_FLOAT, data);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, min_filter);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum axis : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, axis, wrap);
+        const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+        return t;
+    }
+
+    void clear_shadowing() {
+        const float zero = 0.0f, one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        tex_density = texture_3d(GL_R32F, 1, 1, 1, GL_RED, &zero, GL_LINEAR, GL_CLAMP_TO_BORDER);
+        tex_transmittance = texture_3d(GL_RGBA16F, 1, 1, 1, GL_RGBA, one, GL_LINEAR, GL_CLAMP_TO_EDGE);
+        has_shadowing = false;
+        shadow_lights = 0;
+    }
+
+    void set_shadowing(const DensityVolume& volume, const TransmittanceGrid& grid, float sigma) {
+        GLint max_3d = 0;
+        glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max_3d);
+        int blocks = std::max(1, (grid.lights + 3) / 4);
+        glm::ivec3 stacked(grid.dims.x, grid.dims.y, grid.dims.z * blocks);
+        if (std::max({volume.dims.x, volume.dims.y, volume.dims.z, stacked.x, stacked.y, stacked.z}) > max_3d)
+            throw InputError("self-shadowing needs 3D textures of " + std::to_string(std::max(stacked.z, volume.dims.x)) +
+                             " texels a side, more than this GL's GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max_3d) +
+                             "): use fewer lights or a coarser shadows.resolution");
+        // the density pyramid, every level as DensityVolume holds it
+        tex_density = texture_3d(GL_R32F, volume.dims.x, volume.dims.y, volume.dims.z, GL_RED, volume.levels[0].data(),
+                                 GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_BORDER);
+        for (int l = 1; l < volume.level_count(); ++l) {
+            glm::ivec3 d = volume.level_dims(l);
+            glTexImage3D(GL_TEXTURE_3D, l, GL_R32F, d.x, d.y, d.z, 0, GL_RED, GL_FLOAT, volume.levels[size_t(l)].data());
+        }
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, volume.level_count() - 1);
+        // the transmittance: four lights a texel, light j in z block j / 4 (1 past the last light)
+        std::vector<float> texels(size_t(stacked.x) * stacked.y * stacked.z * 4, 1.0f);
+        for (int b = 0; b < blocks; ++b)
+            for (int z = 0; z < grid.dims.z; ++z)
+                for (int y = 0; y < grid.dims.y; ++y)
+                    for (int x = 0; x < grid.dims.x; ++x)
+                        for (int c = 0; c < 4 && 4 * b + c < grid.lights; ++c)
+                            texels[((size_t(b * grid.dims.z + z) * stacked.y + y) * stacked.x + x) * 4 + c] = grid.at(x, y, z, 4 * b + c);
+        tex_transmittance = texture_3d(GL_RGBA16F, stacked.x, stacked.y, stacked.z, GL_RGBA, texels.data(), GL_LINEAR, GL_CLAMP_TO_EDGE);
+        density_origin = volume.origin, density_voxel = volume.voxel, extinction = sigma;
+        grid_origin = grid.origin, grid_dims = glm::vec3(grid.dims), grid_voxel = grid.voxel, grid_blocks = blocks;
+        shadow_lights = size_t(grid.lights);
+        has_shadowing = true;
     }
 
     static GlProgram& lazily(std::unique_ptr<GlProgram>& p, const char* vs, const char* fs, std::vector<std::string> defines = {}) {
@@ -145,6 +227,8 @@ struct HairRenderer::Impl {
             p->set("u_linear", 4);
             p->set("u_visibility_tangent", 5);
             p->set("u_visibility_position", 6);
+            p->set("hs_density", 7);
+            p->set("u_transmittance", 8);
         }
         return *p;
     }
@@ -327,6 +411,7 @@ struct HairRenderer::Impl {
         last_mark = std::chrono::steady_clock::now();
 
         bool deferred_path = s.path == ShadingPath::Deferred;
+        last_frame_deferred = deferred_path;
         if (deferred_path)
             visibility_passes(v, s, stats, progress);
         else
@@ -340,7 +425,9 @@ struct HairRenderer::Impl {
         GlProgram& d = lazily(display, "fullscreen.vert", "display.frag");
         d.use();
         d.set("u_exposure", s.exposure);
-        d.set("u_tone_curve", s.tone_curve);
+        // the transmittance view shows its values as they are, clamped to [0, 1]
+        d.set("u_exposure", s.view == RenderView::Transmittance ? 0.0f : s.exposure);
+        d.set("u_tone_curve", s.view == RenderView::Transmittance ? parse_tone_curve("clamp") : s.tone_curve);
         draw_fullscreen();
         t_resolve.end();
         glFinish();
@@ -389,6 +476,13 @@ struct HairRenderer::Impl {
             throw InputError("quadrature_intervals must be 2 .. 8 (got " + std::to_string(s.quadrature_intervals) + ")");
         if (s.method == ShadingMethod::Reference && direction_count == 0)
             throw InputError("the reference method needs the environment's directions");
+        if (s.shadows && !has_shadowing)
+            throw InputError("self-shadowing is on but no transmittance has been computed for this hair");
+        if (s.shadows && s.method == ShadingMethod::Xu && shadow_lights != light_count)
+            throw InputError("the self-shadowing transmittance was computed for " + std::to_string(shadow_lights) +
+                             " lights, but " + std::to_string(light_count) + " are set: recompute it when the lights change");
+        if (s.view == RenderView::Transmittance && !s.shadows)
+            throw InputError("the transmittance view needs self-shadowing on (shadows.enabled)");
         if (s.method == ShadingMethod::Reference && s.path == ShadingPath::Forward && !s.depth_prepass)
             throw InputError("the reference method sums passes and needs the depth pre-pass");
     }
@@ -403,8 +497,9 @@ struct HairRenderer::Impl {
             {GL_TEXTURE_2D_ARRAY, tex_C.get()},          {GL_TEXTURE_2D, tex_K_TT.get()},
             {GL_TEXTURE_2D, tex_K_TRT.get()},            {GL_TEXTURE_2D, tex_environment.get()},
             {GL_TEXTURE_2D, linear_tex.get()},           {GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
-            {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()}};
-        for (int unit = 0; unit < 7; ++unit) {
+            {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()}, {GL_TEXTURE_3D, tex_density.get()},
+            {GL_TEXTURE_3D, tex_transmittance.get()}};
+        for (int unit = 0; unit < 9; ++unit) {
             glActiveTexture(GLenum(GL_TEXTURE0 + unit));
             glBindTexture(textures[unit].first, textures[unit].second);
         }
@@ -423,12 +518,23 @@ struct HairRenderer::Impl {
     void set_method_uniforms(GlProgram& p, const RenderSettings& s) {
         p.set("u_lobe_gains", s.lobe_gains);
         p.set("u_quadrature_intervals", s.quadrature_intervals);
+        p.set("u_shadows", s.shadows ? 1 : 0);
+        p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
+        double power = s.method == ShadingMethod::Xu ? light_power : direction_power;
+        p.set("u_inverse_power", power > 0.0 ? float(1.0 / power) : 0.0f);
+        p.set("u_density_origin", density_origin);
+        p.set("u_density_voxel", density_voxel);
+        p.set("u_extinction", extinction);
+        p.set("u_grid_origin", grid_origin);
+        p.set("u_grid_dims", grid_dims);
+        p.set("u_grid_voxel", grid_voxel);
+        p.set("u_grid_blocks", grid_blocks);
     }
 
     // The slices of the shading work: chunks of the SRBF lights (xu) or of the directions (reference),
     // no larger than the loop budget allows (loop_budget_items) for `shades` shades an invocation.
     int shading_slices(const RenderSettings& s, int shades, int& chunk) const {
-        int budget = s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades);
+        int budget = s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
         int items = int(s.method == ShadingMethod::Xu ? light_count : direction_count);
         chunk = s.method == ShadingMethod::Xu ? budget : std::min(std::max(1, s.reference_chunk), budget);
         int slices = std::max(1, (items + chunk - 1) / chunk);
@@ -502,7 +608,7 @@ struct HairRenderer::Impl {
         shade.set("u_samples", stats.samples);
         shade.set("u_max_shades", std::clamp(s.max_shades, 1, stats.samples));
         shading_passes(shade, s, std::clamp(s.max_shades, 1, stats.samples), stats, progress, [&](int slice) {
-            shade.set("u_background", slice == 0 && s.background ? 1 : 0);
+            shade.set("u_background", slice == 0 && s.background && s.view == RenderView::Shaded ? 1 : 0);
             draw_fullscreen();
         });
         stats.shading_wall_ms = wall_mark(s);
@@ -629,6 +735,14 @@ void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {
     for (const SrbfLight& l : lights) data.push_back({glm::vec4(l.xi, l.lambda), glm::vec4(l.L, 0.0f)});
     upload_ssbo(impl_->lights, data);
     impl_->light_count = lights.size();
+    impl_->light_power = 0.0;
+    for (const SrbfLight& l : lights)
+        impl_->light_power += double(luminance_of(l.L)) * double(sl::hs_srbf_integral(l.lambda));
+}
+
+void HairRenderer::set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction) {
+    if (!volume || !grid) return impl_->clear_shadowing();
+    impl_->set_shadowing(*volume, *grid, extinction);
 }
 
 void HairRenderer::set_environment(const Image& equirect) { impl_->set_environment(equirect); }
@@ -638,6 +752,8 @@ void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& dir
     for (const EnvDirection& d : directions) data.push_back({glm::vec4(d.direction, 0.0f), glm::vec4(d.radiance_solid_angle, 0.0f)});
     upload_ssbo(impl_->directions, data);
     impl_->direction_count = directions.size();
+    impl_->direction_power = 0.0;
+    for (const EnvDirection& d : directions) impl_->direction_power += double(luminance_of(d.radiance_solid_angle));
 }
 
 void HairRenderer::set_params(const FiberParams& p) { impl_->set_params(p); }
@@ -650,5 +766,80 @@ FrameStats HairRenderer::render(const Camera& camera, const RenderSettings& sett
 
 Image HairRenderer::read_linear() const { return impl_->read(impl_->linear_fbo.get(), GL_FLOAT); }
 Image HairRenderer::read_display() const { return impl_->read(impl_->display_fbo.get(), GL_UNSIGNED_BYTE); }
+
+// ---- editor support: modifiers in place, picking strands under a brush ----
+
+void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
+    size_t strands = impl_->segments_before.empty() ? 0 : impl_->segments_before.size() - 1;
+    if (modifiers.size() != strands)
+        throw std::invalid_argument("set_strand_modifiers: " + std::to_string(modifiers.size()) + " modifiers for " +
+                                    std::to_string(strands) + " strands");
+    if (strands == 0) return;
+    // read-modify-write of the modifiers in the strand records, so that the major axes stay as uploaded
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, impl_->strands.get());
+    void* mapped = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(strands * sizeof(gpu::Strand)),
+                                    GL_MAP_READ_BIT | GL_MAP_WRITE_BIT);
+    if (!mapped) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+        throw std::runtime_error("set_strand_modifiers: the strand buffer cannot be mapped");
+    }
+    gpu::Strand* records = static_cast<gpu::Strand*>(mapped);
+    for (size_t k = 0; k < strands; ++k) records[k].modifiers = modifiers[k];
+    glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radius) {
+    Impl& m = *impl_;
+    std::vector<uint32_t> ids;
+    if (!m.last_frame_deferred || !m.vis_tangent || m.width < 1 || m.height < 1 || !(radius >= 0.0f)) return ids;
+    // the disc's bounding box in GL's rows (bottom-up), clipped to the frame
+    int x0 = std::max(0, int(std::floor(x - radius))), x1 = std::min(m.width - 1, int(std::ceil(x + radius)));
+    int top = std::max(0, int(std::floor(y - radius))), bottom = std::min(m.height - 1, int(std::ceil(y + radius)));
+    if (x0 > x1 || top > bottom) return ids;
+    int w = x1 - x0 + 1, h = bottom - top + 1, gl_y0 = m.height - 1 - bottom;
+    if (m.ids_width != m.width || m.ids_height != m.height || !m.ids_fbo) {
+        m.ids_tex = Impl::make_target_texture(GL_RGBA32F, m.width, m.height);
+        m.ids_fbo = Impl::attach_texture(m.ids_tex, "strand id target");
+        m.ids_width = m.width, m.ids_height = m.height;
+    }
+    GlProgram& p = Impl::lazily(m.strand_ids, "fullscreen.vert", "strand_ids.frag");
+    p.use();
+    p.set("u_samples", m.samples);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.ids_fbo.get());
+    glViewport(0, 0, m.width, m.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, gl_y0, w, h);
+    glBindVertexArray(m.vao.get());
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m.vis_tangent.get());
+    std::vector<float> rgba(size_t(w) * h * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (int first = 0; first < m.samples; first += 4) {
+        p.set("u_first_sample", first);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glReadPixels(x0, gl_y0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+        for (int row = 0; row < h; ++row)
+            for (int col = 0; col < w; ++col) {
+                float px = float(x0 + col) + 0.5f, py = float(bottom - row) + 0.5f; // row 0 of the read is the bottom one
+                if ((px - x) * (px - x) + (py - y) * (py - y) > radius * radius) continue;
+                for (int c = 0; c < 4 && first + c < m.samples; ++c) {
+                    float id = rgba[(size_t(row) * w + col) * 4 + c];
+                    if (id >= 0.0f) ids.push_back(uint32_t(id));
+                }
+            }
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+int HairRenderer::frame_width() const { return impl_->width; }
+int HairRenderer::frame_height() const { return impl_->height; }
 
 } // namespace hairshade

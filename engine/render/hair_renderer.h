@@ -8,6 +8,8 @@
 #include "image/image.h"
 #include "render/camera.h"
 #include "render/environment.h"
+#include "hair/density_volume.h"
+#include "hair/transmittance.h"
 #include "render/render_settings.h"
 #include "scattering/fiber_params.h"
 
@@ -42,6 +44,10 @@ public:
     void set_environment(const Image& equirect);       // linear RGB latitude-longitude background
     void set_reference_directions(const std::vector<EnvDirection>& directions);
     void set_params(const FiberParams& p);             // a uniform update: no re-upload, no re-bake
+    // Self-shadowing (RenderSettings::shadows): the density pyramid, which the reference marches once a
+    // direction, and the effective transmittance of the current lights for xu, with the extinction both
+    // use. Null clears them. Uploaded once; a parameter edit never touches them.
+    void set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction);
 
     size_t light_count() const;
     size_t direction_count() const;
@@ -51,6 +57,18 @@ public:
     // The last frame: linear RGB radiance (resolved), and display-encoded RGB in [0, 1]; top row first.
     Image read_linear() const;
     Image read_display() const;
+
+    // For the editor (issue 6): painting and picking without re-uploading the hair.
+    // Replaces the per-strand modifiers (StrandSet::modifiers: sigma_a scale rgb, beta_R scale) of the hair
+    // set last, in its strand buffer: one buffer update, points and segments untouched. Throws
+    // std::invalid_argument when the count is not the hair's strand count.
+    void set_strand_modifiers(const std::vector<glm::vec4>& modifiers);
+    // The strands in front at any MSAA sample of the last frame's pixels whose centres lie within `radius`
+    // pixels of (x, y) (x right, y down from the top-left corner, in that frame's pixels), sorted, each
+    // once. The deferred path's visibility pass holds them; the forward path has none (empty).
+    std::vector<uint32_t> strands_in_disc(float x, float y, float radius);
+    int frame_width() const;  // the last frame's size (0 before the first)
+    int frame_height() const;
 
 private:
     struct Impl;

@@ -16,6 +16,11 @@ ShadingPath parse_path(const std::string& name); // "deferred" | "forward"
 const char* path_name(ShadingPath p);
 ShadingMethod parse_method(const std::string& name); // "xu" | "reference"; InputError otherwise
 const char* method_name(ShadingMethod m);
+// What the shading pass shows: the shaded hair, or (a debug view) the self-shadowing transmittance alone,
+// as the light-power weighted mean over the lights (xu) or directions (reference), grey, no background.
+enum class RenderView { Shaded, Transmittance };
+RenderView parse_view(const std::string& name); // "shaded" | "transmittance"
+const char* view_name(RenderView v);
 
 int parse_tone_curve(const std::string& name); // "clamp" | "reinhard" | "aces" -> HS_TONEMAP_*
 
@@ -41,6 +46,8 @@ struct RenderSettings {
     float lod_min_width_px = 0.0f;
     float lod_min_fraction = 0.05f;
     int pass_items = 0;              // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
+    bool shadows = false;            // self-shadowing: needs HairRenderer::set_shadowing for the current lights
+    RenderView view = RenderView::Shaded;
     bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
 
@@ -53,6 +60,9 @@ using ProgressFn = std::function<void(int, int)>;
 // passes of at most this many items for `shades` shades an invocation. Measured worst loop iterations
 // (tests/bench/loop_budget.cpp): about 270 m a light (m = 4: 1,090, m = 8: 2,180) and 64 a direction, a
 // shade; the budget keeps a pass within two thirds of the limit with costs of 300 m and 80.
-int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades);
+// With self-shadowing the reference marches the density volume once a direction (at most 64 steps): a
+// cost of 150 instead of 80 (80 plus the march's steps, an estimate that LoopBudget.ShadowedReference*
+// checks, with one pass of 1,024 shadowed directions cut short).
+int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows = false);
 
 } // namespace hairshade

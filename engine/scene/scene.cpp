@@ -21,7 +21,8 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render"};
+const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render", "shadows"};
+const std::set<std::string> kShadowKeys = {"enabled", "extinction", "resolution"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands",      "segments",    "radius",    "seed", "layers",
                                                "wave",   "wave_periods", "curl_radius", "curl_turns"};
@@ -30,7 +31,8 @@ const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "
                                            "ortho_height"};
 const std::set<std::string> kRenderKeys = {"width", "height", "samples", "method", "quadrature_intervals",
                                            "reference_directions", "reference_chunk", "background", "exposure",
-                                           "tone_curve", "lobe_gains", "width_scale", "shading_path", "max_shades", "depth_prepass"};
+                                           "tone_curve", "lobe_gains", "width_scale", "shading_path", "max_shades", "depth_prepass",
+                                           "lod_min_width_px", "lod_min_fraction", "view"};
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -52,6 +54,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "lights") return &kLightKeys;
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
+    if (path == "shadows") return &kShadowKeys;
     return nullptr;
 }
 
@@ -254,6 +257,25 @@ void build_render(Scene& s, const json& j) {
     r.max_shades = number(j, "max_shades", r.max_shades, "render");
     if (r.max_shades < 1 || r.max_shades > 32) throw InputError("render.max_shades must be 1 .. 32");
     r.depth_prepass = boolean(j, "depth_prepass", r.depth_prepass, "render");
+    r.lod_min_width_px = number(j, "lod_min_width_px", r.lod_min_width_px, "render");
+    if (!(r.lod_min_width_px >= 0.0f && r.lod_min_width_px <= 16.0f)) throw InputError("render.lod_min_width_px must be 0 (off) .. 16");
+    r.lod_min_fraction = number(j, "lod_min_fraction", r.lod_min_fraction, "render");
+    if (!(r.lod_min_fraction > 0.0f && r.lod_min_fraction <= 1.0f)) throw InputError("render.lod_min_fraction must be in (0, 1]");
+    r.view = parse_view(text(j, "view", view_name(r.view), "render"));
+}
+
+// seed §2 / Ren et al. 2010 §4: self-shadowing by the effective transmittance of each light.
+void build_shadows(Scene& s, const json& j) {
+    check_keys(j, kShadowKeys, "shadows");
+    s.shadows.enabled = boolean(j, "enabled", s.shadows.enabled, "shadows");
+    s.shadows.extinction = number(j, "extinction", s.shadows.extinction, "shadows");
+    if (!(s.shadows.extinction >= 0.0f && s.shadows.extinction <= 100.0f)) throw InputError("shadows.extinction must be 0 .. 100");
+    s.shadows.resolution = number(j, "resolution", s.shadows.resolution, "shadows");
+    if (s.shadows.resolution != 0 && (s.shadows.resolution < 8 || s.shadows.resolution > 512))
+        throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512");
+    s.render.shadows = s.shadows.enabled;
+    if (s.render.view == RenderView::Transmittance && !s.shadows.enabled)
+        throw InputError("render.view \"transmittance\" needs shadows.enabled");
 }
 
 json parse_value(const std::string& v) {
@@ -335,6 +357,7 @@ Scene build_scene(const json& j, const std::string& base_dir, const FitProgressF
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress);
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));
+    build_shadows(s, j.value("shadows", json::object()));
     if (s.frame_camera) frame_bounds(s.camera, bounds_of(s.hair), float(s.render.width) / float(s.render.height));
     return s;
 }

@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/environment.h"
 #include "render/render_settings.h"
+#include "render/self_shadowing.h"
 #include "scattering/fiber_params.h"
 
 namespace hairshade {
@@ -30,6 +31,7 @@ struct Scene {
     Camera camera;
     bool frame_camera = true;       // the camera frames the hair's bounds (no distance/eye given)
     RenderSettings render;
+    ShadowOptions shadows;          // render.shadows follows shadows.enabled
 };
 
 // Reads a scene file; relative paths inside it are relative to the file. InputError names the file.

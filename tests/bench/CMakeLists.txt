@@ -32,3 +32,7 @@ target_link_libraries(hairshade_loop_budget PRIVATE hairshade_engine)
 add_executable(hairshade_lod_study lod_study.cpp)
 target_link_libraries(hairshade_lod_study PRIVATE hairshade_engine)
 
+# hairshade_transmittance_bench: time and memory of the density volume and effective transmittance (--study, --truth:
+# the measurements behind the density resolution rule, the default extinction, the step budget and the cone width).
+add_executable(hairshade_transmittance_bench transmittance_bench.cpp)
+target_link_libraries(hairshade_transmittance_bench PRIVATE hairshade_engine CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include "render/camera.h"
 #include "render/environment.h"
 #include "render/hair_renderer.h"
+#include "render/self_shadowing.h"
 
 namespace hairshade {
 namespace {
@@ -26,7 +27,7 @@ protected:
         renderer_ = std::make_unique<HairRenderer>();
         ProceduralHair style;
         style.strands = 800, style.segments = 12, style.radius = 0.05f, style.wave = 0.6f;
-        StrandSet hair = generate_hair(style);
+        hair = generate_hair(style);
         camera.yaw_deg = 25.0f, camera.pitch_deg = 8.0f;
         settings.width = 64, settings.height = 48, settings.background = false;
         settings.max_shades = 4, settings.quadrature_intervals = 8; // the most loop iterations a light
@@ -65,6 +66,7 @@ protected:
     Camera camera;
     RenderSettings settings;
     int passes = 0;
+    StrandSet hair;
 };
 
 TEST_F(LoopBudget, OneHundredTwentyEightLightsAddUp) {
@@ -81,6 +83,23 @@ TEST_F(LoopBudget, ReferenceDirectionsAddUp) {
     double r = ratio_of_copies(s, 2048);
     std::printf("[ budget   ] 2048 directions, 4 shades: %d passes, ratio %.6f\n", passes, r);
     EXPECT_NEAR(r, 1.0, 1e-4);
+}
+
+// With self-shadowing the reference marches the density once a direction (up to 64 steps more a direction).
+TEST_F(LoopBudget, ShadowedReferenceDirectionsAddUp) {
+    SelfShadowing shadowing;
+    ShadowOptions o;
+    o.enabled = true;
+    shadowing.update(hair, studio_lights(2), o);
+    renderer_->set_shadowing(&shadowing.volume(), &shadowing.grid(), o.extinction);
+    RenderSettings s = settings;
+    s.method = ShadingMethod::Reference, s.shadows = true;
+    s.reference_chunk = 100000;
+    double r = ratio_of_copies(s, 1024);
+    std::printf("[ budget   ] 1024 shadowed directions, 4 shades: %d passes, ratio %.6f\n", passes, r);
+    EXPECT_NEAR(r, 1.0, 1e-4);
+    // and one pass of them all is cut short: the budget is needed
+    if (ctx->info().renderer.find("llvmpipe") != std::string::npos) EXPECT_LT(ratio_of_copies(s, 1024, 1024), 0.99);
 }
 
 // The limit is real where it is meant to be guarded against: on llvmpipe, one pass of 128 lights is cut

@@ -1,0 +1,16 @@
+// Picking: the front strand ids of four MSAA samples a pixel (from u_first_sample) out of the visibility
+// target, -1 where a sample sees no hair or lies past the last sample (HairRenderer::strands_in_disc).
+uniform sampler2DMS u_visibility_tangent; // xyz tangent, w strand (-1: no hair)
+uniform int u_first_sample;
+uniform int u_samples;
+layout(location = 0) out vec4 o_ids;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 ids = vec4(-1.0);
+    for (int k = 0; k < 4; ++k) {
+        int s = u_first_sample + k;
+        if (s < u_samples) ids[k] = texelFetch(u_visibility_tangent, pixel, s).w;
+    }
+    o_ids = ids;
+}
