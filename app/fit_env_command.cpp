@@ -14,6 +14,7 @@
 #include "image/env_map.h"
 #include "image/image.h"
 #include "input_error.h"
+#include "io/atomic_file.h"
 #include "render/environment.h"
 #include "srbf/fit.h"
 
@@ -53,22 +54,6 @@ void check_destination(const std::string& flag, const std::string& path, const s
     if (!fs::is_directory(dir, ec)) throw InputError(flag + " " + path + ": the folder " + dir.string() + " does not exist");
     if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + path + ": the folder " + dir.string() + " is not writable");
     if (fs::is_directory(path, ec)) throw InputError(flag + " " + path + " is a folder");
-}
-
-// Writes to a temporary name beside `path` and renames it over `path` when complete.
-void write_text_atomically(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    bool ok;
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        ok = bool(out);
-    }
-    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw InputError("--out " + path + ": could not be written");
-    }
 }
 
 // "\rfit-env: optimise  40%" on stderr, a new line for each stage; at most one line per stage and 5%.
@@ -125,7 +110,7 @@ int run_fit_env(const FitEnvOptions& o) {
     }
     nlohmann::json j = lights_to_json(fit.lights);
     j["fit"] = fit_record(o, map, fo, fit);
-    write_text_atomically(o.out, j.dump(2) + "\n");
+    write_file_atomically(o.out, j.dump(2) + "\n", "--out");
 
     std::printf("fitted %d SRBF lights to %s (%dx%d) in %.2f s, %d iterations: radiance rel. L2 %.4f (%.4f at the "
                 "fitting resolution), diffuse %.4f, glossy %.4f\n",

@@ -12,6 +12,7 @@ add_library(hairshade_engine STATIC
   gpu/gl_context.cpp
   gpu/egl_context.cpp
   gpu/osmesa_context.cpp
+  io/atomic_file.cpp
   image/image.cpp
   image/env_map.cpp
   gpu/gl_program.cpp

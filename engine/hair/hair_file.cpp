@@ -2,7 +2,6 @@
 #include "hair/hair_file.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -16,6 +15,7 @@
 #include <unistd.h>
 
 #include "input_error.h"
+#include "io/atomic_file.h"
 
 namespace hairshade {
 
@@ -340,38 +340,12 @@ std::vector<unsigned char> encode_yuksel(const std::string& path, const StrandSe
     return out;
 }
 
-// "<dir>/.<name>.tmp-<pid>-<counter>.hair": the same folder, so that the rename is atomic.
-std::string temporary_sibling(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
-    const fs::path final_path(path);
-    const std::string name = "." + final_path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                             std::to_string(counter.fetch_add(1)) + final_path.extension().string();
-    return (final_path.parent_path() / name).string();
-}
-
 } // namespace
 
 void write_hair_file(const std::string& path, const StrandSet& hair) {
     if (lower_extension(path) != ".hair") fail_writing(path, "the name must end in .hair");
     const std::vector<unsigned char> bytes = encode_yuksel(path, hair);
-    const std::string tmp = temporary_sibling(path);
-    bool written = false;
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) fail_writing(path, "cannot create " + tmp + ": " + std::strerror(errno));
-        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-        out.close();
-        written = !out.fail();
-    }
-    if (!written) {
-        std::remove(tmp.c_str());
-        fail_writing(path, "writing " + tmp + " failed");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        fail_writing(path, "cannot rename the temporary file: " + why);
-    }
+    write_file_atomically(path, std::string(bytes.begin(), bytes.end()), "cannot write hair file");
 }
 
 } // namespace hairshade

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include <system_error>
 
 #include "input_error.h"
+#include "io/atomic_file.h"
 
 namespace hairshade {
 namespace {
@@ -140,37 +140,6 @@ std::vector<uint8_t> quantized_8bit(const std::vector<float>& pixels) {
     return bytes;
 }
 
-// "<dir>/.<name>.tmp-<pid>-<counter><ext>": same directory (so rename is atomic), same extension (so OIIO
-// picks the same format), hidden and unique per process and call.
-std::string temporary_sibling(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
-    const fs::path final_path(path);
-    const std::string name = "." + final_path.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                             std::to_string(counter.fetch_add(1)) + final_path.extension().string();
-    return (final_path.parent_path() / name).string();
-}
-
-// Removes the temporary file on every path out of write_image except a completed rename.
-class TemporaryFile {
-public:
-    explicit TemporaryFile(std::string path) : path_(std::move(path)) {}
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    ~TemporaryFile() {
-        if (!committed_) std::remove(path_.c_str());
-    }
-    const std::string& path() const { return path_; }
-    void commit_as(const std::string& final_path) {
-        if (std::rename(path_.c_str(), final_path.c_str()) != 0)
-            fail_writing(final_path, std::string("cannot rename the temporary file: ") + std::strerror(errno));
-        committed_ = true;
-    }
-
-private:
-    std::string path_;
-    bool committed_ = false;
-};
-
 void write_pixels(const std::string& final_path, const std::string& file, const Image& image, FileKind kind) {
     auto output = OIIO::ImageOutput::create(file);
     if (!output) fail_writing(final_path, OIIO::geterror());
@@ -246,7 +215,9 @@ void write_image(const std::string& path, const Image& image) {
     require_existing_directory(path);
     TemporaryFile temporary(temporary_sibling(path));
     write_pixels(path, temporary.path(), image, kind);
-    temporary.commit_as(path);
+    if (std::rename(temporary.path().c_str(), path.c_str()) != 0)
+        fail_writing(path, std::string("cannot rename the temporary file: ") + std::strerror(errno));
+    temporary.commit();
 }
 
 ImageComparison compare_images(const Image& actual, const Image& expected, float threshold, double allowed_fraction) {
@@ -301,6 +272,27 @@ RelativeDifference relative_difference(const Image& a, const Image& b) {
         diff += std::abs(d), base += std::abs(v), diff2 += d * d, base2 += v * v;
     }
     return {diff / std::max(base, 1e-30), std::sqrt(diff2 / std::max(base2, 1e-30))};
+}
+
+Image block_average(const Image& image, int b) {
+    if (b < 1) throw std::invalid_argument("block_average: the block size must be at least 1");
+    Image out(image.width / b, image.height / b, image.channels);
+    const float weight = 1.0f / float(b * b);
+    for (int y = 0; y < out.height * b; ++y)
+        for (int x = 0; x < out.width * b; ++x)
+            for (int c = 0; c < image.channels; ++c) out.at(x / b, y / b, c) += weight * image.at(x, y, c);
+    return out;
+}
+
+double covered_fraction(const Image& image) {
+    const size_t n = size_t(image.width) * image.height;
+    size_t covered = 0;
+    for (size_t i = 0; i < n; ++i) {
+        float sum = 0.0f;
+        for (int c = 0; c < image.channels; ++c) sum += image.pixels[i * image.channels + c];
+        if (sum > 0.0f) ++covered;
+    }
+    return n ? double(covered) / double(n) : 0.0;
 }
 
 } // namespace hairshade

@@ -65,4 +65,11 @@ RelativeDifference relative_difference(const Image& a, const Image& b);
 // failed comparison. Throws std::invalid_argument when the shapes differ.
 Image difference_image(const Image& a, const Image& b, float scale);
 
+// Means of b x b pixel blocks (the last partial row and column of blocks left out): the scale at which
+// a noisy image (a subset of strands, level of detail) is compared with another.
+Image block_average(const Image& image, int b);
+
+// The fraction of pixels with a positive sum over their channels (the hair's coverage with no background).
+double covered_fraction(const Image& image);
+
 } // namespace hairshade

@@ -15,22 +15,6 @@ using namespace hairshade;
 
 namespace {
 
-double covered_fraction(const Image& im) {
-    size_t covered = 0, n = size_t(im.width) * im.height;
-    for (size_t i = 0; i < n; ++i)
-        if (im.pixels[3 * i] + im.pixels[3 * i + 1] + im.pixels[3 * i + 2] > 0.0f) ++covered;
-    return double(covered) / double(n);
-}
-
-// Averages of b x b pixel blocks: the scale at which a subset of strands should look like all of them.
-Image block_average(const Image& im, int b) {
-    Image out(im.width / b, im.height / b, 3);
-    for (int y = 0; y < out.height * b; ++y)
-        for (int x = 0; x < out.width * b; ++x)
-            for (int c = 0; c < 3; ++c) out.at(x / b, y / b, c) += im.at(x, y, c) / float(b * b);
-    return out;
-}
-
 double image_sum(const Image& im) {
     double s = 0.0;
     for (float v : im.pixels) s += v;

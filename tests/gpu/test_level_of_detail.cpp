@@ -11,21 +11,6 @@
 namespace hairshade {
 namespace {
 
-double covered_fraction(const Image& im) {
-    size_t covered = 0, n = size_t(im.width) * im.height;
-    for (size_t i = 0; i < n; ++i)
-        if (im.pixels[3 * i] + im.pixels[3 * i + 1] + im.pixels[3 * i + 2] > 0.0f) ++covered;
-    return double(covered) / double(n);
-}
-
-Image block_average(const Image& im, int b) {
-    Image out(im.width / b, im.height / b, 3);
-    for (int y = 0; y < out.height * b; ++y)
-        for (int x = 0; x < out.width * b; ++x)
-            for (int c = 0; c < 3; ++c) out.at(x / b, y / b, c) += im.at(x, y, c) / float(b * b);
-    return out;
-}
-
 TEST(LevelOfDetail, ThinHairDrawsAWidenedSubsetWithTheSameCoverage) {
     std::unique_ptr<GlContext> ctx = create_headless_context(Backend::Auto);
     ProceduralHair spec;

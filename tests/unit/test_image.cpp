@@ -394,5 +394,19 @@ TEST_F(ImageGolden, DefaultFoldersFollowTheEnvironment) {
     EXPECT_EQ(default_golden_failure_dir(), std::string(HAIRSHADE_BINARY_DIR) + "/golden_failures");
 }
 
+TEST(ImageMeasures, BlockAverageAndCoveredFraction) {
+    Image im(5, 4, 3); // blocks of 2: 2 x 2 of them, the last column left out
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 5; ++x) im.at(x, y, 1) = float(x + 10 * y);
+    Image b = block_average(im, 2);
+    ASSERT_EQ(b.width, 2);
+    ASSERT_EQ(b.height, 2);
+    EXPECT_FLOAT_EQ(b.at(0, 0, 1), (0.0f + 1.0f + 10.0f + 11.0f) / 4.0f);
+    EXPECT_FLOAT_EQ(b.at(1, 1, 1), (22.0f + 23.0f + 32.0f + 33.0f) / 4.0f);
+    EXPECT_FLOAT_EQ(b.at(1, 1, 0), 0.0f);
+    EXPECT_DOUBLE_EQ(covered_fraction(im), 19.0 / 20.0); // only (0, 0) is 0 in every channel
+    EXPECT_THROW(block_average(im, 0), std::invalid_argument);
+}
+
 } // namespace
 } // namespace hairshade
