@@ -1,9 +1,31 @@
-# The hairshade executable: subcommands over the engine.
+# The hairshade executable: subcommands over the engine, and the editor (GLFW + Dear ImGui, app/editor/).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
 add_executable(hairshade
   main.cpp
   eval_command.cpp
   fit_env_command.cpp
   glfw_context.cpp
   render_command.cpp
+  edit_command.cpp
+  editor/appearance.cpp
+  editor/brush.cpp
+  editor/editor.cpp
+  editor/editor_frame.cpp
+  editor/editor_scene.cpp
+  editor/editor_window.cpp
+  editor/false_colour.cpp
+  editor/image_texture.cpp
+  editor/imgui_session.cpp
+  editor/melanin.cpp
+  editor/orbit_controls.cpp
+  editor/panel.cpp
+  editor/presets.cpp
+  editor/scene_parts.cpp
+  editor/script.cpp
+  editor/script_runner.cpp
+  editor/viewport_input.cpp
+  editor/window_capture.cpp
 )
-target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11 glfw)
+target_include_directories(hairshade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11 glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})

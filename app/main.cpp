@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "edit_command.h"
 #include "eval_command.h"
 #include "fit_env_command.h"
 #include "input_error.h"
@@ -51,6 +52,11 @@ int main(int argc, char** argv) {
     hairshade::FitEnvOptions fit_env_options;
     CLI::App* fit_env = hairshade::add_fit_env_command(app, fit_env_options);
 
+    // the editor: `hairshade edit [options]`, or `hairshade [options]` with no subcommand
+    hairshade::EditOptions edit_options;
+    hairshade::add_edit_command(app, edit_options);
+    hairshade::add_edit_options(app, edit_options);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -67,8 +73,8 @@ int main(int argc, char** argv) {
         if (*params) return list_params();
         if (*render) return hairshade::run_render(render_options);
         if (*fit_env) return hairshade::run_fit_env(fit_env_options);
-        std::cerr << "hairshade: the editor is not built yet; use a subcommand (render, fit-env, eval, params)\n" << app.help();
-        return 2;
+        return hairshade::run_edit(edit_options); // `edit`, or no subcommand
+
     } catch (const hairshade::InputError& e) {
         std::cerr << "hairshade: " << e.what() << "\n";
         return 2;

@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libbenchmark-dev glslang-tools
   libopenimageio-dev libopenexr-dev libceres-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libosmesa6-dev python3-glad
-  libglfw3-dev xvfb xauth
+  libglfw3-dev libimgui-dev libstb-dev xvfb xauth
 )
 # The report scripts (not the tests) also plot with matplotlib.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then

@@ -34,6 +34,7 @@ add_executable(hairshade_tests
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
+  cli/test_editor.cpp
 )
 target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(hairshade_tests PRIVATE

@@ -1,0 +1,321 @@
+// Editor: construction, the appearance and its undo, `set`, the camera and the view settings.
+#include "editor.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "input_error.h"
+#include "orbit_controls.h"
+#include "presets.h"
+#include "render/scene_upload.h"
+#include "scene/params_json.h"
+#include "scene_parts.h"
+
+namespace hairshade {
+
+const char* debug_view_name(DebugView v) {
+    switch (v) {
+    case DebugView::Shaded: return "shaded";
+    case DebugView::LobeR: return "R";
+    case DebugView::LobeTT: return "TT";
+    case DebugView::LobeTRT: return "TRT";
+    case DebugView::Transmittance: return "transmittance";
+    case DebugView::Error: return "error";
+    }
+    return "shaded";
+}
+
+DebugView parse_debug_view(const std::string& name) {
+    for (DebugView v : {DebugView::Shaded, DebugView::LobeR, DebugView::LobeTT, DebugView::LobeTRT, DebugView::Transmittance,
+                        DebugView::Error})
+        if (name == debug_view_name(v)) return v;
+    throw InputError("unknown view '" + name + "' (known: shaded, R, TT, TRT, transmittance, error)");
+}
+
+namespace {
+
+const char* tone_curve_name(int curve) {
+    for (const char* name : {"clamp", "reinhard", "aces"})
+        if (parse_tone_curve(name) == curve) return name;
+    return "aces";
+}
+
+} // namespace
+
+Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale)
+    : json_(std::move(scene_json)), base_dir_(std::move(base_dir)) {
+    set_viewport_scale(viewport_scale);
+    FitProgressFn fit_progress = [last = std::string()](const std::string& stage, double f) mutable {
+        std::string now = stage + std::to_string(int(10.0 * f));
+        if (now == last) return;
+        last = now;
+        std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%%s", stage.c_str(), int(100.0 * f), f >= 1.0 && stage == "measure" ? "\n" : "");
+    };
+    scene_ = build_scene(json_, base_dir_, fit_progress);
+    for (const std::string& w : scene_.warnings) note("warning: " + w);
+    settings_ = scene_.render;
+    shadows_ = scene_.shadows;
+    camera_ = scene_.camera;
+    if (settings_.view == RenderView::Transmittance) view_ = DebugView::Transmittance;
+    live_.params = scene_.params;
+    live_.exposure = scene_.render.exposure;
+    live_.lobe_gains = scene_.render.lobe_gains;
+    live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
+    committed_ = live_;
+    fitted_lights_ = scene_.lights;
+    if (scene_.environment) {
+        rotation_deg_ = fitted_rotation_ = scene_.environment->rotation_deg;
+        unrotated_map_ = scene_.environment;
+    }
+    upload_scene(renderer_, scene_);
+    uploaded_modifiers_ = live_.modifiers;
+    if (scene_.render.method == ShadingMethod::Reference) reference_version_ = light_version_, reference_count_ = settings_.reference_directions;
+    if (shadows_.enabled) restart_shadows();
+}
+
+Editor::~Editor() = default;
+
+void Editor::note(const std::string& message) {
+    std::fprintf(stderr, "hairshade edit: %s\n", message.c_str());
+    messages_.push_back(message);
+    if (messages_.size() > 50) messages_.erase(messages_.begin());
+}
+
+void Editor::mark_dirty(bool edit) {
+    dirty_ = true;
+    ++image_version_;
+    if (edit && !edit_pending_) edit_pending_ = std::chrono::steady_clock::now();
+}
+
+// ---- appearance and undo
+
+void Editor::edit_appearance(const Appearance& a) {
+    validate(a.params);
+    if (!(std::abs(a.exposure) <= 30.0f)) throw InputError("exposure must be within -30 .. 30 stops");
+    for (int k = 0; k < 3; ++k)
+        if (!(a.lobe_gains[k] >= 0.0f && a.lobe_gains[k] <= 100.0f)) throw InputError("lobe gains must be within 0 .. 100");
+    if (!a.modifiers || a.modifiers->size() != scene_.hair.strand_count())
+        throw InputError("the modifiers do not match the hair's strands");
+    if (a == live_) return;
+    live_ = a;
+    mark_dirty();
+}
+
+void Editor::commit_edit() {
+    if (live_ == committed_ || stroke_) return;
+    history_.record(committed_);
+    committed_ = live_;
+}
+
+bool Editor::undo() {
+    if (stroke_) end_stroke();
+    commit_edit();
+    std::optional<Appearance> s = history_.undo(live_);
+    if (!s) return false;
+    live_ = committed_ = *s;
+    mark_dirty();
+    return true;
+}
+
+bool Editor::redo() {
+    if (stroke_) end_stroke();
+    commit_edit();
+    std::optional<Appearance> s = history_.redo(live_);
+    if (!s) return false;
+    live_ = committed_ = *s;
+    mark_dirty();
+    return true;
+}
+
+void Editor::set_melanin(const Melanin& m) {
+    if (!(m.eumelanin >= 0.0 && m.pheomelanin >= 0.0)) throw InputError("melanin concentrations must not be negative");
+    Appearance a = live_;
+    a.params.sigma_a = sigma_a_from_melanin(m);
+    edit_appearance(a);
+}
+
+void Editor::apply_appearance_to_renderer() {
+    renderer_.set_params(live_.params); // uniforms only
+    if (modifiers_changed_ || uploaded_modifiers_ != live_.modifiers) {
+        renderer_.set_strand_modifiers(*live_.modifiers);
+        uploaded_modifiers_ = live_.modifiers;
+        modifiers_changed_ = false;
+    }
+}
+
+// ---- set: parameters and scene keys
+
+nlohmann::json Editor::json_now() const {
+    nlohmann::json j = json_;
+    j["params"] = params_to_json(live_.params);
+    nlohmann::json& r = j["render"];
+    if (!r.is_object()) r = nlohmann::json::object();
+    r["exposure"] = live_.exposure;
+    r["lobe_gains"] = {live_.lobe_gains.x, live_.lobe_gains.y, live_.lobe_gains.z};
+    r["method"] = method_name(settings_.method);
+    r["samples"] = settings_.samples;
+    r["max_shades"] = settings_.max_shades;
+    r["quadrature_intervals"] = settings_.quadrature_intervals;
+    r["tone_curve"] = tone_curve_name(settings_.tone_curve);
+    r["background"] = settings_.background;
+    r["width_scale"] = settings_.width_scale;
+    r["reference_directions"] = settings_.reference_directions;
+    r["view"] = view_ == DebugView::Transmittance ? "transmittance" : "shaded";
+    nlohmann::json& sh = j["shadows"];
+    if (!sh.is_object()) sh = nlohmann::json::object();
+    sh["enabled"] = shadows_.enabled;
+    sh["extinction"] = shadows_.extinction;
+    nlohmann::json& c = j["camera"];
+    c = nlohmann::json::object();
+    c["yaw_deg"] = camera_.yaw_deg;
+    c["pitch_deg"] = camera_.pitch_deg;
+    c["distance"] = camera_.distance;
+    c["target"] = {camera_.target.x, camera_.target.y, camera_.target.z};
+    c["fov_deg"] = camera_.fov_deg;
+    c["orthographic"] = camera_.orthographic;
+    c["ortho_height"] = camera_.ortho_height;
+    if (scene_.environment && j["lights"].is_object()) j["lights"]["rotation_deg"] = rotation_deg_;
+    return j;
+}
+
+void Editor::apply_view_part(const Scene& v, bool camera_changed) {
+    Appearance a = live_;
+    a.exposure = v.render.exposure;
+    a.lobe_gains = v.render.lobe_gains;
+    edit_appearance(a);
+    settings_ = v.render;
+    if (v.render.view == RenderView::Transmittance) view_ = DebugView::Transmittance;
+    else if (view_ == DebugView::Transmittance) view_ = DebugView::Shaded;
+    if (camera_changed) {
+        float near_plane = camera_.near_plane, far_plane = camera_.far_plane;
+        camera_ = v.camera;
+        camera_.near_plane = near_plane, camera_.far_plane = far_plane;
+        auto_framed_ = false;
+        if (v.frame_camera) frame_hair();
+    }
+    bool shadows_changed = v.shadows.enabled != shadows_.enabled || v.shadows.extinction != shadows_.extinction ||
+                           v.shadows.resolution != shadows_.resolution;
+    shadows_ = v.shadows;
+    if (shadows_changed && shadows_.enabled) restart_shadows();
+    mark_dirty();
+}
+
+void Editor::set(const std::string& assignment) {
+    nlohmann::json j = json_now();
+    apply_override(j, assignment);
+    size_t eq = assignment.find('='), dot = assignment.find('.');
+    std::string section = dot == std::string::npos || dot > eq ? "params" : assignment.substr(0, dot);
+    if (section == "params") {
+        Appearance a = live_;
+        a.params = params_from_json(j["params"]);
+        edit_appearance(a);
+        commit_edit();
+    } else if (section == "render" || section == "camera" || section == "shadows") {
+        apply_view_part(build_view_part(j, base_dir_), section == "camera");
+        commit_edit();
+    } else if (section == "hair") {
+        Scene h = build_hair_part(j, base_dir_);
+        replace_hair(std::move(h), j["hair"]);
+    } else if (section == "lights") {
+        start_lights(j); // the scene's lights key follows when the new lights arrive
+        return;
+    } else if (section != "description") {
+        throw InputError("--set " + assignment + ": the editor does not set '" + section + "'");
+    }
+    json_ = j;
+}
+
+// ---- camera and view
+
+void Editor::orbit(float yaw_deg, float pitch_deg) {
+    if (!std::isfinite(yaw_deg) || !std::isfinite(pitch_deg)) throw InputError("orbit angles must be finite");
+    orbit_camera(camera_, yaw_deg, pitch_deg);
+    auto_framed_ = false;
+    mark_dirty();
+}
+
+void Editor::zoom(float factor) {
+    if (!(factor > 0.0f) || !std::isfinite(factor)) throw InputError("zoom factor must be positive");
+    zoom_camera(camera_, factor);
+    auto_framed_ = false;
+    mark_dirty();
+}
+
+void Editor::pan(float dx_px, float dy_px) {
+    if (!std::isfinite(dx_px) || !std::isfinite(dy_px)) throw InputError("pan offsets must be finite");
+    pan_camera(camera_, dx_px, dy_px, float(viewport_.height));
+    auto_framed_ = false;
+    mark_dirty();
+}
+
+void Editor::frame_hair() {
+    frame_pending_ = true;
+    mark_dirty();
+}
+
+void Editor::set_view(DebugView v) {
+    if (v == DebugView::Transmittance && !shadows_.enabled) {
+        note("the transmittance view needs self-shadowing: turned on");
+        set_shadows(true);
+    }
+    if (v == DebugView::Error && settings_.method != ShadingMethod::Xu) set_method(ShadingMethod::Xu);
+    if (v == view_) return;
+    view_ = v;
+    mark_dirty();
+}
+
+void Editor::settings_changed() {
+    if (settings_.samples < 1 || settings_.samples > 32) throw InputError("samples must be 1 .. 32");
+    if (settings_.max_shades < 1 || settings_.max_shades > 32) throw InputError("shades must be 1 .. 32");
+    if (settings_.quadrature_intervals < 2 || settings_.quadrature_intervals > 8) throw InputError("m must be 2 .. 8");
+    if (settings_.reference_directions < 6 || settings_.reference_directions > 1572864)
+        throw InputError("reference directions must be 6 .. 1572864");
+    if (!(settings_.width_scale > 0.0f && settings_.width_scale <= 100.0f)) throw InputError("width scale must be in (0, 100]");
+    mark_dirty();
+}
+
+void Editor::set_method(ShadingMethod m) {
+    if (m == settings_.method) return;
+    settings_.method = m;
+    if (m == ShadingMethod::Reference && view_ == DebugView::Error) view_ = DebugView::Shaded;
+    mark_dirty();
+}
+
+void Editor::set_viewport(const ViewportRect& r) {
+    ViewportRect c = r;
+    c.width = std::max(1, c.width), c.height = std::max(1, c.height);
+    if (c.x == viewport_.x && c.y == viewport_.y && c.width == viewport_.width && c.height == viewport_.height) return;
+    bool resized = c.width != viewport_.width || c.height != viewport_.height;
+    viewport_ = c;
+    if (resized && auto_framed_) frame_pending_ = true;
+    if (resized) mark_dirty(false);
+}
+
+void Editor::set_viewport_scale(float s) {
+    if (!(s >= 0.05f && s <= 1.0f)) throw InputError("viewport scale must be within 0.05 .. 1 (got " + std::to_string(s) + ")");
+    if (s == viewport_scale_) return;
+    viewport_scale_ = s;
+    mark_dirty(false);
+}
+
+void Editor::set_preview(bool on) {
+    if (on == preview_) return;
+    preview_ = on;
+    if (!on && report_.preview) mark_dirty(false); // the full-resolution frame after the drag
+}
+
+// ---- presets
+
+void Editor::save_preset(const std::string& path) {
+    hairshade::save_preset(path, live_);
+    note("saved preset " + path);
+}
+
+void Editor::load_preset(const std::string& path) {
+    Appearance a = hairshade::load_preset(path, live_);
+    edit_appearance(a);
+    commit_edit();
+    note("loaded preset " + path);
+}
+
+} // namespace hairshade

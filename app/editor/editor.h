@@ -1,0 +1,242 @@
+// The editor's document and its actions: scene, appearance with undo, camera, lights and shadows computed
+// in the background, painting, presets, screenshots, and the viewport's render. No windowing or ImGui here:
+// the loop (editor_loop.cpp) feeds it input and shows what it renders; the panel and scripts call its actions.
+#pragma once
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <nlohmann/json.hpp>
+
+#include "appearance.h"
+#include "background_job.h"
+#include "brush.h"
+#include "image_texture.h"
+#include "melanin.h"
+#include "render/hair_renderer.h"
+#include "render/self_shadowing.h"
+#include "scene/scene.h"
+#include "undo_history.h"
+
+namespace hairshade {
+
+// What the viewport shows: the shaded hair, one lobe alone, the self-shadowing transmittance, or xu's
+// per-pixel relative difference from the reference in false colour.
+enum class DebugView { Shaded, LobeR, LobeTT, LobeTRT, Transmittance, Error };
+const char* debug_view_name(DebugView v); // "shaded", "R", "TT", "TRT", "transmittance", "error"
+DebugView parse_debug_view(const std::string& name); // InputError for anything else
+
+// Thrown by a RenderProgress to stop a long render (the reference); the editor keeps its last image.
+struct RenderCancelled : std::runtime_error {
+    RenderCancelled() : std::runtime_error("render cancelled") {}
+};
+// Called during a long render with what runs and its fraction done; may throw RenderCancelled.
+using RenderProgress = std::function<void(const std::string& what, double fraction)>;
+
+// Where the viewport is in the window, in window pixels (y down).
+struct ViewportRect {
+    int x = 0, y = 0, width = 1, height = 1;
+};
+
+struct FrameReport {
+    FrameStats stats;
+    int width = 0, height = 0; // the frame's pixels
+    bool preview = false;      // rendered at the reduced preview scale (a camera or slider drag)
+    double latency_ms = -1.0;  // from the earliest edit the frame shows to its swap; < 0: none measured yet
+    double frame_ms() const { return stats.gpu_timed ? stats.gpu_ms : stats.wall_ms; }
+};
+
+class Editor {
+public:
+    // Builds the scene (fitting its lights through the cache, progress on stderr) and uploads it. Needs a
+    // current GL 4.3 context. Throws InputError for a bad scene.
+    Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale);
+    ~Editor();
+
+    // ---- the appearance (undoable)
+    const Appearance& appearance() const { return live_; }
+    // A live change (a slider being dragged): shown in the next frame; one undo step once committed.
+    void edit_appearance(const Appearance& a);
+    // Makes the live change one undo step (a widget released, a stroke ended, a script action done).
+    void commit_edit();
+    bool undo();
+    bool redo();
+    size_t undo_count() const { return history_.undo_count(); }
+    size_t redo_count() const { return history_.redo_count(); }
+    void set_melanin(const Melanin& m); // sets sigma_a (a live edit)
+
+    // "eta=1.6", "sigma_a=0.3,0.5,1.2", or a scene key as `render --set` takes it ("render.samples=1",
+    // "camera.yaw_deg=30", "lights.count=8", "shadows.enabled=true", "hair.procedural.style=curly").
+    // Nothing changes when it throws InputError.
+    void set(const std::string& assignment);
+
+    // ---- view
+    const Camera& camera() const { return camera_; }
+    void orbit(float yaw_deg, float pitch_deg);
+    void zoom(float factor);
+    void pan(float dx_px, float dy_px); // window pixels
+    void frame_hair(); // at the next frame, for the viewport's aspect then
+    DebugView view() const { return view_; }
+    void set_view(DebugView v); // the transmittance view turns shadowing on
+    // The settings the panel edits in place (method, samples, shades, m, tone curve, background, width,
+    // reference directions); call settings_changed() after. Size, exposure, gains, shadows are the editor's.
+    RenderSettings& settings() { return settings_; }
+    void settings_changed();
+    void set_method(ShadingMethod m);
+    void set_viewport(const ViewportRect& r);
+    const ViewportRect& viewport() const { return viewport_; }
+    float viewport_scale() const { return viewport_scale_; }
+    void set_viewport_scale(float s); // 0.05 .. 1
+    void set_preview(bool on);        // half the viewport scale (while the camera or a slider is dragged)
+    float error_full_scale() const { return error_full_scale_; }
+    void set_error_full_scale(float s); // top of the error view's colour ramp (relative difference), 0.001 .. 10
+
+    // ---- lights, environment, hair, shadows
+    int light_count() const { return int(scene_.lights.size()); }
+    bool lights_from_map() const { return bool(scene_.environment); }
+    bool lights_adjustable() const; // a map or the studio preset (not a fixed list)
+    void request_light_count(int n); // refit in the background (a preset: at once)
+    std::string environment_path() const;
+    void set_environment_map(const std::string& path); // loaded and fitted in the background
+    float environment_rotation() const { return rotation_deg_; }
+    void set_environment_rotation(float deg); // the lights turn with the map at once: no refit
+    void load_hair(const nlohmann::json& hair); // a scene's "hair" object; new strands clear the undo history
+    const std::string& hair_description() const { return scene_.hair_description; }
+    nlohmann::json hair_json() const { return json_.value("hair", nlohmann::json::object()); }
+    const std::string& lights_description() const { return scene_.lights_description; }
+    const ShadowOptions& shadows() const { return shadows_; }
+    void set_shadows(bool on);
+    void set_shadow_extinction(float sigma);
+    bool shadows_in_use() const; // this frame is shadowed
+
+    void poll_jobs();  // hands finished background work to the renderer (GL thread)
+    bool busy() const; // a refit or a shadow computation runs
+    // The running jobs, one line each, with their fractions done.
+    struct JobLine {
+        std::string text;
+        double fraction;
+    };
+    std::vector<JobLine> job_lines() const;
+
+    // ---- painting
+    Brush brush;
+    bool paint_mode = false;
+    void begin_stroke(glm::vec2 window_px);
+    void continue_stroke(glm::vec2 window_px);
+    void end_stroke(); // commits the stroke as one undo step
+    bool stroking() const { return bool(stroke_); }
+    // A whole stroke through window points with brush `b` (scripts): one undo step. Throws InputError for
+    // a bad brush. Returns the number of strands painted.
+    size_t paint_stroke(const std::vector<glm::vec2>& window_points, const Brush& b);
+    size_t painted_last() const { return painted_last_; }
+
+    // ---- files
+    void save_preset(const std::string& path);
+    void load_preset(const std::string& path);
+    // Renders the current view offscreen at width x height (no panel) to .png (display) or .exr (linear).
+    void screenshot(const std::string& path, int width, int height, const RenderProgress& progress);
+
+    // ---- the frame
+    bool needs_render() const { return dirty_; }
+    // Renders the viewport when needed (throws RenderCancelled through from `progress`; InputError for a
+    // frame the settings do not allow, e.g. a GL limit).
+    void render_viewport(const RenderProgress& progress);
+    const ImageTexture& viewport_image() const { return texture_; }
+    // The loop swapped the frame that render_viewport made: closes the latency measurement.
+    void frame_shown(std::chrono::steady_clock::time_point when);
+    const FrameReport& last_frame() const { return report_; }
+    std::string status_line() const;
+    double reference_l1() const { return error_l1_; } // the error view's relative L1 (< 0: not shown)
+    double reference_worst() const { return error_worst_; }
+
+    // ---- messages for the panel (also printed on stderr)
+    void note(const std::string& message);
+    const std::vector<std::string>& messages() const { return messages_; }
+    void clear_messages() { messages_.clear(); }
+
+    const Scene& scene() const { return scene_; }
+    HairRenderer& renderer() { return renderer_; }
+
+private:
+    // What a lights job gives back: the lights part of a scene, and the rotation it was fitted at.
+    struct LightResult {
+        Scene lights;
+        float rotation_deg = 0.0f;
+        nlohmann::json lights_json; // the scene's "lights" that gave them
+    };
+    void mark_dirty(bool edit = true);
+    void apply_appearance_to_renderer();
+    nlohmann::json json_now() const; // the scene JSON with the live state written back
+    void apply_view_part(const Scene& v, bool camera_changed);
+    void replace_hair(Scene&& h, const nlohmann::json& hair_json);
+    void start_lights(const nlohmann::json& j);
+    void apply_lights(Scene&& l, float fitted_rotation);
+    void show_rotated_lights();
+    void restart_shadows();
+    void ensure_reference_directions();
+    void resolve_framing(); // a pending frame_hair, for the viewport as it is now
+    RenderSettings frame_settings(int width, int height) const;
+    struct Rendered {
+        Image display, linear;
+        FrameStats stats;
+    };
+    Rendered render_view(const RenderSettings& s, const RenderProgress& progress, bool for_viewport);
+    std::vector<uint32_t> strands_under(glm::vec2 window_px, float radius_window_px);
+
+    nlohmann::json json_;
+    std::string base_dir_;
+    Scene scene_;
+    HairRenderer renderer_;
+    RenderSettings settings_;
+    ShadowOptions shadows_;
+    Camera camera_;
+    DebugView view_ = DebugView::Shaded;
+    ViewportRect viewport_;
+    float viewport_scale_ = 0.5f;
+    bool preview_ = false;
+
+    Appearance live_, committed_;
+    UndoHistory<Appearance> history_;
+    std::shared_ptr<const std::vector<glm::vec4>> uploaded_modifiers_;
+    bool modifiers_changed_ = false;
+    std::shared_ptr<std::vector<glm::vec4>> stroke_;
+    glm::vec2 stroke_last_{0.0f};
+    size_t painted_last_ = 0;
+
+    // lights as fitted (at fitted_rotation_) and the rotation shown
+    std::vector<SrbfLight> fitted_lights_;
+    float fitted_rotation_ = 0.0f, rotation_deg_ = 0.0f;
+    std::shared_ptr<const EnvironmentMap> unrotated_map_;
+    std::unique_ptr<BackgroundJob<LightResult>> light_job_;
+    std::optional<nlohmann::json> pending_lights_;
+    int hair_version_ = 0, light_version_ = 0;
+
+    std::shared_ptr<SelfShadowing> shadowing_; // idle: the job takes it and gives it back
+    std::unique_ptr<BackgroundJob<std::shared_ptr<SelfShadowing>>> shadow_job_;
+    bool shadow_restart_ = false;
+    bool shadow_uploaded_ = false;
+    size_t shadow_lights_ = 0;
+
+    int reference_version_ = -1, reference_count_ = 0;
+    int image_version_ = 0;
+    int error_reference_version_ = -1;
+    Image error_reference_;
+    double error_l1_ = -1.0, error_worst_ = 0.0;
+    float error_full_scale_ = 0.2f;
+
+    ImageTexture texture_;
+    bool dirty_ = true;
+    bool frame_pending_ = false;
+    bool auto_framed_ = false; // framed and not moved since: a viewport of another shape frames again
+    bool frame_stale_ = false; // the renderer's targets hold another size's frame (a screenshot)
+    std::optional<std::chrono::steady_clock::time_point> edit_pending_, edit_in_frame_;
+    FrameReport report_;
+    std::vector<std::string> messages_;
+};
+
+} // namespace hairshade

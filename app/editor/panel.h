@@ -1,0 +1,47 @@
+// The ImGui panel: every control of the editor, in collapsible sections; heavy actions are queued for the loop.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "editor.h"
+#include "melanin.h"
+
+namespace hairshade {
+
+// Work the panel asks for that must run outside the ImGui frame (it renders, or reads files).
+using PanelCommand = std::function<void()>;
+
+class Panel {
+public:
+    static constexpr float kWidth = 390.0f;
+
+    explicit Panel(Editor& editor);
+    // Draws the panel at the window's left (height: the window's less the status line). Cheap edits go to
+    // the editor at once; file and render work goes to `commands`.
+    void draw(float window_height, float status_height, std::vector<PanelCommand>& commands, const RenderProgress& progress);
+
+private:
+    void fibre_section();
+    void lobes_and_views_section();
+    void rendering_section();
+    void lights_section(std::vector<PanelCommand>& commands);
+    void hair_section(std::vector<PanelCommand>& commands);
+    void paint_section();
+    void files_section(std::vector<PanelCommand>& commands, const RenderProgress& progress);
+    void messages_section();
+    void edit(const std::function<void(Appearance&)>& change); // a live appearance edit, errors to messages
+    void guarded(const std::function<void()>& action);          // an action whose errors go to messages
+
+    Editor& editor_;
+    Melanin melanin_;
+    bool melanin_synced_ = false;
+    int light_count_ = 0;
+    float rotation_ = 0.0f;
+    std::string env_path_, hair_path_, preset_path_ = "preset.json", screenshot_path_ = "screenshot.png";
+    int screenshot_size_[2] = {1280, 960};
+    int style_ = 0, strands_ = 2000, segments_ = 27;
+    Melanin brush_melanin_{3.0, 0.0};
+};
+
+} // namespace hairshade
