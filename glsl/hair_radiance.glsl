@@ -7,14 +7,13 @@
 #include "hs_shading.glsl"
 #include "hs_density_gl.glsl"
 #include "hs_srbf.glsl"
+#include "hs_display.glsl"
 
 uniform HsFiber u_fiber;   // the scene's parameters, radians
 uniform vec3 u_lobe_gains; // R, TT, TRT
 uniform int u_shadows;     // 1: self-shadowing (Ren et al. 2010's effective transmittance)
 uniform int u_view;        // 0: the shaded hair; 1: the transmittance alone (light-power weighted mean)
 uniform float u_inverse_power; // view 1: 1 / (sum of the lights' (or directions') luminance power)
-
-float hs_luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 HsFiber hs_fiber_of(int strand) { return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers); }
 HsFrame hs_frame_of(int strand, vec3 tangent) { return hs_fiber_frame(tangent, hs_strands[strand].major_axis.xyz); }

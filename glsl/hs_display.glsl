@@ -4,6 +4,10 @@
 #define HS_DISPLAY_GLSL
 #include "hs_common.glsl"
 
+// Rec. 709 luminance of linear RGB (the weight of a light or a direction in the transmittance view, the
+// error view's measure).
+float hs_luminance(vec3 c) { return dot(c, vec3(0.2126f, 0.7152f, 0.0722f)); }
+
 const int HS_TONEMAP_CLAMP = 0;    // linear, clipped at 1
 const int HS_TONEMAP_REINHARD = 1; // x / (1 + x)
 const int HS_TONEMAP_ACES = 2;     // Narkowicz's 2015 rational fit of the ACES reference curve

@@ -98,7 +98,6 @@ public:
 
     // ---- lights, environment, hair, shadows
     int light_count() const { return int(scene_.lights.size()); }
-    bool lights_from_map() const { return bool(scene_.environment); }
     bool lights_adjustable() const; // a map or the studio preset (not a fixed list)
     void request_light_count(int n); // refit in the background (a preset: at once)
     std::string environment_path() const;
@@ -214,7 +213,7 @@ private:
     std::shared_ptr<const EnvironmentMap> unrotated_map_;
     std::unique_ptr<BackgroundJob<LightResult>> light_job_;
     std::optional<nlohmann::json> pending_lights_;
-    int hair_version_ = 0, light_version_ = 0;
+    int light_version_ = 0;
 
     std::shared_ptr<SelfShadowing> shadowing_; // idle: the job takes it and gives it back
     std::unique_ptr<BackgroundJob<std::shared_ptr<SelfShadowing>>> shadow_job_;

@@ -8,6 +8,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "orbit_controls.h"
+#include "render/scene_upload.h"
 
 namespace hairshade {
 
@@ -55,11 +56,7 @@ RenderSettings Editor::frame_settings(int width, int height) const {
 
 void Editor::ensure_reference_directions() {
     if (reference_version_ == light_version_ && reference_count_ == settings_.reference_directions) return;
-    if (scene_.environment)
-        renderer_.set_reference_directions(cube_directions(*scene_.environment, settings_.reference_directions));
-    else
-        renderer_.set_reference_directions(cube_directions([&](const glm::vec3& w) { return srbf_radiance(scene_.lights, w); },
-                                                           settings_.reference_directions));
+    renderer_.set_reference_directions(reference_directions(scene_, settings_.reference_directions));
     reference_version_ = light_version_;
     reference_count_ = settings_.reference_directions;
 }
@@ -75,7 +72,7 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const RenderProgre
     if (!error_view_now) {
         out.stats = renderer_.render(camera_, s, reference_progress);
         out.display = renderer_.read_display();
-        out.linear = renderer_.read_linear();
+        if (!for_viewport) out.linear = renderer_.read_linear(); // the viewport shows the display image only
         if (for_viewport) error_l1_ = -1.0;
         return out;
     }
@@ -83,22 +80,21 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const RenderProgre
     RenderSettings xu = s, reference = s;
     xu.method = ShadingMethod::Xu, xu.background = false;
     reference.method = ShadingMethod::Reference, reference.background = false;
-    Image ref;
     // the viewport's reference serves a screenshot of the same size too (same camera, same state)
     bool cached = error_reference_version_ == image_version_ && error_reference_.width == s.width &&
                   error_reference_.height == s.height;
-    if (cached) {
-        ref = error_reference_;
-    } else {
+    Image fresh;
+    if (!cached) {
         renderer_.render(camera_, reference, reference_progress);
-        ref = renderer_.read_linear();
+        fresh = renderer_.read_linear();
     }
+    const Image& ref = cached ? error_reference_ : fresh;
     out.stats = renderer_.render(camera_, xu);
     out.linear = renderer_.read_linear();
     ErrorView ev = error_view(out.linear, ref, error_full_scale_);
     out.display = ev.colours;
     if (for_viewport) {
-        error_reference_ = ref;
+        if (!cached) error_reference_ = std::move(fresh);
         error_reference_version_ = image_version_;
         error_l1_ = ev.hair_l1;
         error_worst_ = ev.worst;

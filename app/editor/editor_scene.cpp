@@ -17,11 +17,6 @@ float lights_rotation_in(const nlohmann::json& j) {
     return r.is_number() ? r.get<float>() : 0.0f;
 }
 
-glm::vec3 rotate_about_y(const glm::vec3& d, float degrees) {
-    const double a = double(degrees) * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
-    return glm::vec3(float(c * d.x + s * d.z), d.y, float(-s * d.x + c * d.z));
-}
-
 std::string absolute(const std::string& path) {
     return path.empty() || path[0] == '/' ? path : std::filesystem::absolute(path).lexically_normal().string();
 }
@@ -151,7 +146,6 @@ void Editor::replace_hair(Scene&& h, const nlohmann::json& hair_json) {
     committed_ = live_;
     if (history_.undo_count() + history_.redo_count() > 0) note("new hair: the undo history was cleared (its strokes were on the old strands)");
     history_.clear();
-    ++hair_version_;
     shadow_uploaded_ = false; // the old hair's shadows: unshadowed until the new ones are computed
     frame_hair();
     if (shadows_.enabled) restart_shadows();

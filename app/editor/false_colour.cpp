@@ -5,12 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glsl_mirror.h"
+
 namespace hairshade {
 
 namespace {
 
 float luminance(const Image& im, int x, int y) {
-    return 0.2126f * im.at(x, y, 0) + 0.7152f * im.at(x, y, 1) + 0.0722f * im.at(x, y, 2);
+    return sl::hs_luminance(glm::vec3(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2)));
 }
 
 bool black(const Image& im, int x, int y) { return im.at(x, y, 0) == 0.0f && im.at(x, y, 1) == 0.0f && im.at(x, y, 2) == 0.0f; }

@@ -227,7 +227,9 @@ void Panel::lights_section(std::vector<PanelCommand>& commands) {
         commands.push_back([this, path] { editor_.set_environment_map(path); });
     }
     if (!ImGui::IsAnyItemActive()) rotation_ = editor_.environment_rotation();
-    if (ImGui::SliderFloat("rotation", &rotation_, -180.0f, 180.0f, "%.1f deg")) guarded([&] { editor_.set_environment_rotation(rotation_); });
+    // applied when released, like the extinction: each change re-bakes the background and restarts shadowing
+    ImGui::SliderFloat("rotation", &rotation_, -180.0f, 180.0f, "%.1f deg");
+    if (ImGui::IsItemDeactivatedAfterEdit()) guarded([&] { editor_.set_environment_rotation(rotation_); });
     bool shadows = editor_.shadows().enabled;
     if (ImGui::Checkbox("self-shadowing", &shadows)) guarded([&] { editor_.set_shadows(shadows); });
     help_marker("the effective transmittance of each light through the hair's density (Ren et al. 2010): computed in the "

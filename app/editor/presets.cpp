@@ -2,12 +2,12 @@
 #include "presets.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 
 #include "input_error.h"
 #include "io/atomic_file.h"
 #include "scene/params_json.h"
+#include "scene/scene.h"
 
 namespace hairshade {
 
@@ -61,15 +61,7 @@ Appearance preset_from_json(const nlohmann::json& j, const Appearance& base, con
 void save_preset(const std::string& path, const Appearance& a) { write_file_atomically(path, preset_to_json(a).dump(2) + "\n", "preset"); }
 
 Appearance load_preset(const std::string& path, const Appearance& base) {
-    std::ifstream in(path);
-    if (!in) throw InputError("cannot open preset " + path);
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError("preset " + path + " is not valid JSON: " + e.what());
-    }
-    return preset_from_json(j, base, "preset " + path);
+    return preset_from_json(read_json_file(path, "preset"), base, "preset " + path);
 }
 
 } // namespace hairshade

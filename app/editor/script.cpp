@@ -3,12 +3,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 
 #include "input_error.h"
+#include "scene/scene.h"
 
 namespace hairshade {
 
@@ -127,14 +127,7 @@ std::string Script::resolve(const std::string& relative) const {
 }
 
 Script load_script(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError("cannot open script " + path);
-    json j;
-    try {
-        j = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw InputError("script " + path + " is not valid JSON: " + e.what());
-    }
+    json j = read_json_file(path, "script");
     if (!j.is_array()) throw InputError("script " + path + " must be a JSON list of actions");
     Script s;
     s.path = path;

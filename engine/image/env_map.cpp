@@ -22,13 +22,6 @@ std::string dimensions(int width, int height) { return std::to_string(width) + "
 // How messages name a map: its file, or a stand-in for an in-memory map without a source.
 std::string name_of(const EnvironmentMap& map) { return map.source.empty() ? "environment map" : map.source; }
 
-// Rotation about +y by `degrees`, right-handed: +x turns towards -z, -z towards -x.
-glm::vec3 rotate_about_y(const glm::vec3& d, float degrees) {
-    if (degrees == 0.0f) return d;
-    const double a = double(degrees) * kPi / 180.0;
-    const double c = std::cos(a), s = std::sin(a);
-    return glm::vec3(float(c * d.x + s * d.z), d.y, float(-s * d.x + c * d.z));
-}
 
 // The sRGB transfer function's inverse (IEC 61966-2-1).
 float srgb_to_linear(float encoded) {
@@ -250,6 +243,13 @@ Image resample_latitude(const Image& source, int height) {
 }
 
 } // namespace
+
+glm::vec3 rotate_about_y(const glm::vec3& d, float degrees) {
+    if (degrees == 0.0f) return d;
+    const double a = double(degrees) * kPi / 180.0;
+    const double c = std::cos(a), s = std::sin(a);
+    return glm::vec3(float(c * d.x + s * d.z), d.y, float(-s * d.x + c * d.z));
+}
 
 glm::vec3 EnvironmentMap::lookup(const glm::vec3& d) const {
     if (!(glm::dot(d, d) > 0.0f) || !std::isfinite(glm::dot(d, d))) return glm::vec3(0.0f);

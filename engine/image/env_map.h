@@ -41,6 +41,9 @@ struct EnvironmentMap {
 // which real HDRIs carry from compression (each of the eight Blender maps has hundreds), are clamped to
 // 0 under either policy, with a warning. Grey images (1 channel, or grey + alpha) are replicated to RGB
 // with a warning; channels after the third (alpha) are dropped.
+// Rotation about +y by `degrees`, right-handed: +x turns towards -z, -z towards -x (the map's rotation).
+glm::vec3 rotate_about_y(const glm::vec3& d, float degrees);
+
 EnvironmentMap load_environment_map(const std::string& path, RepairPolicy policy = RepairPolicy::Reject);
 
 // Checks an in-memory map the same way (for tests and generated maps), making it RGB; Repair sets each

@@ -284,6 +284,12 @@ Image block_average(const Image& image, int b) {
     return out;
 }
 
+double image_sum(const Image& image) {
+    double s = 0.0;
+    for (float v : image.pixels) s += v;
+    return s;
+}
+
 double covered_fraction(const Image& image) {
     const size_t n = size_t(image.width) * image.height;
     size_t covered = 0;

@@ -69,6 +69,9 @@ Image difference_image(const Image& a, const Image& b, float scale);
 // a noisy image (a subset of strands, level of detail) is compared with another.
 Image block_average(const Image& image, int b);
 
+// The sum of every channel of every pixel (linear images: their total, for ratios of images).
+double image_sum(const Image& image);
+
 // The fraction of pixels with a positive sum over their channels (the hair's coverage with no background).
 double covered_fraction(const Image& image);
 

@@ -44,9 +44,6 @@ ShadingPath parse_path(const std::string& name) {
 
 const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
 
-// Rec. 709 luminance, as glsl/hair_radiance.glsl's hs_luminance.
-static double luminance_of(const glm::vec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-
 int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
     constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
     double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
@@ -424,7 +421,6 @@ struct HairRenderer::Impl {
         glDisable(GL_BLEND);
         GlProgram& d = lazily(display, "fullscreen.vert", "display.frag");
         d.use();
-        d.set("u_exposure", s.exposure);
         // the transmittance view shows its values as they are, clamped to [0, 1]
         d.set("u_exposure", s.view == RenderView::Transmittance ? 0.0f : s.exposure);
         d.set("u_tone_curve", s.view == RenderView::Transmittance ? parse_tone_curve("clamp") : s.tone_curve);
@@ -448,14 +444,13 @@ struct HairRenderer::Impl {
     // fraction when the median fibre is thinner than that on screen (at the hair's centre).
     void choose_level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) {
         size_t strands = segments_before.empty() ? 0 : segments_before.size() - 1;
+        float view_height = cam.orthographic ? cam.ortho_height
+                                             : 2.0f * glm::length(hair_bounds.center() - cam.eye_position()) *
+                                                   std::tan(glm::radians(cam.fov_deg) * 0.5f);
+        stats.fibre_width_px = 2.0f * median_radius * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
         float fraction = 1.0f;
-        if (s.lod_min_width_px > 0.0f && strands > 0) {
-            float view_height = cam.orthographic ? cam.ortho_height
-                                                 : 2.0f * glm::length(hair_bounds.center() - cam.eye_position()) *
-                                                       std::tan(glm::radians(cam.fov_deg) * 0.5f);
-            float width_px = 2.0f * median_radius * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
-            fraction = std::clamp(width_px / s.lod_min_width_px, std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
-        }
+        if (s.lod_min_width_px > 0.0f && strands > 0)
+            fraction = std::clamp(stats.fibre_width_px / s.lod_min_width_px, std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
         size_t drawn = std::clamp<size_t>(size_t(std::lround(double(fraction) * double(strands))), std::min<size_t>(strands, 1), strands);
         stats.strands_drawn = drawn;
         stats.lod_fraction = strands ? float(double(drawn) / double(strands)) : 1.0f;
@@ -737,7 +732,7 @@ void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {
     impl_->light_count = lights.size();
     impl_->light_power = 0.0;
     for (const SrbfLight& l : lights)
-        impl_->light_power += double(luminance_of(l.L)) * double(sl::hs_srbf_integral(l.lambda));
+        impl_->light_power += double(sl::hs_luminance(l.L)) * double(sl::hs_srbf_integral(l.lambda));
 }
 
 void HairRenderer::set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction) {
@@ -753,7 +748,7 @@ void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& dir
     upload_ssbo(impl_->directions, data);
     impl_->direction_count = directions.size();
     impl_->direction_power = 0.0;
-    for (const EnvDirection& d : directions) impl_->direction_power += double(luminance_of(d.radiance_solid_angle));
+    for (const EnvDirection& d : directions) impl_->direction_power += double(sl::hs_luminance(d.radiance_solid_angle));
 }
 
 void HairRenderer::set_params(const FiberParams& p) { impl_->set_params(p); }

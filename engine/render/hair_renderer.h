@@ -29,6 +29,7 @@ struct FrameStats {
     int samples = 0;          // MSAA samples used
     size_t strands_drawn = 0; // after level of detail
     float lod_fraction = 1.0f; // strands drawn / strands; their width is scaled by its inverse
+    float fibre_width_px = 0.0f; // the median fibre's width on screen at the hair's centre, before LOD
 };
 
 class HairRenderer {

@@ -24,12 +24,13 @@ void upload_scene(HairRenderer& renderer, const Scene& scene) {
     renderer.set_lights(scene.lights);
     renderer.set_params(scene.params);
     renderer.set_environment(environment_background(scene));
-    if (scene.render.method != ShadingMethod::Reference) return;
-    if (scene.environment)
-        renderer.set_reference_directions(cube_directions(*scene.environment, scene.render.reference_directions));
-    else
-        renderer.set_reference_directions(cube_directions([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); },
-                                                          scene.render.reference_directions));
+    if (scene.render.method == ShadingMethod::Reference)
+        renderer.set_reference_directions(reference_directions(scene, scene.render.reference_directions));
+}
+
+std::vector<EnvDirection> reference_directions(const Scene& scene, int count) {
+    if (scene.environment) return cube_directions(*scene.environment, count);
+    return cube_directions([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, count);
 }
 
 } // namespace hairshade

@@ -10,6 +10,10 @@ namespace hairshade {
 // method is the reference.
 void upload_scene(HairRenderer& renderer, const Scene& scene);
 
+// The reference's directions for the scene: the map's cube-map texels when the lights were fitted to one,
+// else those of the lights' sum.
+std::vector<EnvDirection> reference_directions(const Scene& scene, int count);
+
 // The background image: the map (rotation baked in) or the lights' sum, latitude-longitude.
 Image environment_background(const Scene& scene);
 

@@ -98,15 +98,6 @@ std::string resolve(const std::string& path, const std::string& base_dir) {
     return base_dir + "/" + path;
 }
 
-json read_json_file(const std::string& path, const char* what) {
-    std::ifstream in(path);
-    if (!in) throw InputError("cannot open " + std::string(what) + " " + path);
-    try {
-        return json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw InputError(std::string(what) + " " + path + " is not valid JSON: " + e.what());
-    }
-}
 
 // hair.file (with hair.radius, hair.scale) or hair.procedural
 void build_hair(Scene& s, const json& j, const std::string& base_dir) {
@@ -299,6 +290,16 @@ json parse_value(const std::string& v) {
 }
 
 } // namespace
+
+json read_json_file(const std::string& path, const char* what) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot open " + std::string(what) + " " + path);
+    try {
+        return json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw InputError(std::string(what) + " " + path + " is not valid JSON: " + e.what());
+    }
+}
 
 json read_scene_file(const std::string& path) {
     json j = read_json_file(path, "scene file");

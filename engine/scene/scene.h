@@ -34,6 +34,9 @@ struct Scene {
     ShadowOptions shadows;          // render.shadows follows shadows.enabled
 };
 
+// Reads a JSON file; InputError "cannot open <what> <path>" or "<what> <path> is not valid JSON: ...".
+nlohmann::json read_json_file(const std::string& path, const char* what);
+
 // Reads a scene file; relative paths inside it are relative to the file. InputError names the file.
 nlohmann::json read_scene_file(const std::string& path);
 

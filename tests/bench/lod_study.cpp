@@ -15,12 +15,6 @@ using namespace hairshade;
 
 namespace {
 
-double image_sum(const Image& im) {
-    double s = 0.0;
-    for (float v : im.pixels) s += v;
-    return s;
-}
-
 FrameStats best_of(HairRenderer& r, const Camera& c, const RenderSettings& s, int frames) {
     FrameStats best;
     for (int f = 0; f < frames; ++f) {
@@ -51,8 +45,6 @@ int main() {
         Camera cam;
         cam.yaw_deg = 25.0f, cam.pitch_deg = 8.0f;
         frame_bounds(cam, bounds_of(hair), float(s.width) / float(s.height));
-        float view_height = 2.0f * glm::length(bounds_of(hair).center() - cam.eye_position()) * std::tan(glm::radians(cam.fov_deg) * 0.5f);
-        float fibre_px = 2.0f * spec.radius * float(s.height) / view_height;
         Image all;
         double all_cover = 0.0;
         for (float min_px : {0.0f, 0.5f, 1.0f, 2.0f}) {
@@ -63,7 +55,7 @@ int main() {
             RelativeDifference d = relative_difference(im, all);
             RelativeDifference blocks = relative_difference(block_average(im, 4), block_average(all, 4));
             std::printf("%4dx%-4d %8.1f %9.3f %8zu %12.1f %11.1f %10.1f %8.4f %8.4f %8.4f %+9.4f\n", s.width, s.height, min_px,
-                        fibre_px, st.strands_drawn, st.prepass_wall_ms, st.shading_wall_ms, st.wall_ms, d.l1, blocks.l1,
+                        st.fibre_width_px, st.strands_drawn, st.prepass_wall_ms, st.shading_wall_ms, st.wall_ms, d.l1, blocks.l1,
                         image_sum(im) / image_sum(all), covered_fraction(im) - all_cover);
             std::fflush(stdout);
         }

@@ -16,12 +16,6 @@ using namespace hairshade;
 
 namespace {
 
-double image_sum(const Image& im) {
-    double s = 0.0;
-    for (float v : im.pixels) s += v;
-    return s;
-}
-
 struct Probe {
     HairRenderer renderer;
     Camera camera;

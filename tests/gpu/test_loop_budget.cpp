@@ -14,12 +14,6 @@
 namespace hairshade {
 namespace {
 
-double image_sum(const Image& im) {
-    double s = 0.0;
-    for (float v : im.pixels) s += v;
-    return s;
-}
-
 class LoopBudget : public ::testing::Test {
 protected:
     void SetUp() override {

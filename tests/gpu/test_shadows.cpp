@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <deque>
 
+#include "glsl_mirror.h"
 #include "golden.h"
 #include "gpu/gl_context.h"
 #include "hair/procedural.h"
@@ -19,7 +20,7 @@ namespace hairshade {
 namespace {
 
 double luminance(const Image& im, int x, int y) {
-    return 0.2126 * im.at(x, y, 0) + 0.7152 * im.at(x, y, 1) + 0.0722 * im.at(x, y, 2);
+    return double(sl::hs_luminance(glm::vec3(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2))));
 }
 
 // Mean luminance of hair pixels at most 2 pixels from the silhouette (the rim) and at least 6 from it
