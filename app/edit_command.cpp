@@ -29,7 +29,8 @@ bool display_available() {
 
 void parse_size(const std::string& s, int& w, int& h) {
     char x = 0;
-    if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 48 || w > 8192 || h > 8192)
+    if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 48 || w > 8192 ||
+        h > 8192)
         throw InputError("--size " + s + ": expected WIDTHxHEIGHT, 64x48 .. 8192x8192");
 }
 
@@ -51,16 +52,19 @@ void add_edit_options(CLI::App& cmd, EditOptions& o) {
     cmd.add_option("--scene", o.scene, "scene file (JSON; default data/scenes/default.json)");
     cmd.add_option("--script", o.script,
                    "JSON list of actions to apply in the window, one a frame, then exit (see README, Editor)");
-    cmd.add_option("--viewport-scale", o.viewport_scale,
-                   "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.3 on a software GL such as "
-                   "llvmpipe, where a frame of the default scene then takes about 1.3 s; 1 on a GPU)")
+    cmd.add_option(
+           "--viewport-scale", o.viewport_scale,
+           "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.3 on a software GL such as "
+           "llvmpipe, where a frame of the default scene then takes about 1.3 s; 1 on a GPU)")
         ->check(CLI::Range(0.05f, 1.0f));
     cmd.add_option("--size", o.size, "window size WIDTHxHEIGHT");
-    cmd.add_option("--set", o.overrides, "override as `render --set` (eta=1.6, lights.count=8, ...); repeatable")->take_all();
+    cmd.add_option("--set", o.overrides, "override as `render --set` (eta=1.6, lights.count=8, ...); repeatable")
+        ->take_all();
 }
 
 CLI::App* add_edit_command(CLI::App& app, EditOptions& o) {
-    CLI::App* cmd = app.add_subcommand("edit", "Open the editor window (GLFW + Dear ImGui) on a scene; needs a display");
+    CLI::App* cmd =
+        app.add_subcommand("edit", "Open the editor window (GLFW + Dear ImGui) on a scene; needs a display");
     add_edit_options(*cmd, o);
     return cmd;
 }
@@ -75,8 +79,9 @@ int run_edit(const EditOptions& o) {
     nlohmann::json j = read_scene_file(scene_path);
     for (const std::string& s : o.overrides) apply_override(j, s);
     if (!display_available())
-        throw InputError("the editor needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set; for images without one "
-                         "use `hairshade render --scene FILE --out FILE.png` (or run the editor under xvfb-run)");
+        throw InputError(
+            "the editor needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set; for images without one "
+            "use `hairshade render --scene FILE --out FILE.png` (or run the editor under xvfb-run)");
     std::unique_ptr<GlfwContext> context = create_glfw_context(width, height, true, "hairshade editor");
     float scale = o.viewport_scale > 0.0f ? o.viewport_scale : software_gl(context->info().renderer) ? 0.3f : 1.0f;
     int code = 0;

@@ -97,9 +97,12 @@ Query parse_query(const json& q, const std::string& where) {
     if (q.contains("method")) {
         if (!q["method"].is_string()) throw InputError(where + ".method: expected \"xu\" or \"reference\"");
         std::string m = q["method"];
-        if (m == "xu") r.method = Method::Xu;
-        else if (m == "reference") r.method = Method::Reference;
-        else throw InputError(where + ".method: unknown method '" + m + "' (expected \"xu\" or \"reference\")");
+        if (m == "xu")
+            r.method = Method::Xu;
+        else if (m == "reference")
+            r.method = Method::Reference;
+        else
+            throw InputError(where + ".method: unknown method '" + m + "' (expected \"xu\" or \"reference\")");
     }
     if (q.contains("m")) {
         if (!q["m"].is_number() || q["m"].get<double>() != std::floor(q["m"].get<double>()))
@@ -149,8 +152,10 @@ void print_table(std::ostream& out, const std::vector<Query>& queries, const std
         out << std::left << std::setw(4) << i << std::setw(10) << (s ? "S" : "convolve") << std::setw(10)
             << (s ? "exact" : (q.method == Method::Xu ? "xu" : "reference")) << std::setw(20) << vec_text(q.wo)
             << std::setw(20) << vec_text(s ? q.wi : q.xi) << std::setw(8);
-        if (s) out << "-";
-        else out << std::fixed << std::setprecision(3) << q.lambda;
+        if (s)
+            out << "-";
+        else
+            out << std::fixed << std::setprecision(3) << q.lambda;
         out << std::right << std::scientific << std::setprecision(4);
         const Lobes& l = results[i];
         for (const glm::dvec3& v : {l.R, l.TT, l.TRT, l.total()}) out << std::setw(12) << luminance(v);

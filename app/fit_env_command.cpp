@@ -25,11 +25,14 @@ CLI::App* add_fit_env_command(CLI::App& app, FitEnvOptions& o) {
                                                   ".exr or .hdr) and write them as a lights file");
     cmd->add_option("--in", o.in, "environment map: latitude-longitude, 2:1, .exr or .hdr")->required();
     cmd->add_option("--lights", o.lights, "number of SRBF lights, 1 .. 128")->required()->check(CLI::Range(1, 128));
-    cmd->add_option("--out", o.out, "lights file to write (.json; written atomically): {\"srbf\": [...], \"fit\": {...}}")
+    cmd->add_option("--out", o.out,
+                    "lights file to write (.json; written atomically): {\"srbf\": [...], \"fit\": {...}}")
         ->required();
-    cmd->add_option("--preview", o.preview, "also write the fitted lights as an equirectangular .exr the size of the map");
+    cmd->add_option("--preview", o.preview,
+                    "also write the fitted lights as an equirectangular .exr the size of the map");
     cmd->add_option("--seed", o.seed, "seed of the k-means++ initialisation (the same seed gives the same lights)");
-    cmd->add_flag("--repair", o.repair, "set NaN, infinite and negative texels to 0 (with a warning) instead of refusing the map");
+    cmd->add_flag("--repair", o.repair,
+                  "set NaN, infinite and negative texels to 0 (with a warning) instead of refusing the map");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
     return cmd;
 }
@@ -51,8 +54,10 @@ void check_destination(const std::string& flag, const std::string& path, const s
     const fs::path parent = fs::path(path).parent_path();
     const fs::path dir = parent.empty() ? fs::path(".") : parent;
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw InputError(flag + " " + path + ": the folder " + dir.string() + " does not exist");
-    if (::access(dir.c_str(), W_OK) != 0) throw InputError(flag + " " + path + ": the folder " + dir.string() + " is not writable");
+    if (!fs::is_directory(dir, ec))
+        throw InputError(flag + " " + path + ": the folder " + dir.string() + " does not exist");
+    if (::access(dir.c_str(), W_OK) != 0)
+        throw InputError(flag + " " + path + ": the folder " + dir.string() + " is not writable");
     if (fs::is_directory(path, ec)) throw InputError(flag + " " + path + " is a folder");
 }
 

@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
     try {
         if (*eval) {
             hairshade::run_eval(std::cin, std::cout, std::cerr,
-                                format == "table" ? hairshade::EvalFormat::Table : hairshade::EvalFormat::Json, threads);
+                                format == "table" ? hairshade::EvalFormat::Table : hairshade::EvalFormat::Json,
+                                threads);
             return 0;
         }
         if (*params) return list_params();

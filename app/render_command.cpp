@@ -20,23 +20,34 @@
 namespace hairshade {
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
-    CLI::App* cmd = app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
+    CLI::App* cmd =
+        app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
     cmd->add_option("--scene", o.scene, "scene file (JSON; see data/scenes/default.json, which is used without it)");
-    cmd->add_option("--hair", o.hair,
-                    "hair: a file (.hair, Cem Yuksel's; .data, USC-HairSalon's) or procedural:STYLE, STYLE one of head, "
-                    "straight, wavy, curly, sheet (the scene's other hair.procedural keys kept)");
-    cmd->add_option("--env", o.env, "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
-    cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")->check(CLI::Range(1, 128));
-    cmd->add_option("--method", o.method, "shading method: xu (default) or reference (exact model over the environment's directions)")
+    cmd->add_option(
+        "--hair", o.hair,
+        "hair: a file (.hair, Cem Yuksel's; .data, USC-HairSalon's) or procedural:STYLE, STYLE one of head, "
+        "straight, wavy, curly, sheet (the scene's other hair.procedural keys kept)");
+    cmd->add_option("--env", o.env,
+                    "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
+    cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")
+        ->check(CLI::Range(1, 128));
+    cmd->add_option("--method", o.method,
+                    "shading method: xu (default) or reference (exact model over the environment's directions)")
         ->check(CLI::IsMember({"xu", "reference"}));
     cmd->add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
-    cmd->add_option("--backend", o.backend, "GL context: auto (EGL, then OSMesa; never a window), egl, osmesa, or glfw (a hidden window; needs a display)")
+    cmd->add_option("--backend", o.backend,
+                    "GL context: auto (EGL, then OSMesa; never a window), egl, osmesa, or glfw (a hidden window; needs "
+                    "a display)")
         ->check(CLI::IsMember({"auto", "egl", "osmesa", "glfw"}));
-    cmd->add_option("--set", o.overrides, "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2) or a scene key (render.exposure=1, camera.yaw_deg=40); repeatable")
+    cmd->add_option("--set", o.overrides,
+                    "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2) or a scene key (render.exposure=1, "
+                    "camera.yaw_deg=40); repeatable")
         ->take_all();
     cmd->add_option("--out", o.out, "output image, .png or .exr (written atomically)")->required();
-    cmd->add_flag("--shadows", o.shadows, "self-shadowing on (the effective transmittance of each light; the same as --set shadows.enabled=true)");
+    cmd->add_flag(
+        "--shadows", o.shadows,
+        "self-shadowing on (the effective transmittance of each light; the same as --set shadows.enabled=true)");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
     return cmd;
 }
@@ -81,7 +92,8 @@ nlohmann::json scene_with_options(const RenderOptions& o) {
     if (o.lights > 0) {
         nlohmann::json& lights = j["lights"];
         if (lights.contains("file") || lights.contains("srbf"))
-            throw InputError("--lights sets the number of SRBFs fitted (or of the preset), but this scene's lights are a fixed list");
+            throw InputError("--lights sets the number of SRBFs fitted (or of the preset), but this scene's lights are "
+                             "a fixed list");
         lights["count"] = o.lights;
     }
     if (!o.method.empty()) j["render"]["method"] = o.method;
@@ -132,7 +144,8 @@ int run_render(const RenderOptions& o) {
             std::string now = stage + std::to_string(int(10.0f * f));
             if (o.quiet || now == last) return;
             last = now;
-            std::fprintf(stderr, "\rself-shadowing: %-14s %3d%%%s", stage.c_str(), int(100.0f * f), f >= 1.0f ? "\n" : "");
+            std::fprintf(stderr, "\rself-shadowing: %-14s %3d%%%s", stage.c_str(), int(100.0f * f),
+                         f >= 1.0f ? "\n" : "");
         });
         renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
     }
@@ -148,21 +161,25 @@ int run_render(const RenderOptions& o) {
 
     const GlInfo& gl = context->info();
     std::printf("%dx%d %s, %zu %s, %zu strands, %zu segments, %dx MSAA; %s, %s\n", rs.width, rs.height,
-                method_name(rs.method), rs.method == ShadingMethod::Xu ? renderer.light_count() : renderer.direction_count(),
+                method_name(rs.method),
+                rs.method == ShadingMethod::Xu ? renderer.light_count() : renderer.direction_count(),
                 rs.method == ShadingMethod::Xu ? "SRBF lights" : "environment directions", scene.hair.strand_count(),
                 scene.hair.segment_count(), st.samples, context->kind().c_str(), gl.renderer.c_str());
     if (st.gpu_timed)
-        std::printf("frame: GPU %.1f ms (background %.1f, depth pre-pass %.1f, shading %.1f, resolve %.1f), wall %.1f ms\n",
-                    st.gpu_ms, st.background_ms, st.prepass_ms, st.shading_ms, st.resolve_ms, st.wall_ms);
+        std::printf(
+            "frame: GPU %.1f ms (background %.1f, depth pre-pass %.1f, shading %.1f, resolve %.1f), wall %.1f ms\n",
+            st.gpu_ms, st.background_ms, st.prepass_ms, st.shading_ms, st.resolve_ms, st.wall_ms);
     else
         std::printf("frame: wall %.1f ms (this driver has no timer queries)\n", st.wall_ms);
     std::printf("lights: %s\n", scene.lights_description.c_str());
     if (scene.shadows.enabled) {
         const DensityVolume& v = shadowing.volume();
         const TransmittanceGrid& g = shadowing.grid();
-        std::printf("shadows: extinction %.2f; density %dx%dx%d (%d levels) in %.2f s, transmittance %dx%dx%d x %d lights in %.2f s\n",
-                    scene.shadows.extinction, v.dims.x, v.dims.y, v.dims.z, v.level_count(), shadowing.density_seconds(),
-                    g.dims.x, g.dims.y, g.dims.z, g.lights, shadowing.transmittance_seconds());
+        std::printf("shadows: extinction %.2f; density %dx%dx%d (%d levels) in %.2f s, transmittance %dx%dx%d x %d "
+                    "lights in %.2f s\n",
+                    scene.shadows.extinction, v.dims.x, v.dims.y, v.dims.z, v.level_count(),
+                    shadowing.density_seconds(), g.dims.x, g.dims.y, g.dims.z, g.lights,
+                    shadowing.transmittance_seconds());
     }
     std::printf("wrote %s (%dx%d)\n", o.out.c_str(), rs.width, rs.height);
     return 0;

@@ -13,9 +13,9 @@ namespace hairshade {
 
 struct Appearance {
     FiberParams params;
-    glm::vec3 lobe_gains{1.0f};              // R, TT, TRT
+    glm::vec3 lobe_gains{1.0f}; // R, TT, TRT
     std::array<bool, 3> lobe_on{true, true, true};
-    float exposure = 0.0f;                   // stops
+    float exposure = 0.0f; // stops
     // One a strand (StrandSet::modifiers); shared between snapshots, copied when a stroke changes it.
     std::shared_ptr<const std::vector<glm::vec4>> modifiers;
 

@@ -60,8 +60,10 @@ public:
     }
     ~BackgroundJob() {
         if (thread_.joinable()) {
-            if (state_->done) thread_.join();
-            else thread_.detach();
+            if (state_->done)
+                thread_.join();
+            else
+                thread_.detach();
         }
     }
     BackgroundJob(const BackgroundJob&) = delete;

@@ -14,14 +14,15 @@ namespace {
 
 void check_scale(float v, float lo, float hi, const char* what) {
     if (!(v >= lo && v <= hi))
-        throw InputError(std::string("brush ") + what + " must be within " + std::to_string(lo) + " .. " + std::to_string(hi) +
-                         " (got " + std::to_string(v) + ")");
+        throw InputError(std::string("brush ") + what + " must be within " + std::to_string(lo) + " .. " +
+                         std::to_string(hi) + " (got " + std::to_string(v) + ")");
 }
 
 } // namespace
 
 void validate_brush(const Brush& b) {
-    if (!(b.radius_px > 0.0f && b.radius_px <= 1000.0f)) throw InputError("brush radius must be within (0, 1000] pixels");
+    if (!(b.radius_px > 0.0f && b.radius_px <= 1000.0f))
+        throw InputError("brush radius must be within (0, 1000] pixels");
     for (int c = 0; c < 3; ++c) check_scale(b.sigma_a_scale[c], kMinSigmaScale, kMaxSigmaScale, "sigma_a scale");
     check_scale(b.beta_R_scale, kMinBetaScale, kMaxBetaScale, "beta_R scale");
     if (!(b.strength >= 0.0f && b.strength <= 1.0f)) throw InputError("brush strength must be within 0 .. 1");
@@ -38,7 +39,8 @@ size_t apply_brush(std::vector<glm::vec4>& modifiers, const std::vector<uint32_t
             return std::exp(std::log(current) + brush.strength * (std::log(target) - std::log(current)));
         };
         if (brush.paint_colour)
-            for (int c = 0; c < 3; ++c) m[c] = brush.strength >= 1.0f ? brush.sigma_a_scale[c] : toward(m[c], brush.sigma_a_scale[c]);
+            for (int c = 0; c < 3; ++c)
+                m[c] = brush.strength >= 1.0f ? brush.sigma_a_scale[c] : toward(m[c], brush.sigma_a_scale[c]);
         if (brush.paint_highlight) m.w = brush.strength >= 1.0f ? brush.beta_R_scale : toward(m.w, brush.beta_R_scale);
         if (m != before) ++changed;
     }

@@ -10,12 +10,12 @@
 namespace hairshade {
 
 struct Brush {
-    float radius_px = 12.0f;                // window pixels
+    float radius_px = 12.0f;                   // window pixels
     glm::vec3 sigma_a_scale{2.0f, 2.0f, 2.0f}; // multiplies the scene's sigma_a (darker above 1)
-    float beta_R_scale = 1.0f;              // multiplies beta_R (a wider highlight above 1)
-    bool paint_colour = true;               // write the sigma_a scale
-    bool paint_highlight = true;            // write the beta_R scale
-    float strength = 1.0f;                  // 0 .. 1: how far a dab moves a strand toward the brush's values
+    float beta_R_scale = 1.0f;                 // multiplies beta_R (a wider highlight above 1)
+    bool paint_colour = true;                  // write the sigma_a scale
+    bool paint_highlight = true;               // write the beta_R scale
+    float strength = 1.0f;                     // 0 .. 1: how far a dab moves a strand toward the brush's values
 };
 
 // The scales a brush may write (the beta_R scale keeps the highlight a Gaussian of sensible width).

@@ -15,19 +15,25 @@ namespace hairshade {
 
 const char* debug_view_name(DebugView v) {
     switch (v) {
-    case DebugView::Shaded: return "shaded";
-    case DebugView::LobeR: return "R";
-    case DebugView::LobeTT: return "TT";
-    case DebugView::LobeTRT: return "TRT";
-    case DebugView::Transmittance: return "transmittance";
-    case DebugView::Error: return "error";
+    case DebugView::Shaded:
+        return "shaded";
+    case DebugView::LobeR:
+        return "R";
+    case DebugView::LobeTT:
+        return "TT";
+    case DebugView::LobeTRT:
+        return "TRT";
+    case DebugView::Transmittance:
+        return "transmittance";
+    case DebugView::Error:
+        return "error";
     }
     return "shaded";
 }
 
 DebugView parse_debug_view(const std::string& name) {
-    for (DebugView v : {DebugView::Shaded, DebugView::LobeR, DebugView::LobeTT, DebugView::LobeTRT, DebugView::Transmittance,
-                        DebugView::Error})
+    for (DebugView v : {DebugView::Shaded, DebugView::LobeR, DebugView::LobeTT, DebugView::LobeTRT,
+                        DebugView::Transmittance, DebugView::Error})
         if (name == debug_view_name(v)) return v;
     throw InputError("unknown view '" + name + "' (known: shaded, R, TT, TRT, transmittance, error)");
 }
@@ -49,7 +55,8 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
         std::string now = stage + std::to_string(int(10.0 * f));
         if (now == last) return;
         last = now;
-        std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%%s", stage.c_str(), int(100.0 * f), f >= 1.0 && stage == "measure" ? "\n" : "");
+        std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%%s", stage.c_str(), int(100.0 * f),
+                     f >= 1.0 && stage == "measure" ? "\n" : "");
     };
     scene_ = build_scene(json_, base_dir_, fit_progress);
     for (const std::string& w : scene_.warnings) note("warning: " + w);
@@ -69,7 +76,8 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
     }
     upload_scene(renderer_, scene_);
     uploaded_modifiers_ = live_.modifiers;
-    if (scene_.render.method == ShadingMethod::Reference) reference_version_ = light_version_, reference_count_ = settings_.reference_directions;
+    if (scene_.render.method == ShadingMethod::Reference)
+        reference_version_ = light_version_, reference_count_ = settings_.reference_directions;
     if (shadows_.enabled) restart_shadows();
 }
 
@@ -93,7 +101,8 @@ void Editor::edit_appearance(const Appearance& a) {
     validate(a.params);
     if (!(std::abs(a.exposure) <= 30.0f)) throw InputError("exposure must be within -30 .. 30 stops");
     for (int k = 0; k < 3; ++k)
-        if (!(a.lobe_gains[k] >= 0.0f && a.lobe_gains[k] <= 100.0f)) throw InputError("lobe gains must be within 0 .. 100");
+        if (!(a.lobe_gains[k] >= 0.0f && a.lobe_gains[k] <= 100.0f))
+            throw InputError("lobe gains must be within 0 .. 100");
     if (!a.modifiers || a.modifiers->size() != scene_.hair.strand_count())
         throw InputError("the modifiers do not match the hair's strands");
     if (a == live_) return;
@@ -184,8 +193,10 @@ void Editor::apply_view_part(const Scene& v, bool camera_changed) {
     a.lobe_gains = v.render.lobe_gains;
     edit_appearance(a);
     settings_ = v.render;
-    if (v.render.view == RenderView::Transmittance) view_ = DebugView::Transmittance;
-    else if (view_ == DebugView::Transmittance) view_ = DebugView::Shaded;
+    if (v.render.view == RenderView::Transmittance)
+        view_ = DebugView::Transmittance;
+    else if (view_ == DebugView::Transmittance)
+        view_ = DebugView::Shaded;
     if (camera_changed) {
         float near_plane = camera_.near_plane, far_plane = camera_.far_plane;
         camera_ = v.camera;
@@ -270,7 +281,8 @@ void Editor::settings_changed() {
     if (settings_.quadrature_intervals < 2 || settings_.quadrature_intervals > 8) throw InputError("m must be 2 .. 8");
     if (settings_.reference_directions < 6 || settings_.reference_directions > 1572864)
         throw InputError("reference directions must be 6 .. 1572864");
-    if (!(settings_.width_scale > 0.0f && settings_.width_scale <= 100.0f)) throw InputError("width scale must be in (0, 100]");
+    if (!(settings_.width_scale > 0.0f && settings_.width_scale <= 100.0f))
+        throw InputError("width scale must be in (0, 100]");
     mark_dirty();
 }
 
@@ -292,7 +304,8 @@ void Editor::set_viewport(const ViewportRect& r) {
 }
 
 void Editor::set_viewport_scale(float s) {
-    if (!(s >= 0.05f && s <= 1.0f)) throw InputError("viewport scale must be within 0.05 .. 1 (got " + std::to_string(s) + ")");
+    if (!(s >= 0.05f && s <= 1.0f))
+        throw InputError("viewport scale must be within 0.05 .. 1 (got " + std::to_string(s) + ")");
     if (s == viewport_scale_) return;
     viewport_scale_ = s;
     mark_dirty(false);

@@ -28,7 +28,7 @@ namespace hairshade {
 // What the viewport shows: the shaded hair, one lobe alone, the self-shadowing transmittance, or xu's
 // per-pixel relative difference from the reference in false colour.
 enum class DebugView { Shaded, LobeR, LobeTT, LobeTRT, Transmittance, Error };
-const char* debug_view_name(DebugView v); // "shaded", "R", "TT", "TRT", "transmittance", "error"
+const char* debug_view_name(DebugView v);            // "shaded", "R", "TT", "TRT", "transmittance", "error"
 DebugView parse_debug_view(const std::string& name); // InputError for anything else
 
 // Thrown by a RenderProgress to stop a long render (the reference); the editor keeps its last image.
@@ -80,7 +80,7 @@ public:
     void orbit(float yaw_deg, float pitch_deg);
     void zoom(float factor);
     void pan(float dx_px, float dy_px); // window pixels
-    void frame_hair(); // at the next frame, for the viewport's aspect then
+    void frame_hair();                  // at the next frame, for the viewport's aspect then
     DebugView view() const { return view_; }
     void set_view(DebugView v); // the transmittance view turns shadowing on
     // The settings the panel edits in place (method, samples, shades, m, tone curve, background, width,
@@ -98,12 +98,12 @@ public:
 
     // ---- lights, environment, hair, shadows
     int light_count() const { return int(scene_.lights.size()); }
-    bool lights_adjustable() const; // a map or the studio preset (not a fixed list)
+    bool lights_adjustable() const;  // a map or the studio preset (not a fixed list)
     void request_light_count(int n); // refit in the background (a preset: at once)
     std::string environment_path() const;
     void set_environment_map(const std::string& path); // loaded and fitted in the background
     float environment_rotation() const { return rotation_deg_; }
-    void set_environment_rotation(float deg); // the lights turn with the map at once: no refit
+    void set_environment_rotation(float deg);   // the lights turn with the map at once: no refit
     void load_hair(const nlohmann::json& hair); // a scene's "hair" object; new strands clear the undo history
     const std::string& hair_description() const { return scene_.hair_description; }
     nlohmann::json hair_json() const { return json_.value("hair", nlohmann::json::object()); }

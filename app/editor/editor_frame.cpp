@@ -67,7 +67,9 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const RenderProgre
     if (s.method == ShadingMethod::Reference || error_view_now) ensure_reference_directions();
     ProgressFn reference_progress;
     if (progress)
-        reference_progress = [&](int done, int total) { progress("reference", total > 0 ? double(done) / double(total) : 1.0); };
+        reference_progress = [&](int done, int total) {
+            progress("reference", total > 0 ? double(done) / double(total) : 1.0);
+        };
     Rendered out;
     if (!error_view_now) {
         out.stats = renderer_.render(camera_, s, reference_progress);
@@ -144,7 +146,8 @@ void Editor::screenshot(const std::string& path, int width, int height, const Re
     std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr") throw InputError("screenshot " + path + ": the file must be .png or .exr");
     if (width < 1 || height < 1 || width > 16384 || height > 16384)
-        throw InputError("screenshot size must be 1 .. 16384 a side (got " + std::to_string(width) + "x" + std::to_string(height) + ")");
+        throw InputError("screenshot size must be 1 .. 16384 a side (got " + std::to_string(width) + "x" +
+                         std::to_string(height) + ")");
     resolve_framing();
     bool preview = preview_;
     preview_ = false;
@@ -181,7 +184,8 @@ std::vector<uint32_t> Editor::strands_under(glm::vec2 window_px, float radius_wi
 void Editor::begin_stroke(glm::vec2 window_px) {
     if (stroke_) end_stroke();
     validate_brush(brush);
-    if (settings_.path != ShadingPath::Deferred) throw InputError("painting needs the deferred shading path (render.shading_path)");
+    if (settings_.path != ShadingPath::Deferred)
+        throw InputError("painting needs the deferred shading path (render.shading_path)");
     commit_edit();
     stroke_ = std::make_shared<std::vector<glm::vec4>>(*live_.modifiers);
     live_.modifiers = stroke_;
@@ -235,8 +239,8 @@ std::string Editor::status_line() const {
     if (f.latency_ms >= 0.0) std::snprintf(latency, sizeof latency, "edit -> frame %.0f ms", f.latency_ms);
     std::snprintf(line, sizeof line, "frame %.0f ms (%s) | %s | %d lights | %s strands | %s segments | %dx%d%s | %s%s",
                   f.frame_ms(), f.stats.gpu_timed ? "GPU timer" : "wall", latency, light_count(),
-                  thousands(scene_.hair.strand_count()).c_str(), thousands(scene_.hair.segment_count()).c_str(), f.width, f.height,
-                  f.preview ? " preview" : "", method_name(settings_.method),
+                  thousands(scene_.hair.strand_count()).c_str(), thousands(scene_.hair.segment_count()).c_str(),
+                  f.width, f.height, f.preview ? " preview" : "", method_name(settings_.method),
                   shadows_in_use() ? " | shadows" : "");
     return line;
 }

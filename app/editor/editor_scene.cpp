@@ -30,7 +30,8 @@ bool Editor::lights_adjustable() const {
 }
 
 std::string Editor::environment_path() const {
-    if (json_.contains("lights") && json_["lights"].is_object() && json_["lights"].contains("env") && json_["lights"]["env"].is_string()) {
+    if (json_.contains("lights") && json_["lights"].is_object() && json_["lights"].contains("env") &&
+        json_["lights"]["env"].is_string()) {
         std::string p = json_["lights"]["env"].get<std::string>();
         return p.empty() || p[0] == '/' || base_dir_.empty() ? p : base_dir_ + "/" + p;
     }
@@ -39,7 +40,8 @@ std::string Editor::environment_path() const {
 
 void Editor::request_light_count(int n) {
     if (n < 1 || n > 128) throw InputError("the number of lights must be 1 .. 128 (got " + std::to_string(n) + ")");
-    if (!lights_adjustable()) throw InputError("this scene's lights are a fixed list (lights.file or lights.srbf): their number is theirs");
+    if (!lights_adjustable())
+        throw InputError("this scene's lights are a fixed list (lights.file or lights.srbf): their number is theirs");
     nlohmann::json j = json_now();
     j["lights"]["count"] = n;
     start_lights(j);
@@ -74,11 +76,13 @@ void Editor::start_lights(const nlohmann::json& j) {
     }
     std::string base_dir = base_dir_;
     float rotation = lights_rotation_in(j);
-    std::string what = j["lights"].contains("env") ? "fitting " + std::to_string(j["lights"].value("count", 0)) + " SRBF lights"
-                                                  : "building the lights";
+    std::string what = j["lights"].contains("env")
+                           ? "fitting " + std::to_string(j["lights"].value("count", 0)) + " SRBF lights"
+                           : "building the lights";
     light_job_ = std::make_unique<BackgroundJob<LightResult>>(what, [j, base_dir, rotation](JobProgress& progress) {
         LightResult r;
-        r.lights = build_lights_part(j, base_dir, [&](const std::string& stage, double f) { progress.report(stage, f); });
+        r.lights =
+            build_lights_part(j, base_dir, [&](const std::string& stage, double f) { progress.report(stage, f); });
         r.rotation_deg = rotation;
         r.lights_json = j["lights"];
         return r;
@@ -92,7 +96,6 @@ void Editor::apply_lights(Scene&& l, float fitted_rotation) {
     unrotated_map_ = l.environment;
     scene_.lights_description = l.lights_description;
     show_rotated_lights(); // preset lights (fitted at 0) turn by the rotation shown as well
-
 }
 
 void Editor::set_environment_rotation(float deg) {
@@ -126,7 +129,8 @@ void Editor::show_rotated_lights() {
 
 void Editor::load_hair(const nlohmann::json& hair) {
     nlohmann::json h = hair;
-    if (h.is_object() && h.contains("file") && h["file"].is_string()) h["file"] = absolute(h["file"].get<std::string>());
+    if (h.is_object() && h.contains("file") && h["file"].is_string())
+        h["file"] = absolute(h["file"].get<std::string>());
     nlohmann::json j = json_now();
     j["hair"] = h;
     Scene s = build_hair_part(j, base_dir_);
@@ -144,7 +148,8 @@ void Editor::replace_hair(Scene&& h, const nlohmann::json& hair_json) {
     live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
     uploaded_modifiers_ = live_.modifiers;
     committed_ = live_;
-    if (history_.undo_count() + history_.redo_count() > 0) note("new hair: the undo history was cleared (its strokes were on the old strands)");
+    if (history_.undo_count() + history_.redo_count() > 0)
+        note("new hair: the undo history was cleared (its strokes were on the old strands)");
     history_.clear();
     shadow_uploaded_ = false; // the old hair's shadows: unshadowed until the new ones are computed
     frame_hair();
@@ -170,7 +175,9 @@ void Editor::set_shadow_extinction(float sigma) {
     mark_dirty();
 }
 
-bool Editor::shadows_in_use() const { return shadows_.enabled && shadow_uploaded_ && shadow_lights_ == scene_.lights.size(); }
+bool Editor::shadows_in_use() const {
+    return shadows_.enabled && shadow_uploaded_ && shadow_lights_ == scene_.lights.size();
+}
 
 void Editor::restart_shadows() {
     if (shadow_job_) { // the running one finishes first
@@ -193,8 +200,12 @@ bool Editor::busy() const { return light_job_ || shadow_job_ || pending_lights_ 
 
 std::vector<Editor::JobLine> Editor::job_lines() const {
     std::vector<JobLine> lines;
-    if (light_job_) lines.push_back({light_job_->what() + ": " + light_job_->progress().stage(), light_job_->progress().fraction()});
-    if (shadow_job_) lines.push_back({shadow_job_->what() + ": " + shadow_job_->progress().stage(), shadow_job_->progress().fraction()});
+    if (light_job_)
+        lines.push_back(
+            {light_job_->what() + ": " + light_job_->progress().stage(), light_job_->progress().fraction()});
+    if (shadow_job_)
+        lines.push_back(
+            {shadow_job_->what() + ": " + shadow_job_->progress().stage(), shadow_job_->progress().fraction()});
     return lines;
 }
 

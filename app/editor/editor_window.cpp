@@ -79,7 +79,8 @@ void EditorWindow::show_progress(const std::string& what, double fraction) {
     draw_viewport_image();
     ImGui::SetNextWindowPos(ImVec2(float(w) * 0.5f, float(h) * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(360.0f, 0.0f));
-    ImGui::Begin("Rendering", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    ImGui::Begin("Rendering", nullptr,
+                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
     ImGui::Text("%s: %.0f%% done", what.c_str(), 100.0 * fraction);
     ImGui::ProgressBar(float(fraction));
     if (ImGui::Button("Cancel (Esc)")) cancel_requested_ = true;
@@ -146,7 +147,8 @@ int EditorWindow::run() {
     while (!glfwWindowShouldClose(window_)) {
         // nothing to draw but the UI: sleep until an event (or, while a job runs on its thread, a short while
         // for its progress bar), so that the UI thread leaves the cores to the job
-        bool work_now = editor_.needs_render() || !commands_.empty() || input_.dragging() || (script_ && !editor_.busy());
+        bool work_now =
+            editor_.needs_render() || !commands_.empty() || input_.dragging() || (script_ && !editor_.busy());
         if (work_now)
             glfwPollEvents();
         else

@@ -15,14 +15,17 @@ float luminance(const Image& im, int x, int y) {
     return sl::hs_luminance(glm::vec3(im.at(x, y, 0), im.at(x, y, 1), im.at(x, y, 2)));
 }
 
-bool black(const Image& im, int x, int y) { return im.at(x, y, 0) == 0.0f && im.at(x, y, 1) == 0.0f && im.at(x, y, 2) == 0.0f; }
+bool black(const Image& im, int x, int y) {
+    return im.at(x, y, 0) == 0.0f && im.at(x, y, 1) == 0.0f && im.at(x, y, 2) == 0.0f;
+}
 
 } // namespace
 
 void false_colour(float t, float rgb[3]) {
     t = std::clamp(std::isfinite(t) ? t : 1.0f, 0.0f, 1.0f);
     // four linear pieces between blue (0), cyan, green, yellow and red (1)
-    static const float stops[5][3] = {{0.05f, 0.1f, 0.9f}, {0.0f, 0.85f, 0.95f}, {0.1f, 0.85f, 0.1f}, {0.95f, 0.9f, 0.0f}, {0.95f, 0.05f, 0.0f}};
+    static const float stops[5][3] = {
+        {0.05f, 0.1f, 0.9f}, {0.0f, 0.85f, 0.95f}, {0.1f, 0.85f, 0.1f}, {0.95f, 0.9f, 0.0f}, {0.95f, 0.05f, 0.0f}};
     float f = t * 4.0f;
     int i = std::min(3, int(f));
     float u = f - float(i);

@@ -5,9 +5,9 @@
 namespace hairshade {
 
 struct ErrorView {
-    Image colours;          // display RGB in [0, 1]: the colour ramp over the hair, dark grey where neither image has hair
-    double hair_l1 = 0.0;   // relative L1 of xu against the reference over the hair pixels
-    double worst = 0.0;     // the largest per-pixel relative difference
+    Image colours; // display RGB in [0, 1]: the colour ramp over the hair, dark grey where neither image has hair
+    double hair_l1 = 0.0; // relative L1 of xu against the reference over the hair pixels
+    double worst = 0.0;   // the largest per-pixel relative difference
     size_t hair_pixels = 0;
 };
 

@@ -28,7 +28,8 @@ void ImageTexture::upload(const Image& display) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     if (display.width != width_ || display.height != height_)
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, display.width, display.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, display.width, display.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     rgba.data());
     else
         glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, display.width, display.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);

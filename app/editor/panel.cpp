@@ -71,14 +71,22 @@ void Panel::edit(const std::function<void(Appearance&)>& change) {
     });
 }
 
-void Panel::draw(float window_height, float status_height, std::vector<PanelCommand>& commands, const RenderProgress& progress) {
+void Panel::draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
+                 const RenderProgress& progress) {
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(kWidth, std::max(50.0f, window_height - status_height)));
-    ImGui::Begin("hairshade", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Begin("hairshade", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(-150.0f);
-    if (ImGui::Button("Undo")) guarded([&] { if (!editor_.undo()) editor_.note("nothing to undo"); });
+    if (ImGui::Button("Undo"))
+        guarded([&] {
+            if (!editor_.undo()) editor_.note("nothing to undo");
+        });
     ImGui::SameLine();
-    if (ImGui::Button("Redo")) guarded([&] { if (!editor_.redo()) editor_.note("nothing to redo"); });
+    if (ImGui::Button("Redo"))
+        guarded([&] {
+            if (!editor_.redo()) editor_.note("nothing to redo");
+        });
     ImGui::SameLine();
     ImGui::TextDisabled("%zu / %zu steps (Ctrl+Z, Ctrl+Y)", editor_.undo_count(), editor_.redo_count());
     fibre_section();
@@ -100,7 +108,8 @@ void Panel::fibre_section() {
     for (const ParamSpec& s : param_specs()) {
         if (!s.field) {
             float sigma[3] = {float(p.sigma_a[0]), float(p.sigma_a[1]), float(p.sigma_a[2])};
-            if (ImGui::DragFloat3("sigma_a", sigma, 0.01f, float(s.min), float(s.max), "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
+            if (ImGui::DragFloat3("sigma_a", sigma, 0.01f, float(s.min), float(s.max), "%.3f",
+                                  ImGuiSliderFlags_AlwaysClamp)) {
                 edit([&](Appearance& a) { a.params.sigma_a = {sigma[0], sigma[1], sigma[2]}; });
                 melanin_synced_ = false;
             }
@@ -113,7 +122,8 @@ void Panel::fibre_section() {
         if (ImGui::SliderFloat(label, &v, float(s.min), float(s.max), "%.3f", ImGuiSliderFlags_AlwaysClamp))
             edit([&](Appearance& a) { a.params.*s.field = double(v); });
         char tip[256];
-        std::snprintf(tip, sizeof tip, "%s%s%s; Marschner's Table 1: %g .. %g", s.meaning, *s.unit ? ", " : "", s.unit, s.typical_min, s.typical_max);
+        std::snprintf(tip, sizeof tip, "%s%s%s; Marschner's Table 1: %g .. %g", s.meaning, *s.unit ? ", " : "", s.unit,
+                      s.typical_min, s.typical_max);
         help_marker(tip);
     }
     // the melanin control: d'Eon et al. 2011's concentrations -> sigma_a
@@ -123,13 +133,15 @@ void Panel::fibre_section() {
     }
     float eu = float(melanin_.eumelanin), pheo = float(melanin_.pheomelanin);
     bool changed = ImGui::SliderFloat("eumelanin", &eu, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    help_marker("melanin concentrations set sigma_a (d'Eon et al. 2011): 0 white, 1.3 brown, 8 black; pheomelanin reddens");
+    help_marker(
+        "melanin concentrations set sigma_a (d'Eon et al. 2011): 0 white, 1.3 brown, 8 black; pheomelanin reddens");
     changed |= ImGui::SliderFloat("pheomelanin", &pheo, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
     if (changed) {
         melanin_ = {eu, pheo};
         guarded([&] { editor_.set_melanin(melanin_); });
     }
-    ImGui::ColorButton("##hair colour", swatch_of(editor_.appearance().params.sigma_a), ImGuiColorEditFlags_NoTooltip, ImVec2(40, 16));
+    ImGui::ColorButton("##hair colour", swatch_of(editor_.appearance().params.sigma_a), ImGuiColorEditFlags_NoTooltip,
+                       ImVec2(40, 16));
     ImGui::SameLine();
     ImGui::TextDisabled("light through one fibre");
     if (ImGui::Button("Defaults")) {
@@ -162,7 +174,8 @@ void Panel::lobes_and_views_section() {
                 "difference from the reference per pixel (the reference is rendered once for each state)");
     if (editor_.view() == DebugView::Error) {
         float full = editor_.error_full_scale() * 100.0f;
-        if (ImGui::SliderFloat("ramp top %", &full, 1.0f, 100.0f, "%.0f%%")) guarded([&] { editor_.set_error_full_scale(full / 100.0f); });
+        if (ImGui::SliderFloat("ramp top %", &full, 1.0f, 100.0f, "%.0f%%"))
+            guarded([&] { editor_.set_error_full_scale(full / 100.0f); });
         // the ramp, blue (0) to red (the top)
         ImDrawList* dl = ImGui::GetWindowDrawList();
         ImVec2 at = ImGui::GetCursorScreenPos();
@@ -170,8 +183,8 @@ void Panel::lobes_and_views_section() {
                                 IM_COL32(242, 230, 0, 255), IM_COL32(242, 13, 0, 255)};
         float w = 220.0f / 4.0f;
         for (int i = 0; i < 4; ++i)
-            dl->AddRectFilledMultiColor(ImVec2(at.x + w * i, at.y), ImVec2(at.x + w * (i + 1), at.y + 12.0f), stops[i], stops[i + 1],
-                                        stops[i + 1], stops[i]);
+            dl->AddRectFilledMultiColor(ImVec2(at.x + w * i, at.y), ImVec2(at.x + w * (i + 1), at.y + 12.0f), stops[i],
+                                        stops[i + 1], stops[i + 1], stops[i]);
         ImGui::Dummy(ImVec2(220.0f, 14.0f));
         if (editor_.reference_l1() >= 0.0)
             ImGui::Text("xu vs reference over the hair: L1 %.1f%%, worst pixel %.0f%%", 100.0 * editor_.reference_l1(),
@@ -184,14 +197,19 @@ void Panel::rendering_section() {
     RenderSettings& s = editor_.settings();
     int method = s.method == ShadingMethod::Xu ? 0 : 1;
     const char* methods[] = {"xu (Xu et al. 2011)", "reference (exact, slow)"};
-    if (ImGui::Combo("method", &method, methods, 2)) guarded([&] { editor_.set_method(method ? ShadingMethod::Reference : ShadingMethod::Xu); });
-    help_marker("the reference sums the exact model over the environment's directions: minutes a frame on llvmpipe at full "
-                "size; it shows its progress and Esc or Cancel stops it. Lower the viewport scale or the directions first.");
+    if (ImGui::Combo("method", &method, methods, 2))
+        guarded([&] { editor_.set_method(method ? ShadingMethod::Reference : ShadingMethod::Xu); });
+    help_marker(
+        "the reference sums the exact model over the environment's directions: minutes a frame on llvmpipe at full "
+        "size; it shows its progress and Esc or Cancel stops it. Lower the viewport scale or the directions first.");
     float scale = editor_.viewport_scale();
-    if (ImGui::SliderFloat("viewport scale", &scale, 0.05f, 1.0f, "%.2f")) guarded([&] { editor_.set_viewport_scale(scale); });
-    help_marker("the hair is rendered at this fraction of the viewport's pixels (half of it while the camera is dragged)");
+    if (ImGui::SliderFloat("viewport scale", &scale, 0.05f, 1.0f, "%.2f"))
+        guarded([&] { editor_.set_viewport_scale(scale); });
+    help_marker(
+        "the hair is rendered at this fraction of the viewport's pixels (half of it while the camera is dragged)");
     float exposure = editor_.appearance().exposure;
-    if (ImGui::SliderFloat("exposure", &exposure, -6.0f, 6.0f, "%.2f stops")) edit([&](Appearance& a) { a.exposure = exposure; });
+    if (ImGui::SliderFloat("exposure", &exposure, -6.0f, 6.0f, "%.2f stops"))
+        edit([&](Appearance& a) { a.exposure = exposure; });
     bool changed = false;
     int tone = std::clamp(s.tone_curve, 0, 2);
     if (ImGui::Combo("tone curve", &tone, kToneCurves, 3)) s.tone_curve = tone, changed = true;
@@ -232,8 +250,9 @@ void Panel::lights_section(std::vector<PanelCommand>& commands) {
     if (ImGui::IsItemDeactivatedAfterEdit()) guarded([&] { editor_.set_environment_rotation(rotation_); });
     bool shadows = editor_.shadows().enabled;
     if (ImGui::Checkbox("self-shadowing", &shadows)) guarded([&] { editor_.set_shadows(shadows); });
-    help_marker("the effective transmittance of each light through the hair's density (Ren et al. 2010): computed in the "
-                "background when the hair or the lights change, never on a parameter edit");
+    help_marker(
+        "the effective transmittance of each light through the hair's density (Ren et al. 2010): computed in the "
+        "background when the hair or the lights change, never on a parameter edit");
     float extinction = editor_.shadows().extinction;
     ImGui::SliderFloat("extinction", &extinction, 0.0f, 4.0f, "%.2f");
     if (ImGui::IsItemDeactivatedAfterEdit()) guarded([&] { editor_.set_shadow_extinction(extinction); });
@@ -241,8 +260,8 @@ void Panel::lights_section(std::vector<PanelCommand>& commands) {
 
 void Panel::hair_section(std::vector<PanelCommand>& commands) {
     if (!ImGui::CollapsingHeader("Hair")) return;
-    ImGui::TextWrapped("%s: %zu strands, %zu segments", editor_.hair_description().c_str(), editor_.scene().hair.strand_count(),
-                       editor_.scene().hair.segment_count());
+    ImGui::TextWrapped("%s: %zu strands, %zu segments", editor_.hair_description().c_str(),
+                       editor_.scene().hair.strand_count(), editor_.scene().hair.segment_count());
     ImGui::TextUnformatted("hair file (.hair, .data)");
     ImGui::SetNextItemWidth(-70.0f);
     ImGui::InputText("##hair", &hair_path_);
@@ -276,7 +295,8 @@ void Panel::paint_section() {
     ImGui::Checkbox("colour", &b.paint_colour);
     ImGui::SameLine();
     ImGui::Checkbox("highlight width", &b.paint_highlight);
-    ImGui::DragFloat3("sigma_a scale", &b.sigma_a_scale.x, 0.01f, kMinSigmaScale, kMaxSigmaScale, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    ImGui::DragFloat3("sigma_a scale", &b.sigma_a_scale.x, 0.01f, kMinSigmaScale, kMaxSigmaScale, "%.2f",
+                      ImGuiSliderFlags_AlwaysClamp);
     float eu = float(brush_melanin_.eumelanin), pheo = float(brush_melanin_.pheomelanin);
     bool changed = ImGui::SliderFloat("brush eumelanin", &eu, 0.0f, 10.0f, "%.2f");
     changed |= ImGui::SliderFloat("brush pheomelanin", &pheo, 0.0f, 10.0f, "%.2f");
@@ -286,9 +306,11 @@ void Panel::paint_section() {
         std::array<double, 3> target = sigma_a_from_melanin(brush_melanin_);
         const std::array<double, 3>& scene = editor_.appearance().params.sigma_a;
         for (int c = 0; c < 3; ++c)
-            b.sigma_a_scale[c] = std::clamp(float(target[size_t(c)] / std::max(scene[size_t(c)], 1e-6)), kMinSigmaScale, kMaxSigmaScale);
+            b.sigma_a_scale[c] =
+                std::clamp(float(target[size_t(c)] / std::max(scene[size_t(c)], 1e-6)), kMinSigmaScale, kMaxSigmaScale);
     }
-    ImGui::SliderFloat("beta_R scale", &b.beta_R_scale, kMinBetaScale, kMaxBetaScale, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("beta_R scale", &b.beta_R_scale, kMinBetaScale, kMaxBetaScale, "%.2f",
+                       ImGuiSliderFlags_Logarithmic);
     ImGui::SliderFloat("strength", &b.strength, 0.0f, 1.0f, "%.2f");
     if (ImGui::Button("Clear paint")) {
         edit([&](Appearance& a) { a.modifiers = unpainted_modifiers(editor_.scene().hair.strand_count()); });
@@ -309,7 +331,10 @@ void Panel::files_section(std::vector<PanelCommand>& commands, const RenderProgr
     ImGui::SameLine();
     if (ImGui::Button("Load preset")) {
         std::string path = preset_path_;
-        commands.push_back([this, path] { editor_.load_preset(path); melanin_synced_ = false; });
+        commands.push_back([this, path] {
+            editor_.load_preset(path);
+            melanin_synced_ = false;
+        });
     }
     ImGui::TextUnformatted("screenshot (.png, .exr), rendered offscreen without the panel");
     ImGui::SetNextItemWidth(-1.0f);

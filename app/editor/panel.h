@@ -19,7 +19,8 @@ public:
     explicit Panel(Editor& editor);
     // Draws the panel at the window's left (height: the window's less the status line). Cheap edits go to
     // the editor at once; file and render work goes to `commands`.
-    void draw(float window_height, float status_height, std::vector<PanelCommand>& commands, const RenderProgress& progress);
+    void draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
+              const RenderProgress& progress);
 
 private:
     void fibre_section();
@@ -31,7 +32,7 @@ private:
     void files_section(std::vector<PanelCommand>& commands, const RenderProgress& progress);
     void messages_section();
     void edit(const std::function<void(Appearance&)>& change); // a live appearance edit, errors to messages
-    void guarded(const std::function<void()>& action);          // an action whose errors go to messages
+    void guarded(const std::function<void()>& action);         // an action whose errors go to messages
 
     Editor& editor_;
     Melanin melanin_;

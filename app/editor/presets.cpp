@@ -13,7 +13,8 @@ namespace hairshade {
 
 namespace {
 
-const std::set<std::string> kPresetKeys = {"hairshade_preset", "description", "params", "lobe_gains", "lobe_on", "exposure"};
+const std::set<std::string> kPresetKeys = {"hairshade_preset", "description", "params",
+                                           "lobe_gains",       "lobe_on",     "exposure"};
 
 } // namespace
 
@@ -29,7 +30,8 @@ Appearance preset_from_json(const nlohmann::json& j, const Appearance& base, con
     if (!j.is_object()) throw InputError(where + ": a preset is a JSON object");
     for (const auto& item : j.items())
         if (!kPresetKeys.count(item.key()))
-            throw InputError(where + ": unknown key '" + item.key() + "' (known: description, exposure, hairshade_preset, lobe_gains, lobe_on, params)");
+            throw InputError(where + ": unknown key '" + item.key() +
+                             "' (known: description, exposure, hairshade_preset, lobe_gains, lobe_on, params)");
     if (!j.contains("params")) throw InputError(where + ": no \"params\" object");
     Appearance a = base;
     a.params = params_from_json(j["params"], where + ".params");
@@ -37,7 +39,8 @@ Appearance preset_from_json(const nlohmann::json& j, const Appearance& base, con
         const auto& g = j["lobe_gains"];
         if (!g.is_array() || g.size() != 3) throw InputError(where + ".lobe_gains must be [R, TT, TRT]");
         for (int k = 0; k < 3; ++k) {
-            if (!g[k].is_number() || !std::isfinite(g[k].get<double>()) || g[k].get<double>() < 0.0 || g[k].get<double>() > 100.0)
+            if (!g[k].is_number() || !std::isfinite(g[k].get<double>()) || g[k].get<double>() < 0.0 ||
+                g[k].get<double>() > 100.0)
                 throw InputError(where + ".lobe_gains must be three numbers within 0 .. 100");
             a.lobe_gains[k] = g[k].get<float>();
         }
@@ -58,7 +61,9 @@ Appearance preset_from_json(const nlohmann::json& j, const Appearance& base, con
     return a;
 }
 
-void save_preset(const std::string& path, const Appearance& a) { write_file_atomically(path, preset_to_json(a).dump(2) + "\n", "preset"); }
+void save_preset(const std::string& path, const Appearance& a) {
+    write_file_atomically(path, preset_to_json(a).dump(2) + "\n", "preset");
+}
 
 Appearance load_preset(const std::string& path, const Appearance& base) {
     return preset_from_json(read_json_file(path, "preset"), base, "preset " + path);

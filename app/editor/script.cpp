@@ -26,7 +26,8 @@ bool numbers(const json& v, size_t n) {
 }
 
 bool whole(const json& v, double lo, double hi) {
-    return is_number(v) && v.get<double>() == std::floor(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi;
+    return is_number(v) && v.get<double>() == std::floor(v.get<double>()) && v.get<double>() >= lo &&
+           v.get<double>() <= hi;
 }
 
 bool has_extension(const json& v, std::initializer_list<const char*> extensions) {
@@ -41,71 +42,145 @@ bool has_extension(const json& v, std::initializer_list<const char*> extensions)
 }
 
 struct ActionRule {
-    std::set<std::string> options;                  // allowed keys besides the action's own
-    std::function<std::string(const json&)> check;  // "" when fine, else what is wrong
+    std::set<std::string> options;                 // allowed keys besides the action's own
+    std::function<std::string(const json&)> check; // "" when fine, else what is wrong
 };
 
 const std::map<std::string, ActionRule>& rules() {
     static const std::map<std::string, ActionRule> r = {
-        {"set", {{}, [](const json& a) { return a["set"].is_string() && a["set"].get<std::string>().find('=') != std::string::npos ? "" : "needs \"key=value\""; }}},
+        {"set",
+         {{},
+          [](const json& a) {
+              return a["set"].is_string() && a["set"].get<std::string>().find('=') != std::string::npos
+                         ? ""
+                         : "needs \"key=value\"";
+          }}},
         {"orbit", {{}, [](const json& a) { return numbers(a["orbit"], 2) ? "" : "needs [yaw_deg, pitch_deg]"; }}},
-        {"zoom", {{}, [](const json& a) { return is_number(a["zoom"]) && a["zoom"].get<double>() > 0.0 ? "" : "needs a factor > 0"; }}},
+        {"zoom",
+         {{},
+          [](const json& a) {
+              return is_number(a["zoom"]) && a["zoom"].get<double>() > 0.0 ? "" : "needs a factor > 0";
+          }}},
         {"pan", {{}, [](const json& a) { return numbers(a["pan"], 2) ? "" : "needs [dx, dy] in pixels"; }}},
         {"frame", {{}, [](const json& a) { return a["frame"].is_boolean() ? "" : "needs true"; }}},
         {"shadows", {{}, [](const json& a) { return a["shadows"].is_boolean() ? "" : "needs true or false"; }}},
-        {"view", {{}, [](const json& a) {
-             static const std::set<std::string> views = {"shaded", "R", "TT", "TRT", "transmittance", "error"};
-             return a["view"].is_string() && views.count(a["view"].get<std::string>()) ? "" : "needs shaded, R, TT, TRT, transmittance or error";
-         }}},
-        {"method", {{}, [](const json& a) {
-             return a["method"] == "xu" || a["method"] == "reference" ? "" : "needs \"xu\" or \"reference\"";
-         }}},
-        {"lobe", {{"on", "gain"}, [](const json& a) {
-             if (!(a["lobe"] == "R" || a["lobe"] == "TT" || a["lobe"] == "TRT")) return "needs \"R\", \"TT\" or \"TRT\"";
-             if (a.contains("on") && !a["on"].is_boolean()) return "\"on\" must be true or false";
-             if (a.contains("gain") && !(is_number(a["gain"]) && a["gain"].get<double>() >= 0.0 && a["gain"].get<double>() <= 100.0))
-                 return "\"gain\" must be 0 .. 100";
-             if (!a.contains("on") && !a.contains("gain")) return "needs \"on\" or \"gain\"";
-             return "";
-         }}},
-        {"exposure", {{}, [](const json& a) { return is_number(a["exposure"]) && std::abs(a["exposure"].get<double>()) <= 30.0 ? "" : "needs stops within -30 .. 30"; }}},
-        {"melanin", {{}, [](const json& a) {
-             return numbers(a["melanin"], 2) && a["melanin"][0].get<double>() >= 0.0 && a["melanin"][1].get<double>() >= 0.0
-                        ? "" : "needs [eumelanin, pheomelanin], both >= 0";
-         }}},
-        {"lights", {{}, [](const json& a) { return whole(a["lights"], 1, 128) ? "" : "needs a number of lights 1 .. 128"; }}},
-        {"env", {{}, [](const json& a) { return a["env"].is_string() && !a["env"].get<std::string>().empty() ? "" : "needs a map file"; }}},
-        {"env_rotation", {{}, [](const json& a) { return is_number(a["env_rotation"]) && std::abs(a["env_rotation"].get<double>()) <= 360.0 ? "" : "needs degrees within -360 .. 360"; }}},
-        {"hair", {{}, [](const json& a) { return a["hair"].is_string() && !a["hair"].get<std::string>().empty() ? "" : "needs \"procedural:STYLE\" or a hair file"; }}},
-        {"paint", {{"radius", "sigma_a_scale", "beta_R_scale", "strength"}, [](const json& a) {
-             const json& p = a["paint"];
-             if (!p.is_array() || p.empty()) return "needs a list of [x, y] window pixels";
-             for (const json& point : p)
-                 if (!numbers(point, 2)) return "needs a list of [x, y] window pixels";
-             if (a.contains("radius") && !(is_number(a["radius"]) && a["radius"].get<double>() > 0.0)) return "\"radius\" must be > 0 pixels";
-             if (a.contains("sigma_a_scale") && !numbers(a["sigma_a_scale"], 3)) return "\"sigma_a_scale\" must be [r, g, b]";
-             if (a.contains("beta_R_scale") && !is_number(a["beta_R_scale"])) return "\"beta_R_scale\" must be a number";
-             if (a.contains("strength") && !is_number(a["strength"])) return "\"strength\" must be a number";
-             if (!a.contains("sigma_a_scale") && !a.contains("beta_R_scale")) return "needs \"sigma_a_scale\" or \"beta_R_scale\" (what it paints)";
-             return "";
-         }}},
-        {"undo", {{}, [](const json& a) { return a["undo"] == true || whole(a["undo"], 1, 1000) ? "" : "needs a number of steps (or true)"; }}},
-        {"redo", {{}, [](const json& a) { return a["redo"] == true || whole(a["redo"], 1, 1000) ? "" : "needs a number of steps (or true)"; }}},
-        {"save_preset", {{}, [](const json& a) { return has_extension(a["save_preset"], {".json"}) ? "" : "needs a .json file"; }}},
+        {"view",
+         {{},
+          [](const json& a) {
+              static const std::set<std::string> views = {"shaded", "R", "TT", "TRT", "transmittance", "error"};
+              return a["view"].is_string() && views.count(a["view"].get<std::string>())
+                         ? ""
+                         : "needs shaded, R, TT, TRT, transmittance or error";
+          }}},
+        {"method",
+         {{},
+          [](const json& a) {
+              return a["method"] == "xu" || a["method"] == "reference" ? "" : "needs \"xu\" or \"reference\"";
+          }}},
+        {"lobe",
+         {{"on", "gain"},
+          [](const json& a) {
+              if (!(a["lobe"] == "R" || a["lobe"] == "TT" || a["lobe"] == "TRT"))
+                  return "needs \"R\", \"TT\" or \"TRT\"";
+              if (a.contains("on") && !a["on"].is_boolean()) return "\"on\" must be true or false";
+              if (a.contains("gain") &&
+                  !(is_number(a["gain"]) && a["gain"].get<double>() >= 0.0 && a["gain"].get<double>() <= 100.0))
+                  return "\"gain\" must be 0 .. 100";
+              if (!a.contains("on") && !a.contains("gain")) return "needs \"on\" or \"gain\"";
+              return "";
+          }}},
+        {"exposure",
+         {{},
+          [](const json& a) {
+              return is_number(a["exposure"]) && std::abs(a["exposure"].get<double>()) <= 30.0
+                         ? ""
+                         : "needs stops within -30 .. 30";
+          }}},
+        {"melanin",
+         {{},
+          [](const json& a) {
+              return numbers(a["melanin"], 2) && a["melanin"][0].get<double>() >= 0.0 &&
+                             a["melanin"][1].get<double>() >= 0.0
+                         ? ""
+                         : "needs [eumelanin, pheomelanin], both >= 0";
+          }}},
+        {"lights",
+         {{}, [](const json& a) { return whole(a["lights"], 1, 128) ? "" : "needs a number of lights 1 .. 128"; }}},
+        {"env",
+         {{},
+          [](const json& a) {
+              return a["env"].is_string() && !a["env"].get<std::string>().empty() ? "" : "needs a map file";
+          }}},
+        {"env_rotation",
+         {{},
+          [](const json& a) {
+              return is_number(a["env_rotation"]) && std::abs(a["env_rotation"].get<double>()) <= 360.0
+                         ? ""
+                         : "needs degrees within -360 .. 360";
+          }}},
+        {"hair",
+         {{},
+          [](const json& a) {
+              return a["hair"].is_string() && !a["hair"].get<std::string>().empty()
+                         ? ""
+                         : "needs \"procedural:STYLE\" or a hair file";
+          }}},
+        {"paint",
+         {{"radius", "sigma_a_scale", "beta_R_scale", "strength"},
+          [](const json& a) {
+              const json& p = a["paint"];
+              if (!p.is_array() || p.empty()) return "needs a list of [x, y] window pixels";
+              for (const json& point : p)
+                  if (!numbers(point, 2)) return "needs a list of [x, y] window pixels";
+              if (a.contains("radius") && !(is_number(a["radius"]) && a["radius"].get<double>() > 0.0))
+                  return "\"radius\" must be > 0 pixels";
+              if (a.contains("sigma_a_scale") && !numbers(a["sigma_a_scale"], 3))
+                  return "\"sigma_a_scale\" must be [r, g, b]";
+              if (a.contains("beta_R_scale") && !is_number(a["beta_R_scale"]))
+                  return "\"beta_R_scale\" must be a number";
+              if (a.contains("strength") && !is_number(a["strength"])) return "\"strength\" must be a number";
+              if (!a.contains("sigma_a_scale") && !a.contains("beta_R_scale"))
+                  return "needs \"sigma_a_scale\" or \"beta_R_scale\" (what it paints)";
+              return "";
+          }}},
+        {"undo",
+         {{},
+          [](const json& a) {
+              return a["undo"] == true || whole(a["undo"], 1, 1000) ? "" : "needs a number of steps (or true)";
+          }}},
+        {"redo",
+         {{},
+          [](const json& a) {
+              return a["redo"] == true || whole(a["redo"], 1, 1000) ? "" : "needs a number of steps (or true)";
+          }}},
+        {"save_preset",
+         {{}, [](const json& a) { return has_extension(a["save_preset"], {".json"}) ? "" : "needs a .json file"; }}},
         {"load_preset", {{}, [](const json& a) { return a["load_preset"].is_string() ? "" : "needs a file"; }}},
-        {"screenshot", {{"size"}, [](const json& a) {
-             if (!has_extension(a["screenshot"], {".png", ".exr"})) return "needs a .png or .exr file";
-             if (a.contains("size") && !(a["size"].is_array() && a["size"].size() == 2 && whole(a["size"][0], 1, 16384) && whole(a["size"][1], 1, 16384)))
-                 return "\"size\" must be [width, height], 1 .. 16384";
-             return "";
-         }}},
-        {"window_screenshot", {{}, [](const json& a) { return has_extension(a["window_screenshot"], {".png", ".exr"}) ? "" : "needs a .png or .exr file"; }}},
+        {"screenshot",
+         {{"size"},
+          [](const json& a) {
+              if (!has_extension(a["screenshot"], {".png", ".exr"})) return "needs a .png or .exr file";
+              if (a.contains("size") && !(a["size"].is_array() && a["size"].size() == 2 &&
+                                          whole(a["size"][0], 1, 16384) && whole(a["size"][1], 1, 16384)))
+                  return "\"size\" must be [width, height], 1 .. 16384";
+              return "";
+          }}},
+        {"window_screenshot",
+         {{},
+          [](const json& a) {
+              return has_extension(a["window_screenshot"], {".png", ".exr"}) ? "" : "needs a .png or .exr file";
+          }}},
         {"wait", {{}, [](const json& a) { return whole(a["wait"], 0, 100000) ? "" : "needs a number of frames"; }}},
         {"wait_ms", {{}, [](const json& a) { return whole(a["wait_ms"], 0, 3600000) ? "" : "needs milliseconds"; }}},
         {"panel", {{}, [](const json& a) { return a["panel"].is_boolean() ? "" : "needs true or false"; }}},
-        {"viewport_scale", {{}, [](const json& a) {
-             return is_number(a["viewport_scale"]) && a["viewport_scale"].get<double>() >= 0.05 && a["viewport_scale"].get<double>() <= 1.0 ? "" : "needs 0.05 .. 1";
-         }}},
+        {"viewport_scale",
+         {{},
+          [](const json& a) {
+              return is_number(a["viewport_scale"]) && a["viewport_scale"].get<double>() >= 0.05 &&
+                             a["viewport_scale"].get<double>() <= 1.0
+                         ? ""
+                         : "needs 0.05 .. 1";
+          }}},
         {"report", {{}, [](const json& a) { return a["report"].is_string() ? "" : "needs a label"; }}},
     };
     return r;
@@ -140,7 +215,8 @@ Script load_script(const std::string& path) {
         std::string name;
         for (const auto& item : a.items())
             if (rules().count(item.key())) {
-                if (!name.empty()) throw InputError(where + ": two actions (" + name + ", " + item.key() + ") in one object");
+                if (!name.empty())
+                    throw InputError(where + ": two actions (" + name + ", " + item.key() + ") in one object");
                 name = item.key();
             }
         if (name.empty()) throw InputError(where + ": no known action (known: " + known_actions() + ")");

@@ -29,9 +29,9 @@ namespace hairshade {
 //       (report prints the status line: frame time, latency, lights, strands, segments)
 // Relative paths are relative to the script's folder.
 struct ScriptAction {
-    size_t number = 0;  // 1-based position in the file
-    std::string name;   // the action key
-    nlohmann::json spec; // the whole object
+    size_t number = 0;            // 1-based position in the file
+    std::string name;             // the action key
+    nlohmann::json spec;          // the whole object
     std::string describe() const; // "action 3 (paint)"
 };
 

@@ -96,7 +96,9 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         if (s.contains("radius")) b.radius_px = s["radius"].get<float>();
         b.paint_colour = s.contains("sigma_a_scale");
         b.paint_highlight = s.contains("beta_R_scale");
-        if (b.paint_colour) b.sigma_a_scale = {s["sigma_a_scale"][0].get<float>(), s["sigma_a_scale"][1].get<float>(), s["sigma_a_scale"][2].get<float>()};
+        if (b.paint_colour)
+            b.sigma_a_scale = {s["sigma_a_scale"][0].get<float>(), s["sigma_a_scale"][1].get<float>(),
+                               s["sigma_a_scale"][2].get<float>()};
         if (b.paint_highlight) b.beta_R_scale = s["beta_R_scale"].get<float>();
         b.strength = s.value("strength", 1.0f);
         std::vector<glm::vec2> points;
@@ -131,10 +133,11 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         const FrameReport& f = editor.last_frame();
         std::printf("report %s: %s\n", v.get<std::string>().c_str(), editor.status_line().c_str());
         const Camera& c = editor.camera();
-        std::printf("report %s: frame_ms=%.1f gpu_timed=%d wall_ms=%.1f latency_ms=%.1f width=%d height=%d yaw_deg=%.2f "
-                    "pitch_deg=%.2f distance=%.3f undo=%zu redo=%zu\n",
-                    v.get<std::string>().c_str(), f.frame_ms(), f.stats.gpu_timed ? 1 : 0, f.stats.wall_ms, f.latency_ms, f.width,
-                    f.height, c.yaw_deg, c.pitch_deg, c.distance, editor.undo_count(), editor.redo_count());
+        std::printf(
+            "report %s: frame_ms=%.1f gpu_timed=%d wall_ms=%.1f latency_ms=%.1f width=%d height=%d yaw_deg=%.2f "
+            "pitch_deg=%.2f distance=%.3f undo=%zu redo=%zu\n",
+            v.get<std::string>().c_str(), f.frame_ms(), f.stats.gpu_timed ? 1 : 0, f.stats.wall_ms, f.latency_ms,
+            f.width, f.height, c.yaw_deg, c.pitch_deg, c.distance, editor.undo_count(), editor.redo_count());
         std::fflush(stdout);
     } else {
         throw InputError("unknown action");

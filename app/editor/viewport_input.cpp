@@ -75,7 +75,8 @@ void ViewportInput::handle(Editor& editor, bool& panel_visible, const std::vecto
             button_ = -1;
             painting_ = false;
         } else if (painting_) {
-            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) guarded(editor, [&] { editor.continue_stroke(mouse); });
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)
+                guarded(editor, [&] { editor.continue_stroke(mouse); });
         } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
             bool orbit = button_ == ImGuiMouseButton_Left || (editor.paint_mode && button_ == ImGuiMouseButton_Right);
             if (orbit)
@@ -90,12 +91,18 @@ void ViewportInput::handle(Editor& editor, bool& panel_visible, const std::vecto
     if (io.WantCaptureKeyboard) return; // typing into a field
     for (const KeyPresses::Press& k : keys) {
         bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
-        if (ctrl && k.key == GLFW_KEY_Z) guarded(editor, [&] { shift ? editor.redo() : editor.undo(); });
-        else if (ctrl && k.key == GLFW_KEY_Y) guarded(editor, [&] { editor.redo(); });
-        else if (ctrl) continue;
-        else if (k.key == GLFW_KEY_F) editor.frame_hair();
-        else if (k.key == GLFW_KEY_P) editor.paint_mode = !editor.paint_mode;
-        else if (k.key == GLFW_KEY_TAB) panel_visible = !panel_visible;
+        if (ctrl && k.key == GLFW_KEY_Z)
+            guarded(editor, [&] { shift ? editor.redo() : editor.undo(); });
+        else if (ctrl && k.key == GLFW_KEY_Y)
+            guarded(editor, [&] { editor.redo(); });
+        else if (ctrl)
+            continue;
+        else if (k.key == GLFW_KEY_F)
+            editor.frame_hair();
+        else if (k.key == GLFW_KEY_P)
+            editor.paint_mode = !editor.paint_mode;
+        else if (k.key == GLFW_KEY_TAB)
+            panel_visible = !panel_visible;
     }
 }
 

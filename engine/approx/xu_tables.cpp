@@ -81,7 +81,9 @@ glm::dvec3 k_direct(double eta, double theta_d, bool trt) {
     float eta1 = sl::hs_bravais_eta1(float(eta), sin_td);
     float eta2 = sl::hs_bravais_eta2(float(eta), sin_td);
     // A(p, h) without absorption: (1 - F)^2, times F_inner for TRT
-    auto weight = [&](double h) { return double(sl::hs_attenuation(trt ? 2 : 1, float(h), eta1, eta2, glm::vec3(1.0f)).x); };
+    auto weight = [&](double h) {
+        return double(sl::hs_attenuation(trt ? 2 : 1, float(h), eta1, eta2, glm::vec3(1.0f)).x);
+    };
     return k_moments(weight, eta2);
 }
 
@@ -118,9 +120,11 @@ double ck_direct(int k, double kappa, double phi) {
     double num = 0.0;
     double den = 0.0;
     for (int s = 0; s + 1 < n; ++s) {
-        num += gauss32([&](double x) { return std::pow(std::abs(std::cos(0.5 * (phi - x))), k) *
-                                              std::exp(kappa * (std::cos(x) - 1.0)); },
-                       pieces[s], pieces[s + 1]);
+        num += gauss32(
+            [&](double x) {
+                return std::pow(std::abs(std::cos(0.5 * (phi - x))), k) * std::exp(kappa * (std::cos(x) - 1.0));
+            },
+            pieces[s], pieces[s + 1]);
         den += gauss32([&](double x) { return std::exp(kappa * (std::cos(x) - 1.0)); }, pieces[s], pieces[s + 1]);
     }
     return num / den;

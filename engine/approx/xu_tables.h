@@ -28,8 +28,8 @@ XuTables build_xu_tables();
 const XuTables& xu_tables();
 
 // Parameter values at table nodes.
-double ck_kappa_at_node(int i);  // concentration kappa' (infinite at i = 0)
-double ck_phi_at_node(int j);    // |Phi| in [0, pi]
+double ck_kappa_at_node(int i); // concentration kappa' (infinite at i = 0)
+double ck_phi_at_node(int j);   // |Phi| in [0, pi]
 double k_eta_at_node(int i);
 double k_theta_at_node(int j);
 

@@ -95,8 +95,7 @@ void read_limits(GlInfo& info) {
     GLint timer_bits = 0;
     glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &timer_bits);
     info.timer_queries = timer_bits > 0;
-    while (glGetError() != GL_NO_ERROR) {
-    }
+    while (glGetError() != GL_NO_ERROR) {}
 }
 
 std::unique_ptr<GlContext> first_headless_context(Backend backend) {
@@ -137,8 +136,8 @@ GlInfo load_gl_and_check(void* (*get_proc)(const char*), const std::string& cont
                          " context (glGetString(GL_VERSION) gave nothing)");
     GlInfo info = read_identity(glad_version);
     if (!is_43_core(info))
-        throw InputError("OpenGL 4.3 core profile is required; the " + context_kind + " context gives " +
-                         info.version + profile_note(info) + " (" + info.renderer + ")");
+        throw InputError("OpenGL 4.3 core profile is required; the " + context_kind + " context gives " + info.version +
+                         profile_note(info) + " (" + info.renderer + ")");
     read_limits(info);
     return info;
 }

@@ -52,11 +52,35 @@ using GlVertexArray = GlHandle<gl_delete::vertex_array>;
 using GlQuery = GlHandle<gl_delete::query>;
 using GlProgramHandle = GlHandle<gl_delete::program>;
 
-inline GLuint gl_create_buffer() { GLuint id = 0; glGenBuffers(1, &id); return id; }
-inline GLuint gl_create_texture() { GLuint id = 0; glGenTextures(1, &id); return id; }
-inline GLuint gl_create_framebuffer() { GLuint id = 0; glGenFramebuffers(1, &id); return id; }
-inline GLuint gl_create_renderbuffer() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
-inline GLuint gl_create_vertex_array() { GLuint id = 0; glGenVertexArrays(1, &id); return id; }
-inline GLuint gl_create_query() { GLuint id = 0; glGenQueries(1, &id); return id; }
+inline GLuint gl_create_buffer() {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    return id;
+}
+inline GLuint gl_create_texture() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return id;
+}
+inline GLuint gl_create_framebuffer() {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    return id;
+}
+inline GLuint gl_create_renderbuffer() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    return id;
+}
+inline GLuint gl_create_vertex_array() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return id;
+}
+inline GLuint gl_create_query() {
+    GLuint id = 0;
+    glGenQueries(1, &id);
+    return id;
+}
 
 } // namespace hairshade

@@ -56,7 +56,8 @@ GLuint compile(GLenum stage, const std::string& file, const std::string& preambl
 
 } // namespace
 
-GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment_file, const std::vector<std::string>& defines)
+GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment_file,
+                     const std::vector<std::string>& defines)
     : name_(vertex_file + " + " + fragment_file) {
     std::string preamble = "#version 430 core\n";
     for (const std::string& d : defines) {
@@ -97,8 +98,12 @@ GLint GlProgram::location(const char* name) {
 
 void GlProgram::set(const char* name, int v) { glProgramUniform1i(id(), location(name), v); }
 void GlProgram::set(const char* name, float v) { glProgramUniform1f(id(), location(name), v); }
-void GlProgram::set(const char* name, const glm::vec3& v) { glProgramUniform3fv(id(), location(name), 1, glm::value_ptr(v)); }
-void GlProgram::set(const char* name, const glm::vec2& v) { glProgramUniform2fv(id(), location(name), 1, glm::value_ptr(v)); }
+void GlProgram::set(const char* name, const glm::vec3& v) {
+    glProgramUniform3fv(id(), location(name), 1, glm::value_ptr(v));
+}
+void GlProgram::set(const char* name, const glm::vec2& v) {
+    glProgramUniform2fv(id(), location(name), 1, glm::value_ptr(v));
+}
 void GlProgram::set(const char* name, const glm::mat4& m) {
     glProgramUniformMatrix4fv(id(), location(name), 1, GL_FALSE, glm::value_ptr(m));
 }

@@ -18,7 +18,8 @@ public:
     // Compiles and links `vertex_file` and `fragment_file` (names inside glsl_directory()). Throws
     // std::runtime_error with the compiler's log, each "N:LINE" rewritten as "file:line".
     // `defines` ("HS_REFERENCE", ...) become #define lines after #version in both stages.
-    GlProgram(const std::string& vertex_file, const std::string& fragment_file, const std::vector<std::string>& defines = {});
+    GlProgram(const std::string& vertex_file, const std::string& fragment_file,
+              const std::vector<std::string>& defines = {});
 
     void use() const { glUseProgram(program_.get()); }
     GLuint id() const { return program_.get(); }

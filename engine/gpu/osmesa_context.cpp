@@ -47,8 +47,15 @@ private:
 };
 
 OSMesaContext create_43_core_context() {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              4,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
     OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context) throw InputError("OSMesaCreateContextAttribs gave no OpenGL 4.3 core context");
     return context;

@@ -26,7 +26,9 @@ struct Assembler {
         for (const std::string& s : stack)
             if (s == path) throw InputError("shader include cycle through " + path);
         std::ifstream in(path);
-        if (!in) throw InputError("cannot open shader file " + path + (included_from.empty() ? "" : " (included from " + included_from + ")"));
+        if (!in)
+            throw InputError("cannot open shader file " + path +
+                             (included_from.empty() ? "" : " (included from " + included_from + ")"));
         stack.push_back(path);
         int number = int(out.files.size());
         out.files.push_back(path);
@@ -59,8 +61,8 @@ ShaderSource assemble_shader(const std::string& main_file, const std::string& pr
 }
 
 std::string shader_location(const ShaderSource& s, int string_number, int line) {
-    std::string file = string_number >= 0 && size_t(string_number) < s.files.size() ? s.files[size_t(string_number)]
-                                                                                    : "<preamble>";
+    std::string file =
+        string_number >= 0 && size_t(string_number) < s.files.size() ? s.files[size_t(string_number)] : "<preamble>";
     return file + ":" + std::to_string(line);
 }
 

@@ -92,12 +92,13 @@ int auto_density_resolution(const StrandSet& hair) {
 
 DensityVolume build_density_volume(const StrandSet& hair, const DensityOptions& options) {
     if (hair.points.empty() || hair.strand_count() == 0) throw InputError("density volume: the hair has no strands");
-    if (hair.radius.size() != hair.points.size()) throw InputError("density volume: radius count differs from the point count");
+    if (hair.radius.size() != hair.points.size())
+        throw InputError("density volume: radius count differs from the point count");
     if (options.padding < 1) throw InputError("density volume: padding must be at least 1 voxel");
     int n = options.resolution > 0 ? options.resolution : auto_density_resolution(hair);
     if (n < 2 * options.padding + 1 || n > 1024)
-        throw InputError("density volume: resolution must be " + std::to_string(2 * options.padding + 1) + " .. 1024 (got " +
-                         std::to_string(n) + ")");
+        throw InputError("density volume: resolution must be " + std::to_string(2 * options.padding + 1) +
+                         " .. 1024 (got " + std::to_string(n) + ")");
 
     int levels = level_count_for(n);
     int multiple = 1 << (levels - 1);
@@ -193,7 +194,9 @@ size_t density_bytes(const DensityVolume& v) {
     return n;
 }
 
-DensityBinding::DensityBinding(const DensityVolume& volume) : volume_(volume), previous_(g_binding) { g_binding = this; }
+DensityBinding::DensityBinding(const DensityVolume& volume) : volume_(volume), previous_(g_binding) {
+    g_binding = this;
+}
 DensityBinding::~DensityBinding() { g_binding = previous_; }
 
 namespace sl {

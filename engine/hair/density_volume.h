@@ -20,8 +20,8 @@ namespace hairshade {
 // (i + 0.5) / (dims >> l).
 struct DensityVolume {
     glm::ivec3 dims{0};
-    glm::vec3 origin{0.0f}; // world position of the volume's lower corner (uvw = 0)
-    float voxel = 1.0f;     // level-0 voxel edge, world units
+    glm::vec3 origin{0.0f};                 // world position of the volume's lower corner (uvw = 0)
+    float voxel = 1.0f;                     // level-0 voxel edge, world units
     std::vector<std::vector<float>> levels; // levels[l]: (dims >> l) voxels, each the box average of its 8 children
 
     int level_count() const { return int(levels.size()); }

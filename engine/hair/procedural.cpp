@@ -43,10 +43,10 @@ StrandSet sheet(const ProceduralHair& h) {
 
 // Where a strand grows from and how it differs from its neighbours.
 struct ScalpRoot {
-    glm::vec3 normal;  // unit: the root is at kScalpRadius * normal
-    float length;      // world units
-    float phase;       // radians, for waves and curls
-    glm::vec3 side;    // unit, horizontal, normal to the plane the falling strand stays in
+    glm::vec3 normal; // unit: the root is at kScalpRadius * normal
+    float length;     // world units
+    float phase;      // radians, for waves and curls
+    glm::vec3 side;   // unit, horizontal, normal to the plane the falling strand stays in
 };
 
 // A root uniform on the sphere, kept where the scalp is: above the ears, and not over the face (+z).
@@ -137,8 +137,8 @@ std::string number_text(float v) {
 
 void check_range(float v, float lo, float hi, const char* key, const char* unit) {
     if (!(v >= lo && v <= hi))
-        throw InputError(std::string("hair.procedural.") + key + " must be " + number_text(lo) + " .. " + number_text(hi) + unit +
-                         " (got " + number_text(v) + ")");
+        throw InputError(std::string("hair.procedural.") + key + " must be " + number_text(lo) + " .. " +
+                         number_text(hi) + unit + " (got " + number_text(v) + ")");
 }
 
 } // namespace
@@ -148,7 +148,8 @@ StrandSet generate_hair(const ProceduralHair& spec) {
         throw InputError("hair.procedural.strands must be 1 .. 2000000 (got " + std::to_string(spec.strands) + ")");
     if (spec.segments < 1 || spec.segments > 1000)
         throw InputError("hair.procedural.segments must be 1 .. 1000 (got " + std::to_string(spec.segments) + ")");
-    if (!(spec.radius > 0.0f) || spec.radius > 1.0f) throw InputError("hair.procedural.radius must be in (0, 1] world units");
+    if (!(spec.radius > 0.0f) || spec.radius > 1.0f)
+        throw InputError("hair.procedural.radius must be in (0, 1] world units");
     if (spec.layers < 1 || spec.layers > 64) throw InputError("hair.procedural.layers must be 1 .. 64");
     check_range(spec.wave.value_or(0.0f), -10.0f, 10.0f, "wave", " world units");
     check_range(spec.wave_periods, 0.0f, 100.0f, "wave_periods", "");
@@ -160,7 +161,8 @@ StrandSet generate_hair(const ProceduralHair& spec) {
     else if (spec.style == "head" || spec.style == "straight" || spec.style == "wavy" || spec.style == "curly")
         s = scalp_hair(spec, spec.wave.value_or(spec.style == "wavy" ? kDefaultWavyAmplitude : 0.0f));
     else
-        throw InputError("unknown procedural hair style '" + spec.style + "' (known: head, straight, wavy, curly, sheet)");
+        throw InputError("unknown procedural hair style '" + spec.style +
+                         "' (known: head, straight, wavy, curly, sheet)");
     finalize_strands(s, "procedural hair");
     return s;
 }

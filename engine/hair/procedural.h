@@ -14,16 +14,16 @@ struct ProceduralHair {
     // falling direction) or "sheet" (parallel strands in a plane)
     std::string style = "head";
     int strands = 2000;
-    int segments = 27;          // per strand (curly wants about 8 a turn to look round)
-    float radius = 0.006f;      // fibre radius, world units (a head is about 20 units across)
+    int segments = 27;     // per strand (curly wants about 8 a turn to look round)
+    float radius = 0.006f; // fibre radius, world units (a head is about 20 units across)
     uint32_t seed = 1;
-    int layers = 1;             // sheet: copies stacked behind the first, 0.5 units apart
+    int layers = 1; // sheet: copies stacked behind the first, 0.5 units apart
     // head and wavy: amplitude of the sideways wave, world units; unset: the style's default (head 0,
     // wavy kDefaultWavyAmplitude); straight and curly ignore it
     std::optional<float> wave;
-    float wave_periods = 3.0f;  // wavy: whole waves along a strand
-    float curl_radius = 0.6f;   // curly: radius of the helix, world units
-    float curl_turns = 5.0f;    // curly: turns of the helix along a strand
+    float wave_periods = 3.0f; // wavy: whole waves along a strand
+    float curl_radius = 0.6f;  // curly: radius of the helix, world units
+    float curl_turns = 5.0f;   // curly: turns of the helix along a strand
 };
 
 inline constexpr float kDefaultWavyAmplitude = 0.8f;

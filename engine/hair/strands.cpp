@@ -73,11 +73,13 @@ void finalize_strands(StrandSet& s, const char* what) {
     if (s.radius.empty()) s.radius.assign(s.points.size(), 0.004f);
     if (s.radius.size() != s.points.size()) fail("radius count differs from the point count");
     for (size_t i = 0; i < s.radius.size(); ++i)
-        if (!(s.radius[i] > 0.0f) || !std::isfinite(s.radius[i])) fail("radius of point " + std::to_string(i) + " is not positive");
+        if (!(s.radius[i] > 0.0f) || !std::isfinite(s.radius[i]))
+            fail("radius of point " + std::to_string(i) + " is not positive");
     if (!s.transparency.empty()) {
         if (s.transparency.size() != s.points.size()) fail("transparency count differs from the point count");
         for (size_t i = 0; i < s.transparency.size(); ++i)
-            if (!std::isfinite(s.transparency[i])) fail("transparency of point " + std::to_string(i) + " is not finite");
+            if (!std::isfinite(s.transparency[i]))
+                fail("transparency of point " + std::to_string(i) + " is not finite");
     }
     if (!s.color.empty()) {
         if (s.color.size() != s.points.size()) fail("colour count differs from the point count");

@@ -38,8 +38,8 @@ Bounds bounds_of(const StrandSet& s);
 std::vector<glm::vec3> strand_tangents(const StrandSet& s);
 
 // What append_strands gives the points of a set that lacks an optional array the other set has.
-inline constexpr float kDefaultTransparency = 0.0f;        // opaque
-inline const glm::vec3 kDefaultColor{1.0f, 1.0f, 1.0f};    // white
+inline constexpr float kDefaultTransparency = 0.0f;     // opaque
+inline const glm::vec3 kDefaultColor{1.0f, 1.0f, 1.0f}; // white
 
 // Checks the structure (offsets, sizes, at least two points a strand, finite values; transparency and
 // colour, when present, one a point and finite) and fills missing per-strand arrays with defaults;

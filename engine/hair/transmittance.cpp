@@ -63,16 +63,18 @@ std::vector<uint32_t> voxels_to_march(const DensityVolume& v, glm::ivec3 gd, int
 
 float srbf_cone_half_angle(float lambda) { return sl::hs_srbf_cone_half_angle(lambda); }
 
-float optical_depth_along(const DensityVolume& v, glm::vec3 x, glm::vec3 direction, float cone_half_angle, int max_steps) {
+float optical_depth_along(const DensityVolume& v, glm::vec3 x, glm::vec3 direction, float cone_half_angle,
+                          int max_steps) {
     check_volume(v);
     DensityBinding bind(v);
     return sl::hs_optical_depth(march_grid(v), x, glm::normalize(direction), cone_half_angle, max_steps, 3.0e38f);
 }
 
-float transmittance_along(const DensityVolume& v, glm::vec3 x, glm::vec3 direction, float cone_half_angle, float extinction,
-                          int max_steps) {
+float transmittance_along(const DensityVolume& v, glm::vec3 x, glm::vec3 direction, float cone_half_angle,
+                          float extinction, int max_steps) {
     check_volume(v);
-    if (!(extinction >= 0.0f) || !std::isfinite(extinction)) throw InputError("shadow.extinction must be a number >= 0");
+    if (!(extinction >= 0.0f) || !std::isfinite(extinction))
+        throw InputError("shadow.extinction must be a number >= 0");
     DensityBinding bind(v);
     return sl::hs_transmittance(march_grid(v), x, glm::normalize(direction), cone_half_angle, extinction, max_steps);
 }
@@ -147,7 +149,8 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
             if (report && progress) progress(float(double(finished) / double(chunks)));
         }
     };
-    unsigned threads = options.threads > 0 ? unsigned(options.threads) : std::max(1u, std::thread::hardware_concurrency());
+    unsigned threads =
+        options.threads > 0 ? unsigned(options.threads) : std::max(1u, std::thread::hardware_concurrency());
     threads = unsigned(std::min<size_t>(threads, chunks));
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);

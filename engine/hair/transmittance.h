@@ -34,20 +34,22 @@ struct TransmittanceGrid {
     glm::vec3 origin{0.0f};
     float voxel = 1.0f;
     int lights = 0;
-    int density_level = 0;     // the pyramid level sharing this lattice (blocks of 2^density_level level-0 voxels)
-    std::vector<float> values; // index (voxel_index * lights + light), voxel_index = x + dims.x * (y + dims.y * z); in [0, 1]
+    int density_level = 0; // the pyramid level sharing this lattice (blocks of 2^density_level level-0 voxels)
+    std::vector<float>
+        values; // index (voxel_index * lights + light), voxel_index = x + dims.x * (y + dims.y * z); in [0, 1]
     size_t marched_voxels = 0; // voxels occupied or next to an occupied one (the rest hold 1)
 
     float at(int x, int y, int z, int light) const {
-        return values[(size_t(x) + size_t(dims.x) * (size_t(y) + size_t(dims.y) * size_t(z))) * size_t(lights) + size_t(light)];
+        return values[(size_t(x) + size_t(dims.x) * (size_t(y) + size_t(dims.y) * size_t(z))) * size_t(lights) +
+                      size_t(light)];
     }
 };
 
 struct TransmittanceOptions {
     float extinction = kDefaultShadowExtinction; // sigma >= 0
-    int threads = 0;                              // 0 = every core (std::thread::hardware_concurrency)
-    int max_grid = 64;                            // voxels along the longest side, 1 .. 64
-    int max_steps = kShadowMaxSteps;              // per march, 1 .. 1024
+    int threads = 0;                             // 0 = every core (std::thread::hardware_concurrency)
+    int max_grid = 64;                           // voxels along the longest side, 1 .. 64
+    int max_steps = kShadowMaxSteps;             // per march, 1 .. 1024
 };
 
 // Called on the calling thread with the fraction done, 0 .. 1 (the last call is 1).
@@ -64,12 +66,12 @@ TransmittanceGrid effective_transmittance(const DensityVolume& volume, const std
 
 // exp(-extinction tau) from world_point along the unit direction, tau by the same march (cone_half_angle
 // 0: a thin ray, the per-direction transmittance of the brute-force reference).
-float transmittance_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction, float cone_half_angle,
-                          float extinction, int max_steps = kShadowMaxSteps);
+float transmittance_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction,
+                          float cone_half_angle, float extinction, int max_steps = kShadowMaxSteps);
 
 // The march's optical depth (no cut-off), for tests and studies.
-float optical_depth_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction, float cone_half_angle,
-                          int max_steps = kShadowMaxSteps);
+float optical_depth_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction,
+                          float cone_half_angle, int max_steps = kShadowMaxSteps);
 
 // The cone half-angle of a lobe of bandwidth lambda: the angle where G = e^{-1/2}, ~ lambda / sqrt(2)
 // (glsl/hs_transmittance.glsl derives it), at most 60 degrees.

@@ -22,7 +22,6 @@ std::string dimensions(int width, int height) { return std::to_string(width) + "
 // How messages name a map: its file, or a stand-in for an in-memory map without a source.
 std::string name_of(const EnvironmentMap& map) { return map.source.empty() ? "environment map" : map.source; }
 
-
 // The sRGB transfer function's inverse (IEC 61966-2-1).
 float srgb_to_linear(float encoded) {
     if (encoded <= 0.04045f) return encoded / 12.92f;
@@ -61,7 +60,8 @@ void make_rgb(EnvironmentMap& map) {
     const int channels = map.radiance.channels;
     if (channels == 3) return;
     if (channels < 3)
-        map.warnings.push_back(name_of(map) + ": " + std::to_string(channels) + "-channel (grey) image replicated to RGB");
+        map.warnings.push_back(name_of(map) + ": " + std::to_string(channels) +
+                               "-channel (grey) image replicated to RGB");
     map.radiance = rgb_of(map.radiance);
 }
 
@@ -169,8 +169,8 @@ void check_texel_values(EnvironmentMap& map, RepairPolicy policy) {
     if (scan.bad() > 0) map.warnings.push_back(name_of(map) + ": repaired " + bad_texel_counts(scan) + " (set to 0)");
     if (scan.slightly_negative > 0)
         map.warnings.push_back(name_of(map) + ": clamped " + std::to_string(scan.slightly_negative) +
-                               " slightly negative texels to 0 (lowest " + general(scan.lowest_slight) +
-                               ", within " + percent_of_mean(mean) + ")");
+                               " slightly negative texels to 0 (lowest " + general(scan.lowest_slight) + ", within " +
+                               percent_of_mean(mean) + ")");
 }
 
 // Bilinear interpolation weights along one axis: texel i0 and i0 + 1, weight of the second.
@@ -203,7 +203,9 @@ glm::vec3 texel_across_poles(const Image& r, int x, int y) {
 double cos_row_edge(int y, int height) { return std::cos(kPi * double(y) / double(height)); }
 
 // Length of the overlap of [a0, a1] and [b0, b1].
-double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+double overlap(double a0, double a1, double b0, double b1) {
+    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
 
 // Resamples each row to `width` texels: texel X is the mean of the source over [X, X + 1) / width of
 // the longitude, each source texel weighted by its overlap with that span.
@@ -256,8 +258,8 @@ glm::vec3 EnvironmentMap::lookup(const glm::vec3& d) const {
     const glm::vec2 uv = sl::hs_equirect_uv(rotate_about_y(glm::normalize(d), -rotation_deg));
     const Span sx = span_of(uv.x * float(radiance.width) - 0.5f);
     const Span sy = span_of(uv.y * float(radiance.height) - 0.5f);
-    const glm::vec3 top = glm::mix(texel_across_poles(radiance, sx.i0, sy.i0),
-                                   texel_across_poles(radiance, sx.i0 + 1, sy.i0), sx.t);
+    const glm::vec3 top =
+        glm::mix(texel_across_poles(radiance, sx.i0, sy.i0), texel_across_poles(radiance, sx.i0 + 1, sy.i0), sx.t);
     const glm::vec3 bottom = glm::mix(texel_across_poles(radiance, sx.i0, sy.i0 + 1),
                                       texel_across_poles(radiance, sx.i0 + 1, sy.i0 + 1), sx.t);
     return glm::mix(top, bottom, sy.t);
@@ -287,7 +289,8 @@ EnvironmentMap load_environment_map(const std::string& path, RepairPolicy policy
     map.source = path;
     if (!info.floating_point) {
         decode_srgb(map.radiance);
-        map.warnings.push_back(name_of(map) + ": " + std::to_string(info.bits_per_channel) + "-bit image taken as sRGB-encoded");
+        map.warnings.push_back(name_of(map) + ": " + std::to_string(info.bits_per_channel) +
+                               "-bit image taken as sRGB-encoded");
     }
     check_environment_map(map, policy);
     return map;

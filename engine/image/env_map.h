@@ -17,12 +17,12 @@ enum class RepairPolicy {
 };
 
 struct EnvironmentMap {
-    Image radiance;                 // linear RGB, width = 2 height, row 0 the zenith (glsl/hs_display.glsl's mapping)
+    Image radiance; // linear RGB, width = 2 height, row 0 the zenith (glsl/hs_display.glsl's mapping)
     // About +y, applied on lookup: a direction d sees the map at R(-rotation) d, R the right-handed
     // rotation about +y. So a positive angle turns the map counterclockwise seen from above: with 90,
     // what the unrotated map shows straight ahead (-z) is seen to the left (-x), and +x is seen at -z.
     float rotation_deg = 0.0f;
-    std::string source;             // the file, or a description
+    std::string source;                // the file, or a description
     std::vector<std::string> warnings; // each "<source>: ...", e.g. "8-bit image taken as sRGB-encoded"
 
     // Bilinear lookup of the radiance seen in direction d (world, y up; normalised here), wrapping in

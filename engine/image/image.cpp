@@ -28,8 +28,10 @@ namespace fs = std::filesystem;
 std::string one_line(const std::string& text) {
     std::string line;
     for (char ch : text) {
-        if (ch != '\n') line += ch;
-        else if (!line.empty() && line.back() != ' ') line += "; ";
+        if (ch != '\n')
+            line += ch;
+        else if (!line.empty() && line.back() != ' ')
+            line += "; ";
     }
     while (!line.empty() && (line.back() == ' ' || line.back() == ';')) line.pop_back();
     return line.empty() ? "unknown OpenImageIO error" : line;
@@ -92,7 +94,8 @@ void require_writable_shape(const std::string& path, const Image& image, FileKin
         fail_writing(path, "image has no pixels (" + std::to_string(image.width) + "x" + std::to_string(image.height) +
                                "x" + std::to_string(image.channels) + ")");
     if (image.pixels.size() != size_t(image.width) * image.height * image.channels)
-        fail_writing(path, "pixel buffer holds " + std::to_string(image.pixels.size()) + " values, not width*height*channels");
+        fail_writing(path, "pixel buffer holds " + std::to_string(image.pixels.size()) +
+                               " values, not width*height*channels");
     if (kind == FileKind::png && image.channels > 4)
         fail_writing(path, "PNG holds 1 to 4 channels, not " + std::to_string(image.channels));
 }
@@ -101,17 +104,23 @@ void require_writable_shape(const std::string& path, const Image& image, FileKin
 void require_existing_directory(const std::string& path) {
     const fs::path dir = fs::path(path).parent_path();
     std::error_code ec;
-    if (!dir.empty() && !fs::is_directory(dir, ec)) fail_writing(path, "directory '" + dir.string() + "' does not exist");
+    if (!dir.empty() && !fs::is_directory(dir, ec))
+        fail_writing(path, "directory '" + dir.string() + "' does not exist");
 }
 
 // Grey, grey+alpha, RGB and RGBA: alpha is named so both formats keep it as alpha.
 std::vector<std::string> channel_names(int channels) {
     switch (channels) {
-    case 1: return {"Y"};
-    case 2: return {"Y", "A"};
-    case 3: return {"R", "G", "B"};
-    case 4: return {"R", "G", "B", "A"};
-    default: break;
+    case 1:
+        return {"Y"};
+    case 2:
+        return {"Y", "A"};
+    case 3:
+        return {"R", "G", "B"};
+    case 4:
+        return {"R", "G", "B", "A"};
+    default:
+        break;
     }
     std::vector<std::string> names;
     for (int c = 0; c < channels; ++c) names.push_back("channel" + std::to_string(c));
@@ -164,8 +173,7 @@ std::string shape_text(const Shape& s) {
 }
 
 bool same_shape(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && a.channels == b.channels &&
-           a.pixels.size() == b.pixels.size();
+    return a.width == b.width && a.height == b.height && a.channels == b.channels && a.pixels.size() == b.pixels.size();
 }
 
 // Equal values (the same infinity, or NaN on both sides) differ by 0; any other NaN or infinite
@@ -182,7 +190,8 @@ std::string fixed(double value, int decimals) {
     return buffer;
 }
 
-std::string comparison_message(const Image& actual, const ImageComparison& r, float threshold, double allowed_fraction) {
+std::string comparison_message(const Image& actual, const ImageComparison& r, float threshold,
+                               double allowed_fraction) {
     const double failing_fraction = r.total_pixels ? double(r.failing_pixels) / double(r.total_pixels) : 0.0;
     return std::to_string(actual.width) + "x" + std::to_string(actual.height) + ": max " + fixed(r.max_error, 4) +
            ", mean " + fixed(r.mean_error, 4) + ", " + std::to_string(r.failing_pixels) + " of " +

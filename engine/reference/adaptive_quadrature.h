@@ -15,9 +15,9 @@ template <int N>
 using Values = std::array<double, N>;
 
 struct QuadratureSettings {
-    double rel_tol = 1e-6;  // per component, relative to that component's scale
-    double floor = 1e-3;    // a component's scale is at least floor x the largest component's
-    double abs_tol = 0.0;   // errors below this are accepted whatever the result's size
+    double rel_tol = 1e-6; // per component, relative to that component's scale
+    double floor = 1e-3;   // a component's scale is at least floor x the largest component's
+    double abs_tol = 0.0;  // errors below this are accepted whatever the result's size
     int max_pieces = 400;
 };
 
@@ -118,7 +118,8 @@ Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks
         double largest = 0.0;
         for (int c = 0; c < N; ++c) largest = std::max(largest, std::abs(value[size_t(c)]));
         for (int c = 0; c < N; ++c)
-            tol[size_t(c)] = std::max(s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest), s.abs_tol) + 1e-300;
+            tol[size_t(c)] =
+                std::max(s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest), s.abs_tol) + 1e-300;
         ok = true;
         for (int c = 0; c < N; ++c) ok = ok && error[size_t(c)] <= tol[size_t(c)];
         if (ok || int(pieces.size()) >= s.max_pieces) break;

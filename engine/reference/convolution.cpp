@@ -20,8 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 // abs_tol: the size below which a result counts as zero (without it a light that sees nothing would
 // be refined until the pieces run out, chasing rounding in values of 1e-90).
 template <int N, class Integrand, class PhiBreaks>
-Values<N> nested_sphere(Integrand integrand, PhiBreaks phi_breaks, double phi_c, const std::vector<double>& theta_breaks,
-                        double rel_tol, double abs_tol, bool& converged) {
+Values<N> nested_sphere(Integrand integrand, PhiBreaks phi_breaks, double phi_c,
+                        const std::vector<double>& theta_breaks, double rel_tol, double abs_tol, bool& converged) {
     QuadratureSettings inner_settings;
     inner_settings.rel_tol = 0.1 * rel_tol;
     inner_settings.abs_tol = 0.1 * abs_tol / kPi;
@@ -78,8 +78,8 @@ LightFeatures light_features(const glm::dvec3& xi_unit, double lambda) {
 
 } // namespace
 
-ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in, const glm::dvec3& xi,
-                                   double lambda, const ReferenceSettings& settings) {
+ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in, const glm::dvec3& xi, double lambda,
+                                   const ReferenceSettings& settings) {
     const sl::HsFiber f = sl::hs_fiber_from(p);
     const glm::dvec3 wo = glm::normalize(wo_in);
     const glm::vec3 wo_f(wo);
@@ -101,7 +101,8 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
         // phi = phi_o - phi_i: R's kink and TT's centre at phi = pi, TT's range edges, TRT's caustics
         double tt_edge = 2.0 * std::asin(std::min(1.0, 1.0 / double(eta1)));
         double caustic = std::abs(sl::hs_caustic(eta1, f).phi);
-        for (double phi : {kPi, tt_edge, -tt_edge, 0.0}) b.push_back(light.phi_j + std::remainder(phi_o - phi - light.phi_j, 2.0 * kPi));
+        for (double phi : {kPi, tt_edge, -tt_edge, 0.0})
+            b.push_back(light.phi_j + std::remainder(phi_o - phi - light.phi_j, 2.0 * kPi));
         add_circular_feature(b, light.phi_j, phi_o - caustic, f.w_c);
         add_circular_feature(b, light.phi_j, phi_o + caustic, f.w_c);
         return b;

@@ -11,7 +11,8 @@ namespace hairshade {
 glm::vec3 Camera::eye_position() const {
     if (eye) return *eye;
     float yaw = glm::radians(yaw_deg), pitch = glm::radians(pitch_deg);
-    return target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    return target +
+           distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
 }
 
 glm::vec3 Camera::forward() const { return glm::normalize(target - eye_position()); }

@@ -10,11 +10,11 @@ namespace hairshade {
 
 struct Camera {
     glm::vec3 target{0.0f};
-    float yaw_deg = 0.0f;   // about +y; 0 looks along -z from +z
-    float pitch_deg = 0.0f; // up from the horizontal
-    float distance = 50.0f; // eye to target
+    float yaw_deg = 0.0f;         // about +y; 0 looks along -z from +z
+    float pitch_deg = 0.0f;       // up from the horizontal
+    float distance = 50.0f;       // eye to target
     std::optional<glm::vec3> eye; // when set, look from here at target (overrides the orbit)
-    float fov_deg = 30.0f;  // vertical, perspective
+    float fov_deg = 30.0f;        // vertical, perspective
     bool orthographic = false;
     float ortho_height = 20.0f; // world units across the image's height
     float near_plane = 0.1f;

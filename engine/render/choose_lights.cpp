@@ -14,7 +14,8 @@ struct HairErrorProbe::Impl {
     Image reference;
 };
 
-HairErrorProbe::HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width, int reference_directions)
+HairErrorProbe::HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width,
+                               int reference_directions)
     : impl_(std::make_unique<Impl>()) {
     ProceduralHair probe;
     probe.strands = 1500, probe.segments = 16, probe.radius = 0.04f, probe.wave = 0.6f;

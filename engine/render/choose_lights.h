@@ -22,7 +22,8 @@ constexpr double kDefaultLightBudget = 0.05;
 // 4.3 context for its whole life.
 class HairErrorProbe {
 public:
-    HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width = 96, int reference_directions = 6144);
+    HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width = 96,
+                   int reference_directions = 6144);
     ~HairErrorProbe();
     double error_with(const std::vector<SrbfLight>& lights);
 

@@ -19,7 +19,8 @@ glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, con
     sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);
     sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
     glm::vec3 sum(0.0f);
-    for (const EnvDirection& d : dirs) sum += sl::hs_shade_direction_exact(f, fr, g.wo, d.direction, d.radiance_solid_angle, gains);
+    for (const EnvDirection& d : dirs)
+        sum += sl::hs_shade_direction_exact(f, fr, g.wo, d.direction, d.radiance_solid_angle, gains);
     return sum;
 }
 

@@ -13,13 +13,14 @@
 namespace hairshade {
 
 std::vector<SrbfLight> studio_lights(int count) {
-    if (count < 1 || count > 128) throw InputError("the number of lights must be 1 .. 128 (got " + std::to_string(count) + ")");
+    if (count < 1 || count > 128)
+        throw InputError("the number of lights must be 1 .. 128 (got " + std::to_string(count) + ")");
     std::vector<SrbfLight> base = {
-        {glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)), 0.25f, {9.0f, 8.4f, 7.6f}},    // key, warm, front right
-        {glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)), 0.6f, {0.9f, 1.0f, 1.2f}},    // fill, cool, left
+        {glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)), 0.25f, {9.0f, 8.4f, 7.6f}},     // key, warm, front right
+        {glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)), 0.6f, {0.9f, 1.0f, 1.2f}},     // fill, cool, left
         {glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f)), 0.2f, {14.0f, 14.0f, 14.0f}}, // rim, behind
-        {glm::vec3(0.0f, 1.0f, 0.0f), 1.4f, {0.35f, 0.45f, 0.65f}},                     // sky
-        {glm::vec3(0.0f, -1.0f, 0.0f), 1.2f, {0.12f, 0.1f, 0.08f}},                     // ground bounce
+        {glm::vec3(0.0f, 1.0f, 0.0f), 1.4f, {0.35f, 0.45f, 0.65f}},                      // sky
+        {glm::vec3(0.0f, -1.0f, 0.0f), 1.2f, {0.12f, 0.1f, 0.08f}},                      // ground bounce
     };
     base.resize(size_t(std::min(count, 5)));
     // the rest: a Fibonacci spiral of dim, medium-width lights, so that N can grow like a fit's
@@ -56,7 +57,8 @@ std::vector<SrbfLight> lights_from_json(const nlohmann::json& j, const std::stri
         throw InputError(where + ": expected {\"srbf\": [{\"xi\": [x,y,z], \"lambda\": l, \"L\": [r,g,b]}, ...]}");
     std::vector<SrbfLight> out;
     const nlohmann::json& list = j["srbf"];
-    if (list.empty() || list.size() > 128) throw InputError(where + ": 1 .. 128 lights expected, got " + std::to_string(list.size()));
+    if (list.empty() || list.size() > 128)
+        throw InputError(where + ": 1 .. 128 lights expected, got " + std::to_string(list.size()));
     for (size_t i = 0; i < list.size(); ++i) {
         std::string at = where + ".srbf[" + std::to_string(i) + "]";
         const nlohmann::json& e = list[i];
@@ -116,12 +118,24 @@ double rect_solid_angle(double a, double b, double c, double d) {
 glm::vec3 cube_direction(int face, double s, double t) {
     glm::dvec3 d;
     switch (face) {
-    case 0: d = {1.0, t, -s}; break;
-    case 1: d = {-1.0, t, s}; break;
-    case 2: d = {s, 1.0, -t}; break;
-    case 3: d = {s, -1.0, t}; break;
-    case 4: d = {s, t, 1.0}; break;
-    default: d = {-s, t, -1.0}; break;
+    case 0:
+        d = {1.0, t, -s};
+        break;
+    case 1:
+        d = {-1.0, t, s};
+        break;
+    case 2:
+        d = {s, 1.0, -t};
+        break;
+    case 3:
+        d = {s, -1.0, t};
+        break;
+    case 4:
+        d = {s, t, 1.0};
+        break;
+    default:
+        d = {-s, t, -1.0};
+        break;
     }
     return glm::vec3(glm::normalize(d));
 }
@@ -129,7 +143,8 @@ glm::vec3 cube_direction(int face, double s, double t) {
 } // namespace
 
 std::vector<EnvDirection> cube_directions(const std::function<glm::vec3(const glm::vec3&)>& radiance, int count) {
-    if (count < 6 || count > 6 * 512 * 512) throw InputError("reference directions must be 6 .. 1572864 (got " + std::to_string(count) + ")");
+    if (count < 6 || count > 6 * 512 * 512)
+        throw InputError("reference directions must be 6 .. 1572864 (got " + std::to_string(count) + ")");
     int n = std::max(1, int(std::lround(std::sqrt(double(count) / 6.0))));
     std::vector<EnvDirection> out;
     out.reserve(size_t(6) * n * n);
@@ -141,9 +156,11 @@ std::vector<EnvDirection> cube_directions(const std::function<glm::vec3(const gl
                 glm::vec3 mean(0.0f);
                 for (int sj = 0; sj < 3; ++sj)
                     for (int si = 0; si < 3; ++si)
-                        mean += radiance(cube_direction(face, a + (b - a) * (si + 0.5) / 3.0, c + (d - c) * (sj + 0.5) / 3.0));
+                        mean += radiance(
+                            cube_direction(face, a + (b - a) * (si + 0.5) / 3.0, c + (d - c) * (sj + 0.5) / 3.0));
                 mean /= 9.0f;
-                out.push_back({cube_direction(face, 0.5 * (a + b), 0.5 * (c + d)), mean * float(rect_solid_angle(a, b, c, d))});
+                out.push_back(
+                    {cube_direction(face, 0.5 * (a + b), 0.5 * (c + d)), mean * float(rect_solid_angle(a, b, c, d))});
             }
     return out;
 }

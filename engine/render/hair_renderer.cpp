@@ -115,7 +115,7 @@ struct HairRenderer::Impl {
     std::vector<size_t> segments_before;
     float median_radius = 0.0f;
     Bounds hair_bounds;
-    size_t frame_segments = 0;    // drawn this frame
+    size_t frame_segments = 0; // drawn this frame
     float frame_width_scale = 1.0f;
     GlTexture tex_C, tex_K_TT, tex_K_TRT, tex_environment;
     sl::HsFiber fiber{};
@@ -152,7 +152,7 @@ struct HairRenderer::Impl {
         GLint bits = 0;
         glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &bits);
         timer_queries = bits > 0;
-        set_environment(Image(2, 1, 3)); // black until told otherwise
+        set_environment(Image(2, 1, 3));                // black until told otherwise
         upload_ssbo(points, std::vector<gpu::Point>{}); // every binding valid before the first upload
         upload_ssbo(strands, std::vector<gpu::Strand>{});
         upload_ssbo(lights, std::vector<gpu::Light>{});
@@ -161,13 +161,15 @@ struct HairRenderer::Impl {
         clear_shadowing();
     }
 
-    static GlTexture texture_3d(GLenum internal, int w, int h, int d, GLenum format, const float* data, GLint min_filter, GLint wrap) {
+    static GlTexture texture_3d(GLenum internal, int w, int h, int d, GLenum format, const float* data,
+                                GLint min_filter, GLint wrap) {
         GlTexture t(gl_create_texture());
         glBindTexture(GL_TEXTURE_3D, t.get());
         glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), w, h, d, 0, format, GL_FLOAT, data);
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, min_filter);
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum axis : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, axis, wrap);
+        for (GLenum axis : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+            glTexParameteri(GL_TEXTURE_3D, axis, wrap);
         const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
@@ -188,7 +190,8 @@ struct HairRenderer::Impl {
         int blocks = std::max(1, (grid.lights + 3) / 4);
         glm::ivec3 stacked(grid.dims.x, grid.dims.y, grid.dims.z * blocks);
         if (std::max({volume.dims.x, volume.dims.y, volume.dims.z, stacked.x, stacked.y, stacked.z}) > max_3d)
-            throw InputError("self-shadowing needs 3D textures of " + std::to_string(std::max(stacked.z, volume.dims.x)) +
+            throw InputError("self-shadowing needs 3D textures of " +
+                             std::to_string(std::max(stacked.z, volume.dims.x)) +
                              " texels a side, more than this GL's GL_MAX_3D_TEXTURE_SIZE (" + std::to_string(max_3d) +
                              "): use fewer lights or a coarser shadows.resolution");
         // the density pyramid, every level as DensityVolume holds it
@@ -196,7 +199,8 @@ struct HairRenderer::Impl {
                                  GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_BORDER);
         for (int l = 1; l < volume.level_count(); ++l) {
             glm::ivec3 d = volume.level_dims(l);
-            glTexImage3D(GL_TEXTURE_3D, l, GL_R32F, d.x, d.y, d.z, 0, GL_RED, GL_FLOAT, volume.levels[size_t(l)].data());
+            glTexImage3D(GL_TEXTURE_3D, l, GL_R32F, d.x, d.y, d.z, 0, GL_RED, GL_FLOAT,
+                         volume.levels[size_t(l)].data());
         }
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, volume.level_count() - 1);
         // the transmittance: four lights a texel, light j in z block j / 4 (1 past the last light)
@@ -206,15 +210,18 @@ struct HairRenderer::Impl {
                 for (int y = 0; y < grid.dims.y; ++y)
                     for (int x = 0; x < grid.dims.x; ++x)
                         for (int c = 0; c < 4 && 4 * b + c < grid.lights; ++c)
-                            texels[((size_t(b * grid.dims.z + z) * stacked.y + y) * stacked.x + x) * 4 + c] = grid.at(x, y, z, 4 * b + c);
-        tex_transmittance = texture_3d(GL_RGBA16F, stacked.x, stacked.y, stacked.z, GL_RGBA, texels.data(), GL_LINEAR, GL_CLAMP_TO_EDGE);
+                            texels[((size_t(b * grid.dims.z + z) * stacked.y + y) * stacked.x + x) * 4 + c] =
+                                grid.at(x, y, z, 4 * b + c);
+        tex_transmittance = texture_3d(GL_RGBA16F, stacked.x, stacked.y, stacked.z, GL_RGBA, texels.data(), GL_LINEAR,
+                                       GL_CLAMP_TO_EDGE);
         density_origin = volume.origin, density_voxel = volume.voxel, extinction = sigma;
         grid_origin = grid.origin, grid_dims = glm::vec3(grid.dims), grid_voxel = grid.voxel, grid_blocks = blocks;
         shadow_lights = size_t(grid.lights);
         has_shadowing = true;
     }
 
-    static GlProgram& lazily(std::unique_ptr<GlProgram>& p, const char* vs, const char* fs, std::vector<std::string> defines = {}) {
+    static GlProgram& lazily(std::unique_ptr<GlProgram>& p, const char* vs, const char* fs,
+                             std::vector<std::string> defines = {}) {
         if (!p) {
             p = std::make_unique<GlProgram>(vs, fs, defines);
             p->set("hs_tex_C", 0);
@@ -253,8 +260,8 @@ struct HairRenderer::Impl {
         tex_C = GlTexture(gl_create_texture());
         glBindTexture(GL_TEXTURE_2D_ARRAY, tex_C.get());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, sl::HS_CK_SIGMA_SIZE, sl::HS_CK_PHI_SIZE, sl::HS_CK_ORDERS, 0, GL_RED,
-                     GL_FLOAT, t.ck.data());
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, sl::HS_CK_SIGMA_SIZE, sl::HS_CK_PHI_SIZE, sl::HS_CK_ORDERS, 0,
+                     GL_RED, GL_FLOAT, t.ck.data());
         glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -264,7 +271,8 @@ struct HairRenderer::Impl {
     }
 
     void set_environment(const Image& img) {
-        if (img.channels != 3 || img.width < 1 || img.height < 1) throw std::invalid_argument("environment image must be RGB");
+        if (img.channels != 3 || img.width < 1 || img.height < 1)
+            throw std::invalid_argument("environment image must be RGB");
         tex_environment = GlTexture(gl_create_texture());
         glBindTexture(GL_TEXTURE_2D, tex_environment.get());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -338,8 +346,11 @@ struct HairRenderer::Impl {
     static void check_framebuffer(const char* what) {
         GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE)
-            throw InputError(std::string("the GL driver cannot make the ") + what + " (framebuffer status 0x" +
-                             [&] { char b[16]; std::snprintf(b, sizeof b, "%04x", status); return std::string(b); }() + ")");
+            throw InputError(std::string("the GL driver cannot make the ") + what + " (framebuffer status 0x" + [&] {
+                char b[16];
+                std::snprintf(b, sizeof b, "%04x", status);
+                return std::string(b);
+            }() + ")");
     }
 
     // warming: one segment only. llvmpipe compiles a shader variant at its first draw, which would
@@ -358,7 +369,8 @@ struct HairRenderer::Impl {
     // The frame, after a warm-up of the same passes when the targets or the method are new.
     std::tuple<int, int, int, int, int, bool> warmed_key{-1, -1, -1, -1, -1, false};
     FrameStats render(const Camera& cam, const RenderSettings& s, const ProgressFn& progress) {
-        std::tuple<int, int, int, int, int, bool> key{s.width, s.height, s.samples, int(s.method), int(s.path), s.depth_prepass};
+        std::tuple<int, int, int, int, int, bool> key{s.width,       s.height,    s.samples,
+                                                      int(s.method), int(s.path), s.depth_prepass};
         if (key != warmed_key) {
             warming = true;
             try {
@@ -450,8 +462,10 @@ struct HairRenderer::Impl {
         stats.fibre_width_px = 2.0f * median_radius * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
         float fraction = 1.0f;
         if (s.lod_min_width_px > 0.0f && strands > 0)
-            fraction = std::clamp(stats.fibre_width_px / s.lod_min_width_px, std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
-        size_t drawn = std::clamp<size_t>(size_t(std::lround(double(fraction) * double(strands))), std::min<size_t>(strands, 1), strands);
+            fraction = std::clamp(stats.fibre_width_px / s.lod_min_width_px,
+                                  std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
+        size_t drawn = std::clamp<size_t>(size_t(std::lround(double(fraction) * double(strands))),
+                                          std::min<size_t>(strands, 1), strands);
         stats.strands_drawn = drawn;
         stats.lod_fraction = strands ? float(double(drawn) / double(strands)) : 1.0f;
         frame_segments = strands ? segments_before[drawn] : 0;
@@ -468,14 +482,16 @@ struct HairRenderer::Impl {
             throw InputError("image size must be 1 .. 16384 on each side (got " + std::to_string(s.width) + "x" +
                              std::to_string(s.height) + ")");
         if (s.quadrature_intervals < 2 || s.quadrature_intervals > 8)
-            throw InputError("quadrature_intervals must be 2 .. 8 (got " + std::to_string(s.quadrature_intervals) + ")");
+            throw InputError("quadrature_intervals must be 2 .. 8 (got " + std::to_string(s.quadrature_intervals) +
+                             ")");
         if (s.method == ShadingMethod::Reference && direction_count == 0)
             throw InputError("the reference method needs the environment's directions");
         if (s.shadows && !has_shadowing)
             throw InputError("self-shadowing is on but no transmittance has been computed for this hair");
         if (s.shadows && s.method == ShadingMethod::Xu && shadow_lights != light_count)
             throw InputError("the self-shadowing transmittance was computed for " + std::to_string(shadow_lights) +
-                             " lights, but " + std::to_string(light_count) + " are set: recompute it when the lights change");
+                             " lights, but " + std::to_string(light_count) +
+                             " are set: recompute it when the lights change");
         if (s.view == RenderView::Transmittance && !s.shadows)
             throw InputError("the transmittance view needs self-shadowing on (shadows.enabled)");
         if (s.method == ShadingMethod::Reference && s.path == ShadingPath::Forward && !s.depth_prepass)
@@ -488,12 +504,15 @@ struct HairRenderer::Impl {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kStrands, strands.get());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kLights, lights.get());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDirections, directions.get());
-        const std::pair<GLenum, GLuint> textures[] = {
-            {GL_TEXTURE_2D_ARRAY, tex_C.get()},          {GL_TEXTURE_2D, tex_K_TT.get()},
-            {GL_TEXTURE_2D, tex_K_TRT.get()},            {GL_TEXTURE_2D, tex_environment.get()},
-            {GL_TEXTURE_2D, linear_tex.get()},           {GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
-            {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()}, {GL_TEXTURE_3D, tex_density.get()},
-            {GL_TEXTURE_3D, tex_transmittance.get()}};
+        const std::pair<GLenum, GLuint> textures[] = {{GL_TEXTURE_2D_ARRAY, tex_C.get()},
+                                                      {GL_TEXTURE_2D, tex_K_TT.get()},
+                                                      {GL_TEXTURE_2D, tex_K_TRT.get()},
+                                                      {GL_TEXTURE_2D, tex_environment.get()},
+                                                      {GL_TEXTURE_2D, linear_tex.get()},
+                                                      {GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
+                                                      {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()},
+                                                      {GL_TEXTURE_3D, tex_density.get()},
+                                                      {GL_TEXTURE_3D, tex_transmittance.get()}};
         for (int unit = 0; unit < 9; ++unit) {
             glActiveTexture(GLenum(GL_TEXTURE0 + unit));
             glBindTexture(textures[unit].first, textures[unit].second);
@@ -529,7 +548,8 @@ struct HairRenderer::Impl {
     // The slices of the shading work: chunks of the SRBF lights (xu) or of the directions (reference),
     // no larger than the loop budget allows (loop_budget_items) for `shades` shades an invocation.
     int shading_slices(const RenderSettings& s, int shades, int& chunk) const {
-        int budget = s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
+        int budget =
+            s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
         int items = int(s.method == ShadingMethod::Xu ? light_count : direction_count);
         chunk = s.method == ShadingMethod::Xu ? budget : std::min(std::max(1, s.reference_chunk), budget);
         int slices = std::max(1, (items + chunk - 1) / chunk);
@@ -538,8 +558,8 @@ struct HairRenderer::Impl {
 
     // Runs the shading slices with `draw`; slices after the first add to the target.
     template <class Draw>
-    void shading_passes(GlProgram& p, const RenderSettings& s, int shades, FrameStats& stats, const ProgressFn& progress,
-                        Draw draw) {
+    void shading_passes(GlProgram& p, const RenderSettings& s, int shades, FrameStats& stats,
+                        const ProgressFn& progress, Draw draw) {
         int chunk = 0, total = int(s.method == ShadingMethod::Xu ? light_count : direction_count);
         int slices = shading_slices(s, shades, chunk);
         if (slices > 1 && s.path == ShadingPath::Forward && !s.depth_prepass)
@@ -713,7 +733,8 @@ void HairRenderer::set_hair(const StrandSet& hair) {
     glBindVertexArray(impl_->vao.get());
     if (!impl_->segments) impl_->segments = GlBuffer(gl_create_buffer());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl_->segments.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
     glBindVertexArray(0);
     upload_ssbo(impl_->strands, strands);
     impl_->segment_count = indices.size() / 6;
@@ -744,7 +765,8 @@ void HairRenderer::set_environment(const Image& equirect) { impl_->set_environme
 
 void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& directions) {
     std::vector<gpu::Direction> data;
-    for (const EnvDirection& d : directions) data.push_back({glm::vec4(d.direction, 0.0f), glm::vec4(d.radiance_solid_angle, 0.0f)});
+    for (const EnvDirection& d : directions)
+        data.push_back({glm::vec4(d.direction, 0.0f), glm::vec4(d.radiance_solid_angle, 0.0f)});
     upload_ssbo(impl_->directions, data);
     impl_->direction_count = directions.size();
     impl_->direction_power = 0.0;
@@ -818,7 +840,8 @@ std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radi
         glReadPixels(x0, gl_y0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
         for (int row = 0; row < h; ++row)
             for (int col = 0; col < w; ++col) {
-                float px = float(x0 + col) + 0.5f, py = float(bottom - row) + 0.5f; // row 0 of the read is the bottom one
+                float px = float(x0 + col) + 0.5f,
+                      py = float(bottom - row) + 0.5f; // row 0 of the read is the bottom one
                 if ((px - x) * (px - x) + (py - y) * (py - y) > radius * radius) continue;
                 for (int c = 0; c < 4 && first + c < m.samples; ++c) {
                     float id = rgba[(size_t(row) * w + col) * 4 + c];

@@ -25,10 +25,10 @@ struct FrameStats {
     double wall_ms = 0;       // render() call to finished, on the CPU clock
     // with RenderSettings::time_passes: each pass's wall time, the GPU waited for after each
     double background_wall_ms = 0, prepass_wall_ms = 0, shading_wall_ms = 0, resolve_wall_ms = 0;
-    int shading_passes = 0;   // additive slices of the lights (xu) or directions (reference)
-    int samples = 0;          // MSAA samples used
-    size_t strands_drawn = 0; // after level of detail
-    float lod_fraction = 1.0f; // strands drawn / strands; their width is scaled by its inverse
+    int shading_passes = 0;      // additive slices of the lights (xu) or directions (reference)
+    int samples = 0;             // MSAA samples used
+    size_t strands_drawn = 0;    // after level of detail
+    float lod_fraction = 1.0f;   // strands drawn / strands; their width is scaled by its inverse
     float fibre_width_px = 0.0f; // the median fibre's width on screen at the hair's centre, before LOD
 };
 
@@ -40,11 +40,11 @@ public:
     HairRenderer(const HairRenderer&) = delete;
     HairRenderer& operator=(const HairRenderer&) = delete;
 
-    void set_hair(const StrandSet& hair);              // points, segments, per-strand data
+    void set_hair(const StrandSet& hair); // points, segments, per-strand data
     void set_lights(const std::vector<SrbfLight>& lights);
-    void set_environment(const Image& equirect);       // linear RGB latitude-longitude background
+    void set_environment(const Image& equirect); // linear RGB latitude-longitude background
     void set_reference_directions(const std::vector<EnvDirection>& directions);
-    void set_params(const FiberParams& p);             // a uniform update: no re-upload, no re-bake
+    void set_params(const FiberParams& p); // a uniform update: no re-upload, no re-bake
     // Self-shadowing (RenderSettings::shadows): the density pyramid, which the reference marches once a
     // direction, and the effective transmittance of the current lights for xu, with the extinction both
     // use. Null clears them. Uploaded once; a parameter edit never touches them.
@@ -68,7 +68,7 @@ public:
     // pixels of (x, y) (x right, y down from the top-left corner, in that frame's pixels), sorted, each
     // once. The deferred path's visibility pass holds them; the forward path has none (empty).
     std::vector<uint32_t> strands_in_disc(float x, float y, float radius);
-    int frame_width() const;  // the last frame's size (0 before the first)
+    int frame_width() const; // the last frame's size (0 before the first)
     int frame_height() const;
 
 private:

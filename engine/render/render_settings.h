@@ -27,7 +27,7 @@ int parse_tone_curve(const std::string& name); // "clamp" | "reinhard" | "aces" 
 struct RenderSettings {
     int width = 256;
     int height = 256;
-    int samples = 4;                 // MSAA samples (clamped to GL_MAX_SAMPLES)
+    int samples = 4; // MSAA samples (clamped to GL_MAX_SAMPLES)
     ShadingMethod method = ShadingMethod::Xu;
     int quadrature_intervals = 4;    // m of seed §3.2, 2 .. 8
     int reference_directions = 6144; // environment directions of the reference method
@@ -38,17 +38,17 @@ struct RenderSettings {
     glm::vec3 lobe_gains{1.0f};      // R, TT, TRT
     float width_scale = 1.0f;        // ribbon width / fibre diameter
     ShadingPath path = ShadingPath::Deferred;
-    int max_shades = 4;              // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
-    bool depth_prepass = true;       // forward path only (the deferred path's visibility pass is its pre-pass)
+    int max_shades = 4;        // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
+    bool depth_prepass = true; // forward path only (the deferred path's visibility pass is its pre-pass)
     // Level of detail: when the fibres are on average thinner than lod_min_width_px on screen, draw a
     // fixed random subset of the strands (at least lod_min_fraction of them) widened to keep their
     // projected area. 0 turns it off (tests/bench/lod_study.cpp measures its error and speed).
     float lod_min_width_px = 0.0f;
     float lod_min_fraction = 0.05f;
-    int pass_items = 0;              // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
-    bool shadows = false;            // self-shadowing: needs HairRenderer::set_shadowing for the current lights
+    int pass_items = 0;   // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
+    bool shadows = false; // self-shadowing: needs HairRenderer::set_shadowing for the current lights
     RenderView view = RenderView::Shaded;
-    bool time_passes = false;        // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
+    bool time_passes = false; // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
 
 // Called after each reference pass with (directions done, directions in all).

@@ -6,7 +6,8 @@
 namespace hairshade {
 
 Image environment_background(const Scene& scene) {
-    if (!scene.environment) return equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 512, 256);
+    if (!scene.environment)
+        return equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 512, 256);
     const EnvironmentMap& map = *scene.environment;
     if (map.rotation_deg == 0.0f) return map.radiance;
     Image rotated(map.radiance.width, map.radiance.height, 3);

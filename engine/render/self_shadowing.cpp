@@ -44,7 +44,8 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadows.extinction must be a number >= 0 (got " + std::to_string(options.extinction) + ")");
     if (options.resolution != 0 && (options.resolution < 8 || options.resolution > 512))
-        throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512 (got " + std::to_string(options.resolution) + ")");
+        throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512 (got " + std::to_string(options.resolution) +
+                         ")");
     uint64_t hk = hair_key(hair), lk = light_key(lights);
     bool new_volume = hk != hair_key_ || options.resolution != resolution_;
     bool new_grid = new_volume || lk != light_key_ || options.extinction != extinction_;

@@ -31,7 +31,7 @@ public:
 
     const DensityVolume& volume() const { return volume_; }
     const TransmittanceGrid& grid() const { return grid_; }
-    double density_seconds() const { return density_seconds_; }           // of the last recomputation
+    double density_seconds() const { return density_seconds_; } // of the last recomputation
     double transmittance_seconds() const { return transmittance_seconds_; }
 
 private:

@@ -13,8 +13,7 @@ const std::vector<ParamSpec>& param_specs() {
         {"eta", "", 1.2, 2.0, 1.5, 1.6, "index of refraction", &FiberParams::eta},
         {"alpha_R_deg", "deg", -20.0, 20.0, -10.0, -5.0, "R highlight shift (negative: toward the root)",
          &FiberParams::alpha_R_deg},
-        {"beta_R_deg", "deg", 1.0, 20.0, 5.0, 10.0, "R highlight width (standard deviation)",
-         &FiberParams::beta_R_deg},
+        {"beta_R_deg", "deg", 1.0, 20.0, 5.0, 10.0, "R highlight width (standard deviation)", &FiberParams::beta_R_deg},
         {"sigma_a", "1/radius", 0.0, 50.0, 0.0, 20.0, "absorption per unit fibre radius, RGB", nullptr},
         {"eccentricity", "", 0.85, 1.15, 0.85, 1.0, "cross-section axis ratio a (TRT only)",
          &FiberParams::eccentricity},
@@ -37,8 +36,8 @@ namespace {
 void check_value(const ParamSpec& s, double v, const char* suffix) {
     if (std::isfinite(v) && v >= s.min && v <= s.max) return;
     std::ostringstream msg;
-    msg << "parameter '" << s.name << suffix << "' = " << v << " is outside its valid range [" << s.min << ", "
-        << s.max << "]" << (*s.unit ? " " : "") << s.unit;
+    msg << "parameter '" << s.name << suffix << "' = " << v << " is outside its valid range [" << s.min << ", " << s.max
+        << "]" << (*s.unit ? " " : "") << s.unit;
     throw InputError(msg.str());
 }
 

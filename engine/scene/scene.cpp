@@ -24,15 +24,30 @@ using json = nlohmann::json;
 const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render", "shadows"};
 const std::set<std::string> kShadowKeys = {"enabled", "extinction", "resolution"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
-const std::set<std::string> kProceduralKeys = {"style",  "strands",      "segments",    "radius",    "seed", "layers",
-                                               "wave",   "wave_periods", "curl_radius", "curl_turns"};
-const std::set<std::string> kLightKeys = {"preset", "count", "file", "srbf", "env", "rotation_deg", "seed", "fit_width", "repair", "budget"};
-const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance", "target", "eye", "fov_deg", "orthographic",
-                                           "ortho_height"};
-const std::set<std::string> kRenderKeys = {"width", "height", "samples", "method", "quadrature_intervals",
-                                           "reference_directions", "reference_chunk", "background", "exposure",
-                                           "tone_curve", "lobe_gains", "width_scale", "shading_path", "max_shades", "depth_prepass",
-                                           "lod_min_width_px", "lod_min_fraction", "view"};
+const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
+                                               "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
+const std::set<std::string> kLightKeys = {"preset",       "count", "file",      "srbf",   "env",
+                                          "rotation_deg", "seed",  "fit_width", "repair", "budget"};
+const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance",     "target",
+                                           "eye",     "fov_deg",   "orthographic", "ortho_height"};
+const std::set<std::string> kRenderKeys = {"width",
+                                           "height",
+                                           "samples",
+                                           "method",
+                                           "quadrature_intervals",
+                                           "reference_directions",
+                                           "reference_chunk",
+                                           "background",
+                                           "exposure",
+                                           "tone_curve",
+                                           "lobe_gains",
+                                           "width_scale",
+                                           "shading_path",
+                                           "max_shades",
+                                           "depth_prepass",
+                                           "lod_min_width_px",
+                                           "lod_min_fraction",
+                                           "view"};
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -87,7 +102,8 @@ glm::vec3 vec3_of(const json& v, const std::string& where) {
     if (!v.is_array() || v.size() != 3) throw InputError(where + " must be [x, y, z]");
     glm::vec3 out;
     for (int c = 0; c < 3; ++c) {
-        if (!v[c].is_number() || !std::isfinite(v[c].get<double>())) throw InputError(where + " must be three finite numbers");
+        if (!v[c].is_number() || !std::isfinite(v[c].get<double>()))
+            throw InputError(where + " must be three finite numbers");
         out[c] = v[c].get<float>();
     }
     return out;
@@ -97,7 +113,6 @@ std::string resolve(const std::string& path, const std::string& base_dir) {
     if (path.empty() || path[0] == '/' || base_dir.empty()) return path;
     return base_dir + "/" + path;
 }
-
 
 // hair.file (with hair.radius, hair.scale) or hair.procedural
 void build_hair(Scene& s, const json& j, const std::string& base_dir) {
@@ -118,7 +133,8 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
     }
     for (const char* key : {"radius", "scale"})
         if (j.contains(key))
-            throw InputError(std::string("hair.") + key + " applies to hair.file; procedural hair has hair.procedural.radius");
+            throw InputError(std::string("hair.") + key +
+                             " applies to hair.file; procedural hair has hair.procedural.radius");
     json p = j.value("procedural", json::object());
     check_keys(p, kProceduralKeys, "hair.procedural");
     ProceduralHair spec;
@@ -140,13 +156,15 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
 void fit_environment(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
     std::string path = resolve(text(j, "env", "", "lights"), base_dir);
     bool repair = boolean(j, "repair", false, "lights");
-    auto map = std::make_shared<EnvironmentMap>(load_environment_map(path, repair ? RepairPolicy::Repair : RepairPolicy::Reject));
+    auto map = std::make_shared<EnvironmentMap>(
+        load_environment_map(path, repair ? RepairPolicy::Repair : RepairPolicy::Reject));
     map->rotation_deg = number(j, "rotation_deg", 0.0f, "lights");
     if (std::abs(map->rotation_deg) > 360.0f) throw InputError("lights.rotation_deg must be within -360 .. 360");
     SrbfFitOptions o;
     o.seed = number<uint32_t>(j, "seed", o.seed, "lights");
     o.fit_width = number(j, "fit_width", o.fit_width, "lights");
-    if (o.fit_width < 8 || o.fit_width > 1024 || o.fit_width % 2) throw InputError("lights.fit_width must be even, 8 .. 1024");
+    if (o.fit_width < 8 || o.fit_width > 1024 || o.fit_width % 2)
+        throw InputError("lights.fit_width must be even, 8 .. 1024");
     std::string chosen;
     if (j.contains("count") && j["count"].is_string()) {
         if (j["count"].get<std::string>() != "auto") throw InputError("lights.count must be 1 .. 128 or \"auto\"");
@@ -154,26 +172,30 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
         if (!(budget > 0.0 && budget < 1.0)) throw InputError("lights.budget must be in (0, 1)");
         LightCountChoice c = choose_light_count(*map, s.params, budget, o, [&](const LightCountTrial& t) {
             char line[160];
-            std::snprintf(line, sizeof line, "choose: N = %d gives a hair error of %.1f%% against the reference (budget %.0f%%)",
-                          t.lights, 100.0 * t.image_error, 100.0 * budget);
+            std::snprintf(line, sizeof line,
+                          "choose: N = %d gives a hair error of %.1f%% against the reference (budget %.0f%%)", t.lights,
+                          100.0 * t.image_error, 100.0 * budget);
             if (progress) progress(line, 1.0);
         });
         o.lights = c.lights;
         char why[128];
-        std::snprintf(why, sizeof why, "; N chosen for a %.0f%% budget: hair error %.1f%%", 100.0 * budget, 100.0 * c.image_error);
+        std::snprintf(why, sizeof why, "; N chosen for a %.0f%% budget: hair error %.1f%%", 100.0 * budget,
+                      100.0 * c.image_error);
         chosen = why;
     } else {
         o.lights = number(j, "count", 40, "lights");
     }
-    if (o.lights < 1 || o.lights > 128) throw InputError("lights.count must be 1 .. 128 or \"auto\" (got " + std::to_string(o.lights) + ")");
+    if (o.lights < 1 || o.lights > 128)
+        throw InputError("lights.count must be 1 .. 128 or \"auto\" (got " + std::to_string(o.lights) + ")");
     o.progress = progress;
     bool cached = false;
     SrbfFitResult fit = fit_srbf_lights_cached(*map, o, default_fit_cache_dir(), &cached);
     s.lights = fit.lights;
     char what[256];
-    std::snprintf(what, sizeof what, "%s fitted with %d SRBFs (%s; radiance error %.1f%%, diffuse %.1f%%, glossy %.1f%%)",
-                  path.c_str(), o.lights, cached ? "cached" : "new fit", 100.0 * fit.radiance_rel_l2,
-                  100.0 * fit.diffuse_rel_error, 100.0 * fit.glossy_rel_error);
+    std::snprintf(what, sizeof what,
+                  "%s fitted with %d SRBFs (%s; radiance error %.1f%%, diffuse %.1f%%, glossy %.1f%%)", path.c_str(),
+                  o.lights, cached ? "cached" : "new fit", 100.0 * fit.radiance_rel_l2, 100.0 * fit.diffuse_rel_error,
+                  100.0 * fit.glossy_rel_error);
     s.lights_description = what + chosen;
     s.warnings.insert(s.warnings.end(), map->warnings.begin(), map->warnings.end());
     s.environment = map;
@@ -181,7 +203,8 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
 
 void build_lights(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
     check_keys(j, kLightKeys, "lights");
-    int sources = int(j.contains("srbf")) + int(j.contains("file")) + int(j.contains("env")) + int(j.contains("preset"));
+    int sources =
+        int(j.contains("srbf")) + int(j.contains("file")) + int(j.contains("env")) + int(j.contains("preset"));
     if (sources > 1) throw InputError("lights: give one of env, file, srbf or preset");
     if (j.contains("env")) {
         fit_environment(s, j, base_dir, progress);
@@ -214,7 +237,8 @@ void build_camera(Scene& s, const json& j) {
     if (j.contains("eye")) c.eye = vec3_of(j["eye"], "camera.eye");
     c.distance = number(j, "distance", c.distance, "camera");
     c.ortho_height = number(j, "ortho_height", c.ortho_height, "camera");
-    if (!(c.distance > 0.0f) || !(c.ortho_height > 0.0f)) throw InputError("camera.distance and ortho_height must be positive");
+    if (!(c.distance > 0.0f) || !(c.ortho_height > 0.0f))
+        throw InputError("camera.distance and ortho_height must be positive");
 }
 
 void build_render(Scene& s, const json& j) {
@@ -228,9 +252,11 @@ void build_render(Scene& s, const json& j) {
     if (r.samples < 1 || r.samples > 32) throw InputError("render.samples must be 1 .. 32");
     r.method = parse_method(text(j, "method", method_name(r.method), "render"));
     r.quadrature_intervals = number(j, "quadrature_intervals", r.quadrature_intervals, "render");
-    if (r.quadrature_intervals < 2 || r.quadrature_intervals > 8) throw InputError("render.quadrature_intervals must be 2 .. 8");
+    if (r.quadrature_intervals < 2 || r.quadrature_intervals > 8)
+        throw InputError("render.quadrature_intervals must be 2 .. 8");
     r.reference_directions = number(j, "reference_directions", r.reference_directions, "render");
-    if (r.reference_directions < 6 || r.reference_directions > 1572864) throw InputError("render.reference_directions must be 6 .. 1572864");
+    if (r.reference_directions < 6 || r.reference_directions > 1572864)
+        throw InputError("render.reference_directions must be 6 .. 1572864");
     r.reference_chunk = number(j, "reference_chunk", r.reference_chunk, "render");
     if (r.reference_chunk < 1) throw InputError("render.reference_chunk must be at least 1");
     r.background = boolean(j, "background", r.background, "render");
@@ -249,9 +275,11 @@ void build_render(Scene& s, const json& j) {
     if (r.max_shades < 1 || r.max_shades > 32) throw InputError("render.max_shades must be 1 .. 32");
     r.depth_prepass = boolean(j, "depth_prepass", r.depth_prepass, "render");
     r.lod_min_width_px = number(j, "lod_min_width_px", r.lod_min_width_px, "render");
-    if (!(r.lod_min_width_px >= 0.0f && r.lod_min_width_px <= 16.0f)) throw InputError("render.lod_min_width_px must be 0 (off) .. 16");
+    if (!(r.lod_min_width_px >= 0.0f && r.lod_min_width_px <= 16.0f))
+        throw InputError("render.lod_min_width_px must be 0 (off) .. 16");
     r.lod_min_fraction = number(j, "lod_min_fraction", r.lod_min_fraction, "render");
-    if (!(r.lod_min_fraction > 0.0f && r.lod_min_fraction <= 1.0f)) throw InputError("render.lod_min_fraction must be in (0, 1]");
+    if (!(r.lod_min_fraction > 0.0f && r.lod_min_fraction <= 1.0f))
+        throw InputError("render.lod_min_fraction must be in (0, 1]");
     r.view = parse_view(text(j, "view", view_name(r.view), "render"));
 }
 
@@ -260,7 +288,8 @@ void build_shadows(Scene& s, const json& j) {
     check_keys(j, kShadowKeys, "shadows");
     s.shadows.enabled = boolean(j, "enabled", s.shadows.enabled, "shadows");
     s.shadows.extinction = number(j, "extinction", s.shadows.extinction, "shadows");
-    if (!(s.shadows.extinction >= 0.0f && s.shadows.extinction <= 100.0f)) throw InputError("shadows.extinction must be 0 .. 100");
+    if (!(s.shadows.extinction >= 0.0f && s.shadows.extinction <= 100.0f))
+        throw InputError("shadows.extinction must be 0 .. 100");
     s.shadows.resolution = number(j, "resolution", s.shadows.resolution, "shadows");
     if (s.shadows.resolution != 0 && (s.shadows.resolution < 8 || s.shadows.resolution > 512))
         throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512");
@@ -272,8 +301,7 @@ void build_shadows(Scene& s, const json& j) {
 json parse_value(const std::string& v) {
     try {
         return json::parse(v);
-    } catch (const json::parse_error&) {
-    }
+    } catch (const json::parse_error&) {}
     if (std::count(v.begin(), v.end(), ',') == 2) {
         json arr = json::array();
         std::stringstream ss(v);
@@ -319,8 +347,9 @@ void apply_override(json& scene, const std::string& assignment) {
     std::string key = assignment.substr(0, eq);
     json value = parse_value(assignment.substr(eq + 1));
     if (key.find('.') == std::string::npos) {
-        if (!find_param(key)) throw InputError("--set " + key + ": " + unknown_param_message(key) +
-                                               "; scene keys take a dotted path such as render.exposure");
+        if (!find_param(key))
+            throw InputError("--set " + key + ": " + unknown_param_message(key) +
+                             "; scene keys take a dotted path such as render.exposure");
         scene["params"][key] = value;
         return;
     }
@@ -336,12 +365,15 @@ void apply_override(json& scene, const std::string& assignment) {
             if (!find_param(parts[i])) throw InputError("--set " + key + ": " + unknown_param_message(parts[i]));
         } else if (!known || !known->count(parts[i])) {
             throw InputError("--set " + key + ": unknown key '" + parts[i] + "'" +
-                             (known ? " (known under " + (path.empty() ? std::string("the scene") : path) + ": " + joined(*known) + ")" : ""));
+                             (known ? " (known under " + (path.empty() ? std::string("the scene") : path) + ": " +
+                                          joined(*known) + ")"
+                                    : ""));
         }
         if (i + 1 < parts.size()) {
             json& child = (*node)[parts[i]];
             if (child.is_null()) child = json::object();
-            if (!child.is_object()) throw InputError("--set " + key + ": " + parts[i] + " is not an object in the scene");
+            if (!child.is_object())
+                throw InputError("--set " + key + ": " + parts[i] + " is not an object in the scene");
             node = &child;
             path += (path.empty() ? "" : ".") + parts[i];
         } else {

@@ -20,7 +20,7 @@ namespace hairshade {
 
 struct Scene {
     StrandSet hair;
-    std::string hair_description;   // for messages and the summary line
+    std::string hair_description; // for messages and the summary line
     std::vector<SrbfLight> lights;
     std::string lights_description;
     // The environment map the lights were fitted to (lights.env), for the background and the reference;
@@ -29,9 +29,9 @@ struct Scene {
     std::vector<std::string> warnings; // the map's (8-bit, repaired or clamped texels)
     FiberParams params;
     Camera camera;
-    bool frame_camera = true;       // the camera frames the hair's bounds (no distance/eye given)
+    bool frame_camera = true; // the camera frames the hair's bounds (no distance/eye given)
     RenderSettings render;
-    ShadowOptions shadows;          // render.shadows follows shadows.enabled
+    ShadowOptions shadows; // render.shadows follows shadows.enabled
 };
 
 // Reads a JSON file; InputError "cannot open <what> <path>" or "<what> <path> is not valid JSON: ...".

@@ -34,8 +34,8 @@ constexpr int kMaxRounds = 30;
 // third round gains about 1e-4 and later ones creep on at 5e-5 to 2e-4 each with no visible change in the
 // error measures.
 constexpr double kRoundProgress = 1e-3;
-constexpr int kRevivalRounds = 3;       // rounds that start by moving dead lights
-constexpr double kDeadEnergy = 1e-5;    // a light with less than this fraction of the map's energy is dead
+constexpr int kRevivalRounds = 3;      // rounds that start by moving dead lights
+constexpr double kDeadEnergy = 1e-5;   // a light with less than this fraction of the map's energy is dead
 constexpr int kConvolutionWidth = 256; // map resolution of the diffuse and glossy measures
 constexpr int kMeasureNormals = 256;
 
@@ -70,12 +70,13 @@ using CoarseQuadrature = TexelQuadrature<4>;
 using FineQuadrature = TexelQuadrature<256>;
 
 struct MapTexel {
-    double theta, phi, size; // centre (phi with the map's rotation) and angular height pi / rows (= width 2 pi / columns)
+    double theta, phi,
+        size; // centre (phi with the map's rotation) and angular height pi / rows (= width 2 pi / columns)
     Vec3 centre;
     double solid_angle;
     double sqrt_solid_angle;
     Vec3 radiance;
-    double weight; // max(luminance, 0) x solid angle: the k-means weight
+    double weight;           // max(luminance, 0) x solid angle: the k-means weight
     CoarseQuadrature coarse; // 2 x 2
 };
 
@@ -99,11 +100,11 @@ const GaussLegendreRule& gauss_legendre(int n) {
     static const GaussLegendreRule eight =
         symmetric_rule({0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363},
                        {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903762});
-    static const GaussLegendreRule sixteen = symmetric_rule(
-        {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
-         0.8656312023878318, 0.9445750230732326, 0.9894009349916499},
-        {0.1894506104550685, 0.1826034150449236, 0.1691565193950026, 0.1495959888165768, 0.1246289712555340,
-         0.0951585116824929, 0.0622535239386478, 0.0271524594117541});
+    static const GaussLegendreRule sixteen =
+        symmetric_rule({0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+                        0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499},
+                       {0.1894506104550685, 0.1826034150449236, 0.1691565193950026, 0.1495959888165768,
+                        0.1246289712555340, 0.0951585116824929, 0.0622535239386478, 0.0271524594117541});
     return n == 2 ? two : n == 4 ? four : n == 8 ? eight : sixteen;
 }
 
@@ -162,7 +163,8 @@ std::vector<MapTexel> map_texels(const EnvironmentMap& map) {
 template <int Capacity>
 double quadrature_srbf(const TexelQuadrature<Capacity>& q, const Vec3& xi, double kappa) {
     double sum = 0.0;
-    for (int i = 0; i < q.count; ++i) sum += q.weights[size_t(i)] * std::exp(kappa * (glm::dot(q.points[size_t(i)], xi) - 1.0));
+    for (int i = 0; i < q.count; ++i)
+        sum += q.weights[size_t(i)] * std::exp(kappa * (glm::dot(q.points[size_t(i)], xi) - 1.0));
     return sum;
 }
 
@@ -321,7 +323,8 @@ std::vector<double> cluster_widths(const std::vector<MapTexel>& texels, const st
 // min_x |A x - b|^2 subject to x >= 0 from the normal equations G x = r by projected Gauss-Seidel
 // (coordinate descent from x, each coordinate clamped at 0): each step lowers the objective, and the sweeps
 // converge for positive semi-definite G.
-void nnls_gauss_seidel(const std::vector<double>& gram, const std::vector<double>& rhs, int sweeps, std::vector<double>& x) {
+void nnls_gauss_seidel(const std::vector<double>& gram, const std::vector<double>& rhs, int sweeps,
+                       std::vector<double>& x) {
     const size_t n = x.size();
     for (int s = 0; s < sweeps; ++s) {
         double change = 0.0, scale = 0.0;
@@ -354,10 +357,13 @@ NormalEquations amplitude_normal_equations(const std::vector<MapTexel>& texels, 
         const MapTexel& t = texels[i];
         seen.clear();
         for (size_t j = 0; j < n; ++j)
-            if (double g = texel_srbf(t, lights[j].centre, lights[j].lambda); g > 0.0) seen.push_back({j, t.sqrt_solid_angle * g});
+            if (double g = texel_srbf(t, lights[j].centre, lights[j].lambda); g > 0.0)
+                seen.push_back({j, t.sqrt_solid_angle * g});
         for (size_t a = 0; a < seen.size(); ++a) {
-            for (size_t b = a; b < seen.size(); ++b) e.gram[seen[a].first * n + seen[b].first] += seen[a].second * seen[b].second;
-            for (int c = 0; c < 3; ++c) e.rhs[size_t(c) * n + seen[a].first] += seen[a].second * t.sqrt_solid_angle * t.radiance[c];
+            for (size_t b = a; b < seen.size(); ++b)
+                e.gram[seen[a].first * n + seen[b].first] += seen[a].second * seen[b].second;
+            for (int c = 0; c < 3; ++c)
+                e.rhs[size_t(c) * n + seen[a].first] += seen[a].second * t.sqrt_solid_angle * t.radiance[c];
         }
         if (i % 1024 == 0) report(progress, "amplitudes", 0.8 * double(i) / double(texels.size()));
     }
@@ -407,7 +413,7 @@ std::vector<FitLight> initial_lights(const FitProblem& p, int count, uint32_t se
 // nothing, which ends the whole solve.
 struct RoundLight {
     Vec3 origin, e1, e2;
-    double b;                      // |u|, |v| <= b = tan(reach) / sqrt 2
+    double b; // |u|, |v| <= b = tan(reach) / sqrt 2
     double reach;
     double lambda_min, lambda_max; // this round's
     double move[2] = {0.0, 0.0};   // s1, s2
@@ -475,8 +481,8 @@ Supports round_supports(const FitProblem& p, const std::vector<RoundLight>& ligh
     Supports supports(p.texels.size());
     for (size_t j = 0; j < lights.size(); ++j) {
         const RoundLight& r = lights[j];
-        const double peak = std::max({r.root_L[0] * r.root_L[0], r.root_L[1] * r.root_L[1], r.root_L[2] * r.root_L[2],
-                                      p.mean_luminance});
+        const double peak = std::max(
+            {r.root_L[0] * r.root_L[0], r.root_L[1] * r.root_L[1], r.root_L[2] * r.root_L[2], p.mean_luminance});
         const double log_floor = peak > 0.0 && floor > 0.0 ? std::log(floor / peak) : std::log(kSupportFloor);
         // G(alpha) = exp(kappa (cos alpha - 1)) at the widest lambda falls to the floor at alpha_floor.
         const double alpha_floor = std::acos(std::clamp(1.0 + log_floor / kappa_of(r.lambda_max), -1.0, 1.0));
@@ -571,7 +577,8 @@ private:
 // Reports the optimisation's progress as iterations done of the whole budget.
 class ProgressCallback final : public ceres::IterationCallback {
 public:
-    ProgressCallback(const Progress& progress, int done, int budget) : progress_(progress), done_(done), budget_(budget) {}
+    ProgressCallback(const Progress& progress, int done, int budget)
+        : progress_(progress), done_(done), budget_(budget) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
         report(progress_, "optimise", double(done_ + summary.iteration) / double(std::max(budget_, 1)));
         return ceres::SOLVER_CONTINUE;
@@ -635,7 +642,8 @@ RoundOutcome solve_round(const FitProblem& p, std::vector<FitLight>& lights, int
     ceres::Solve(options, &problem, &summary);
 
     for (size_t j = 0; j < lights.size(); ++j) lights[j] = fit_light(round[j]);
-    const double decrease = summary.initial_cost > 0.0 ? (summary.initial_cost - summary.final_cost) / summary.initial_cost : 0.0;
+    const double decrease =
+        summary.initial_cost > 0.0 ? (summary.initial_cost - summary.final_cost) / summary.initial_cost : 0.0;
     return {std::max(0, int(summary.iterations.size()) - 1), decrease};
 }
 
@@ -680,7 +688,8 @@ int optimise(const FitProblem& p, std::vector<FitLight>& lights, int budget, con
         // with a narrow bright light, the sun, at half its amplitude: its steps in centre and width are
         // linearised well only far below lambda, and the trust region shrinks for all parameters at once.)
         if (round > 0) fit_amplitudes(p.texels, lights, nullptr);
-        const RoundOutcome outcome = solve_round(p, lights, std::min(kRoundIterations, budget - done), done, budget, progress);
+        const RoundOutcome outcome =
+            solve_round(p, lights, std::min(kRoundIterations, budget - done), done, budget, progress);
         done += outcome.iterations;
         if (!revived && (outcome.iterations == 0 || outcome.relative_decrease < kRoundProgress)) break;
     }
@@ -711,7 +720,8 @@ struct DoubleLight {
 
 std::vector<DoubleLight> double_lights(const std::vector<SrbfLight>& lights) {
     std::vector<DoubleLight> out;
-    for (const SrbfLight& l : lights) out.push_back({glm::normalize(Vec3(l.xi)), l.lambda, kappa_of(l.lambda), Vec3(l.L)});
+    for (const SrbfLight& l : lights)
+        out.push_back({glm::normalize(Vec3(l.xi)), l.lambda, kappa_of(l.lambda), Vec3(l.L)});
     return out;
 }
 
@@ -807,7 +817,8 @@ SrbfFitErrors measure(const EnvironmentMap& map, const std::vector<SrbfLight>& l
 
 void check_options(const EnvironmentMap& map, const SrbfFitOptions& o) {
     if (o.lights < 1 || o.lights > kMaxLights)
-        throw InputError("the number of SRBF lights must be 1 .. " + std::to_string(kMaxLights) + ", got " + std::to_string(o.lights));
+        throw InputError("the number of SRBF lights must be 1 .. " + std::to_string(kMaxLights) + ", got " +
+                         std::to_string(o.lights));
     if (o.fit_width < 8 || o.fit_width % 2 != 0)
         throw InputError("the fitting width must be an even number >= 8, got " + std::to_string(o.fit_width));
     if (o.max_iterations < 0) throw InputError("max_iterations must be >= 0, got " + std::to_string(o.max_iterations));

@@ -11,9 +11,9 @@
 namespace hairshade {
 
 struct SrbfFitOptions {
-    int lights = 0;          // N, 1 .. 128
-    uint32_t seed = 1;       // k-means++ seeding; the same seed gives bit-identical lights
-    int fit_width = 128;     // the map is box-downsampled to this width (height width / 2) for fitting
+    int lights = 0;           // N, 1 .. 128
+    uint32_t seed = 1;        // k-means++ seeding; the same seed gives bit-identical lights
+    int fit_width = 128;      // the map is box-downsampled to this width (height width / 2) for fitting
     int max_iterations = 100; // Levenberg-Marquardt iterations in all (0: the initialisation only)
     // Called with a stage name ("downsample", "initialise", "amplitudes", "optimise", "measure") and the
     // fraction of that stage done, 0 .. 1. Optional.
@@ -25,8 +25,9 @@ constexpr double kGlossyMeasureLambda = 0.3;
 
 // Relative L2 errors of a light set against a map; each 0 for a perfect fit.
 struct SrbfFitErrors {
-    double radiance_rel_l2 = 0.0;   // sqrt(sum Omega |fit - map|^2 / sum Omega |map|^2) over texels and RGB, full resolution,
-                                    // the fit taken as its mean over each texel
+    double radiance_rel_l2 =
+        0.0; // sqrt(sum Omega |fit - map|^2 / sum Omega |map|^2) over texels and RGB, full resolution,
+             // the fit taken as its mean over each texel
     // The same over 256 Fibonacci normals of the map's and the fit's convolutions with max(0, n.w) / pi
     // (diffuse) and with the normalised kGlossyMeasureLambda SRBF (glossy), both by the same quadrature
     // over the map's texels at 256 x 128 (the map's own resolution if smaller).

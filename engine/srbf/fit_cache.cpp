@@ -17,7 +17,8 @@ namespace hairshade {
 
 namespace {
 
-constexpr int kCacheFormat = 2; // bump when the fit or the file changes meaning (2: the final fitter of issue 4's first stop)
+constexpr int kCacheFormat =
+    2; // bump when the fit or the file changes meaning (2: the final fitter of issue 4's first stop)
 
 struct Fnv1a {
     uint64_t h = 1469598103934665603ull;
@@ -26,14 +27,22 @@ struct Fnv1a {
         for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
     }
     template <class T>
-    void add(const T& v) { add(&v, sizeof v); }
+    void add(const T& v) {
+        add(&v, sizeof v);
+    }
 };
 
 nlohmann::json result_to_json(const SrbfFitResult& r, const SrbfFitOptions& o) {
     nlohmann::json j = lights_to_json(r.lights);
-    j["fit"] = {{"lights", o.lights}, {"seed", o.seed}, {"fit_width", o.fit_width}, {"iterations", r.iterations},
-                {"seconds", r.seconds}, {"radiance_rel_l2", r.radiance_rel_l2}, {"fit_radiance_rel_l2", r.fit_radiance_rel_l2},
-                {"diffuse_rel_error", r.diffuse_rel_error}, {"glossy_rel_error", r.glossy_rel_error}};
+    j["fit"] = {{"lights", o.lights},
+                {"seed", o.seed},
+                {"fit_width", o.fit_width},
+                {"iterations", r.iterations},
+                {"seconds", r.seconds},
+                {"radiance_rel_l2", r.radiance_rel_l2},
+                {"fit_radiance_rel_l2", r.fit_radiance_rel_l2},
+                {"diffuse_rel_error", r.diffuse_rel_error},
+                {"glossy_rel_error", r.glossy_rel_error}};
     return j;
 }
 
@@ -98,8 +107,8 @@ std::string fit_cache_key(const EnvironmentMap& map, const SrbfFitOptions& o) {
     return hex;
 }
 
-SrbfFitResult fit_srbf_lights_cached(const EnvironmentMap& map, const SrbfFitOptions& options, const std::string& cache_dir,
-                                     bool* from_cache) {
+SrbfFitResult fit_srbf_lights_cached(const EnvironmentMap& map, const SrbfFitOptions& options,
+                                     const std::string& cache_dir, bool* from_cache) {
     std::string path = cache_dir + "/" + fit_cache_key(map, options) + ".json";
     SrbfFitResult r;
     if (read_cached(path, size_t(options.lights), r)) {

@@ -57,7 +57,8 @@ double srbf_convolution_legendre(const glm::dvec3& xi1, double l1, const glm::dv
     double c = glm::dot(xi1, xi2);
     double sum = 0.0;
     for (int l = 0; l <= l_max; ++l)
-        sum += g[size_t(l)] * h[size_t(l)] * sphere_volume(2) / harmonic_dimension(2, l) * boost::math::legendre_p(l, c);
+        sum +=
+            g[size_t(l)] * h[size_t(l)] * sphere_volume(2) / harmonic_dimension(2, l) * boost::math::legendre_p(l, c);
     return sum;
 }
 

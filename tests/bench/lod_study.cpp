@@ -37,8 +37,8 @@ int main() {
     r.set_lights(studio_lights(16));
     std::printf("# %s; default hair (10,000 strands, 270,000 segments), 16 studio lights, background off, best of 3\n",
                 ctx->info().renderer.c_str());
-    std::printf("%-9s %8s %9s %8s %12s %11s %10s %8s %8s %8s %9s\n", "size", "min_px", "fibre_px", "strands", "visibility_ms",
-                "shading_ms", "wall_ms", "rel_L1", "L1_4x4", "mean", "coverage");
+    std::printf("%-9s %8s %9s %8s %12s %11s %10s %8s %8s %8s %9s\n", "size", "min_px", "fibre_px", "strands",
+                "visibility_ms", "shading_ms", "wall_ms", "rel_L1", "L1_4x4", "mean", "coverage");
     for (int width : {640, 320, 160, 96}) {
         RenderSettings s;
         s.width = width, s.height = width * 3 / 4, s.background = false, s.time_passes = true;
@@ -54,9 +54,9 @@ int main() {
             if (min_px == 0.0f) all = im, all_cover = covered_fraction(im);
             RelativeDifference d = relative_difference(im, all);
             RelativeDifference blocks = relative_difference(block_average(im, 4), block_average(all, 4));
-            std::printf("%4dx%-4d %8.1f %9.3f %8zu %12.1f %11.1f %10.1f %8.4f %8.4f %8.4f %+9.4f\n", s.width, s.height, min_px,
-                        st.fibre_width_px, st.strands_drawn, st.prepass_wall_ms, st.shading_wall_ms, st.wall_ms, d.l1, blocks.l1,
-                        image_sum(im) / image_sum(all), covered_fraction(im) - all_cover);
+            std::printf("%4dx%-4d %8.1f %9.3f %8zu %12.1f %11.1f %10.1f %8.4f %8.4f %8.4f %+9.4f\n", s.width, s.height,
+                        min_px, st.fibre_width_px, st.strands_drawn, st.prepass_wall_ms, st.shading_wall_ms, st.wall_ms,
+                        d.l1, blocks.l1, image_sum(im) / image_sum(all), covered_fraction(im) - all_cover);
             std::fflush(stdout);
         }
     }

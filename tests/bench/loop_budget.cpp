@@ -41,8 +41,10 @@ void set_items(Probe& p, ShadingMethod method, int k) {
         lights.push_back({d[size_t(i) % d.size()], 0.17f, glm::vec3(1.0f)});
         dirs.push_back({d[size_t(i) % d.size()], glm::vec3(0.01f)});
     }
-    if (method == ShadingMethod::Xu) p.renderer.set_lights(lights);
-    else p.renderer.set_reference_directions(dirs);
+    if (method == ShadingMethod::Xu)
+        p.renderer.set_lights(lights);
+    else
+        p.renderer.set_reference_directions(dirs);
 }
 
 // The image sum of k (a multiple of 8) items in one pass over k / 8 times that of the eight in passes of one.
@@ -92,8 +94,8 @@ int main() {
                 RenderSettings s = p.settings;
                 s.method = method, s.quadrature_intervals = m, s.max_shades = shades;
                 int k = largest_exact(p, s);
-                std::printf("%s,%d,%d,%d,%.0f,%d\n", method_name(method), m, shades, k, 65535.0 / (double(std::max(k, 1)) * shades),
-                            loop_budget_items(method, m, shades));
+                std::printf("%s,%d,%d,%d,%.0f,%d\n", method_name(method), m, shades, k,
+                            65535.0 / (double(std::max(k, 1)) * shades), loop_budget_items(method, m, shades));
                 std::fflush(stdout);
             }
     // What the split costs: 40 studio lights in one pass (within the measured limit at m = 4 and 4 shades)

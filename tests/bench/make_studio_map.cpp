@@ -29,7 +29,10 @@ struct SoftDisc {
 };
 
 const SoftDisc kLights[] = {
-    {glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)), 9.0f, 6.0f, {40.0f, 36.0f, 30.0f}},   // key: warm, front right, above
+    {glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)),
+     9.0f,
+     6.0f,
+     {40.0f, 36.0f, 30.0f}}, // key: warm, front right, above
     {glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)), 16.0f, 12.0f, {2.4f, 2.8f, 3.4f}},   // fill: cool, large, left
     {glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f)), 6.0f, 4.0f, {60.0f, 60.0f, 60.0f}}, // rim: white, behind, above
 };
@@ -110,7 +113,8 @@ int main(int argc, char** argv) {
         check_environment_map(map, RepairPolicy::Reject);
         write_image(out, map.radiance);
         std::printf("wrote %s: %dx%d RGB float, power (sum L d omega) %.3f %.3f %.3f\n", out.c_str(),
-                    map.radiance.width, map.radiance.height, total_power(map, 0), total_power(map, 1), total_power(map, 2));
+                    map.radiance.width, map.radiance.height, total_power(map, 0), total_power(map, 1),
+                    total_power(map, 2));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "hairshade_make_studio_map: %s\n", e.what());
         return 2;

@@ -38,8 +38,9 @@ FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int 
 }
 
 void print_row(const char* label, int layers, size_t segments, const FrameStats& st) {
-    std::printf("%-12s %6d %9zu %10.1f %10.1f %10.1f %10.1f %10.1f %8.2f\n", label, layers, segments, st.prepass_wall_ms,
-                st.shading_wall_ms, st.background_wall_ms + st.resolve_wall_ms, st.gpu_ms, st.wall_ms, 1000.0 / st.wall_ms);
+    std::printf("%-12s %6d %9zu %10.1f %10.1f %10.1f %10.1f %10.1f %8.2f\n", label, layers, segments,
+                st.prepass_wall_ms, st.shading_wall_ms, st.background_wall_ms + st.resolve_wall_ms, st.gpu_ms,
+                st.wall_ms, 1000.0 / st.wall_ms);
 }
 
 } // namespace
@@ -51,17 +52,22 @@ int main(int argc, char** argv) {
     app.add_option("--strands", o.strands, "strands per layer");
     app.add_option("--segments", o.segments, "segments per strand");
     app.add_option("--radius", o.radius, "fibre radius (world units)");
-    app.add_option("--layers", o.layers, "layer counts to measure (sheet: copies 0.5 units behind; head: copies scaled 2% larger)")->expected(1, 8);
+    app.add_option("--layers", o.layers,
+                   "layer counts to measure (sheet: copies 0.5 units behind; head: copies scaled 2% larger)")
+        ->expected(1, 8);
     app.add_option("--lights", o.lights, "SRBF lights (studio preset)");
     app.add_option("--width", o.width);
     app.add_option("--height", o.height);
     app.add_option("--samples", o.samples, "MSAA samples");
     app.add_option("--m", o.m, "quadrature intervals");
     app.add_option("--frames", o.frames, "frames per configuration (the fastest is reported)");
-    app.add_flag("--compare-prepass", o.compare_prepass, "also measure the forward path, with and without its depth pre-pass");
+    app.add_flag("--compare-prepass", o.compare_prepass,
+                 "also measure the forward path, with and without its depth pre-pass");
     app.add_flag("--reference", o.reference, "also time the reference method once");
     app.add_option("--directions", o.directions, "reference directions");
-    app.add_flag("--quality", o.quality, "image error: max_shades 1, 2 and m = 2, 3 against max_shades 4, m = 4; with --reference, xu against the reference");
+    app.add_flag("--quality", o.quality,
+                 "image error: max_shades 1, 2 and m = 2, 3 against max_shades 4, m = 4; with --reference, xu against "
+                 "the reference");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
     app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
@@ -80,8 +86,8 @@ int main(int argc, char** argv) {
         s.lobe_gains = glm::vec3(o.gains[0], o.gains[1], o.gains[2]);
         std::printf("%s, %s; %dx%d, %dx MSAA, %d lights, m = %d, best of %d frames\n", ctx->kind().c_str(),
                     ctx->info().renderer.c_str(), o.width, o.height, o.samples, o.lights, o.m, o.frames);
-        std::printf("%-12s %6s %9s %10s %10s %10s %10s %10s %8s\n", "config", "layers", "segments", "prepass ms", "shading ms",
-                    "other ms", "GPU ms", "wall ms", "fps");
+        std::printf("%-12s %6s %9s %10s %10s %10s %10s %10s %8s\n", "config", "layers", "segments", "prepass ms",
+                    "shading ms", "other ms", "GPU ms", "wall ms", "fps");
         std::printf("(pass times: wall clock, the GPU waited for after each pass; GPU ms: the timer queries' sum)\n");
         ProceduralHair spec;
         spec.style = o.style, spec.strands = o.strands, spec.segments = o.segments, spec.radius = o.radius;
@@ -95,7 +101,8 @@ int main(int argc, char** argv) {
             for (int l = 1; l < layers; ++l) {
                 StrandSet copy = base;
                 for (glm::vec3& p : copy.points)
-                    p = o.style == "sheet" ? p + glm::vec3(0.0f, 0.0f, -0.5f * float(l)) : p * (1.0f + 0.02f * float(l));
+                    p = o.style == "sheet" ? p + glm::vec3(0.0f, 0.0f, -0.5f * float(l))
+                                           : p * (1.0f + 0.02f * float(l));
                 append_strands(hair, copy);
             }
             r.set_hair(hair);
@@ -112,8 +119,9 @@ int main(int argc, char** argv) {
             for (int y = 0; y < linear.height; ++y)
                 for (int x = 0; x < linear.width; ++x)
                     covered += linear.at(x, y, 0) + linear.at(x, y, 1) + linear.at(x, y, 2) > 0.0f;
-            std::printf("%-12s hair covers %zu pixels (%.0f%%): %.0f ns of shading per (covered pixel, light)\n", "", covered,
-                        100.0 * double(covered) / (double(o.width) * o.height), 1e6 * st.shading_wall_ms / (double(covered) * o.lights));
+            std::printf("%-12s hair covers %zu pixels (%.0f%%): %.0f ns of shading per (covered pixel, light)\n", "",
+                        covered, 100.0 * double(covered) / (double(o.width) * o.height),
+                        1e6 * st.shading_wall_ms / (double(covered) * o.lights));
             if (o.compare_prepass) {
                 s.path = ShadingPath::Forward;
                 s.depth_prepass = true;
@@ -133,7 +141,8 @@ int main(int argc, char** argv) {
             Image full = r.read_linear();
             std::printf("%-22s %10s %12s %12s\n", "against shades 4, m 4", "shading ms", "relative L1", "relative RMS");
             std::printf("%-22s %10.1f %12s %12s\n", "max_shades 4, m 4", base_time.shading_wall_ms, "-", "-");
-            for (auto [shades, m] : {std::pair{2, 4}, std::pair{1, 4}, std::pair{4, 3}, std::pair{4, 2}, std::pair{1, 3}}) {
+            for (auto [shades, m] :
+                 {std::pair{2, 4}, std::pair{1, 4}, std::pair{4, 3}, std::pair{4, 2}, std::pair{1, 3}}) {
                 q.max_shades = shades, q.quadrature_intervals = m;
                 FrameStats t = run(r, cam, q, o.frames);
                 RelativeDifference e = relative_difference(r.read_linear(), full); // on the hair: background off
@@ -148,11 +157,13 @@ int main(int argc, char** argv) {
             RenderSettings ref = s;
             ref.method = ShadingMethod::Reference;
             FrameStats xu = run(r, cam, s, o.frames);
-            FrameStats st = r.render(cam, ref, [](int done, int total) { std::fprintf(stderr, "\rreference %d / %d", done, total); });
+            FrameStats st = r.render(
+                cam, ref, [](int done, int total) { std::fprintf(stderr, "\rreference %d / %d", done, total); });
             std::fprintf(stderr, "\n");
             print_row("xu", 1, base.segment_count(), xu);
             print_row("reference", 1, base.segment_count(), st);
-            std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms, r.direction_count(), o.lights);
+            std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms,
+                        r.direction_count(), o.lights);
             if (o.quality) {
                 // the images' difference on the hair alone (background off in both)
                 RenderSettings a = s, b = ref;

@@ -48,9 +48,10 @@ int main() {
         for (int np : {48, 96, 192}) {
             double worst = 0.0;
             for (int k = 0; k < 7; ++k)
-                worst = std::max(worst, worst_centre_error(
-                                            ns, np, [&](double t, double u) { return ck_direct(k, kappa_of(t), kPi * u); },
-                                            [](double, double) { return 1.0; }));
+                worst =
+                    std::max(worst, worst_centre_error(
+                                        ns, np, [&](double t, double u) { return ck_direct(k, kappa_of(t), kPi * u); },
+                                        [](double, double) { return 1.0; }));
             std::printf("| %d | %d | %.2e |\n", ns, np, worst);
         }
     // the K tables' eta axis; theta_d up to 85 degrees (beyond, K drops to 0 within a cell: README)
@@ -72,7 +73,8 @@ int main() {
                     };
                     auto scale = [&](double x, double y) {
                         double eta = eta_min + x * (eta_max - eta_min);
-                        glm::dvec3 here = which == 0 ? k_tt_direct(eta, y * theta_max) : k_trt_direct(eta, y * theta_max);
+                        glm::dvec3 here =
+                            which == 0 ? k_tt_direct(eta, y * theta_max) : k_trt_direct(eta, y * theta_max);
                         glm::dvec3 normal = which == 0 ? k_tt_direct(eta, 0.0) : k_trt_direct(eta, 0.0);
                         return std::max(here.x, normal.x);
                     };

@@ -101,8 +101,9 @@ void study_resolution(const StrandSet& hair, const std::vector<SrbfLight>& light
             ta += std::abs(a), t2 += a * a, ca += std::abs(b), c2 += b * b;
         }
         double m = double(thin.size());
-        std::printf("| %d | %.4f | %.2f | %.4f | %.4f | %.4f | %.4f |\n", v.dims.x > 0 ? std::max({v.dims.x, v.dims.y, v.dims.z}) : 0,
-                    v.voxel, v.voxel / mean_fibre, ta / m, std::sqrt(t2 / m), ca / m, std::sqrt(c2 / m));
+        std::printf("| %d | %.4f | %.2f | %.4f | %.4f | %.4f | %.4f |\n",
+                    v.dims.x > 0 ? std::max({v.dims.x, v.dims.y, v.dims.z}) : 0, v.voxel, v.voxel / mean_fibre, ta / m,
+                    std::sqrt(t2 / m), ca / m, std::sqrt(c2 / m));
     }
 }
 
@@ -118,8 +119,10 @@ void study_steps(const DensityVolume& v, const StrandSet& hair, const std::vecto
         for (glm::vec3 p : pts)
             for (const SrbfLight& l : lights) {
                 float a = srbf_cone_half_angle(l.lambda);
-                double dt = std::abs(transmittance_along(v, p, l.xi, 0.0f, sigma, steps) - transmittance_along(v, p, l.xi, 0.0f, sigma, 1024));
-                double dc = std::abs(transmittance_along(v, p, l.xi, a, sigma, steps) - transmittance_along(v, p, l.xi, a, sigma, 1024));
+                double dt = std::abs(transmittance_along(v, p, l.xi, 0.0f, sigma, steps) -
+                                     transmittance_along(v, p, l.xi, 0.0f, sigma, 1024));
+                double dc = std::abs(transmittance_along(v, p, l.xi, a, sigma, steps) -
+                                     transmittance_along(v, p, l.xi, a, sigma, 1024));
                 tm += dt, tx = std::max(tx, dt), cm += dc, cx = std::max(cx, dc), ++m;
             }
         std::printf("| %d | %.4f | %.4f | %.4f | %.4f |\n", steps, tm / double(m), tx, cm / double(m), cx);
@@ -132,12 +135,14 @@ void study_cone(const DensityVolume& v, const StrandSet& hair, float sigma) {
     std::vector<glm::vec3> pts = probe_points(hair, 150);
     const int n_dirs = 256;
     std::printf("\ncone width study: %zu points x 6 directions, lobe averages of %d thin rays (1024 steps); "
-                "mean |difference|\n", pts.size(), n_dirs);
+                "mean |difference|\n",
+                pts.size(), n_dirs);
     std::printf("| lambda | half-angle (deg) | cone tau - lobe tau, x0.5 | x1 | x1.41 | lobe mean tau | "
                 "exp(-s tau~) - mean exp(-s tau), x1 | mean exp(-s tau) - exp(-s mean tau) |\n"
                 "|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    std::vector<glm::vec3> dirs = {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)), glm::vec3(1, 0, 0),
-                                   glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f)), glm::vec3(0, 0, -1), glm::normalize(glm::vec3(-1, -0.3f, 0.2f))};
+    std::vector<glm::vec3> dirs = {glm::vec3(0, 1, 0),  glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)),
+                                   glm::vec3(1, 0, 0),  glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f)),
+                                   glm::vec3(0, 0, -1), glm::normalize(glm::vec3(-1, -0.3f, 0.2f))};
     for (float lambda : {0.1f, 0.25f, 0.45f, 0.8f, 1.4f}) {
         double d05 = 0, d1 = 0, d14 = 0, mean_tau = 0, dt = 0, jensen = 0;
         size_t m = 0;
@@ -163,15 +168,17 @@ void study_cone(const DensityVolume& v, const StrandSet& hair, float sigma) {
                 ++m;
             }
         double M = double(m);
-        std::printf("| %.2f | %.1f | %.3f | %.3f | %.3f | %.3f | %.4f | %.4f |\n", lambda, srbf_cone_half_angle(lambda) * 57.29578f,
-                    d05 / M, d1 / M, d14 / M, mean_tau / M, dt / M, jensen / M);
+        std::printf("| %.2f | %.1f | %.3f | %.3f | %.3f | %.3f | %.4f | %.4f |\n", lambda,
+                    srbf_cone_half_angle(lambda) * 57.29578f, d05 / M, d1 / M, d14 / M, mean_tau / M, dt / M,
+                    jensen / M);
     }
 }
 
 // Grid interpolation: trilinear lookups of the grid at hair points against the march at the point.
 void study_grid(const DensityVolume& v, const StrandSet& hair, const std::vector<SrbfLight>& lights, float sigma) {
     std::vector<glm::vec3> pts = probe_points(hair, 400);
-    std::printf("\ngrid study: trilinear lookup of the grid at %zu hair points against the cone march from the point\n", pts.size());
+    std::printf("\ngrid study: trilinear lookup of the grid at %zu hair points against the cone march from the point\n",
+                pts.size());
     std::printf("| max grid | dims | mean abs | rms | seconds |\n|---:|---|---:|---:|---:|\n");
     for (int mg : {16, 32, 64}) {
         TransmittanceOptions o;
@@ -190,10 +197,12 @@ void study_grid(const DensityVolume& v, const StrandSet& hair, const std::vector
                 float s = 0.0f;
                 for (int k = 0; k < 8; ++k) {
                     glm::ivec3 q = glm::clamp(i0 + glm::ivec3(k & 1, (k >> 1) & 1, k >> 2), glm::ivec3(0), g.dims - 1);
-                    float wk = ((k & 1) ? w.x : 1 - w.x) * (((k >> 1) & 1) ? w.y : 1 - w.y) * ((k >> 2) ? w.z : 1 - w.z);
+                    float wk =
+                        ((k & 1) ? w.x : 1 - w.x) * (((k >> 1) & 1) ? w.y : 1 - w.y) * ((k >> 2) ? w.z : 1 - w.z);
                     s += wk * g.at(q.x, q.y, q.z, j);
                 }
-                double d = s - transmittance_along(v, p, lights[size_t(j)].xi, srbf_cone_half_angle(lights[size_t(j)].lambda), sigma);
+                double d = s - transmittance_along(v, p, lights[size_t(j)].xi,
+                                                   srbf_cone_half_angle(lights[size_t(j)].lambda), sigma);
                 e += std::abs(d), e2 += d * d, ++m;
             }
         }
@@ -276,8 +285,12 @@ public:
     }
 
 private:
-    glm::ivec3 cell_of(glm::vec3 x) const { return glm::clamp(glm::ivec3(glm::floor((x - lo_) / cell_)), glm::ivec3(0), n_ - 1); }
-    size_t index(int x, int y, int z) const { return size_t(x) + size_t(n_.x) * (size_t(y) + size_t(n_.y) * size_t(z)); }
+    glm::ivec3 cell_of(glm::vec3 x) const {
+        return glm::clamp(glm::ivec3(glm::floor((x - lo_) / cell_)), glm::ivec3(0), n_ - 1);
+    }
+    size_t index(int x, int y, int z) const {
+        return size_t(x) + size_t(n_.x) * (size_t(y) + size_t(n_.y) * size_t(z));
+    }
 
     // closest approach of the ray (t >= 0) and segment i, against the radius there
     bool crosses(glm::vec3 o, glm::vec3 d, uint32_t i) const {
@@ -310,7 +323,8 @@ void study_truth(const StrandSet& hair, float sigma) {
     std::vector<uint32_t> verts;
     for (int i = 0; i < 120; ++i) verts.push_back(uint32_t(pick(rng)));
     std::vector<glm::vec3> dirs = {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(0.55f, 0.55f, 0.65f)),
-                                   glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)), glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f))};
+                                   glm::normalize(glm::vec3(-0.75f, 0.15f, 0.55f)),
+                                   glm::normalize(glm::vec3(-0.15f, 0.45f, -0.85f))};
     const int n_rays = 256;
     for (float lambda : {0.25f, 0.45f}) {
         std::vector<double> mean_k, mean_t, mean_across;
@@ -327,9 +341,12 @@ void study_truth(const StrandSet& hair, float sigma) {
                 mean_k.push_back(k), mean_t.push_back(t), mean_across.push_back(across);
             }
         double avg_k = 0, avg_across = 0;
-        for (size_t i = 0; i < mean_k.size(); ++i) avg_k += mean_k[i] / double(mean_k.size()), avg_across += mean_across[i] / double(mean_k.size());
-        std::printf("\nagainst the true geometry: lambda %.2f, %zu hair points x %zu directions, %d rays a lobe; mean E[k] %.2f, "
-                    "mean E[sum 1/sin] %.2f\n", lambda, verts.size(), dirs.size(), n_rays, avg_k, avg_across);
+        for (size_t i = 0; i < mean_k.size(); ++i)
+            avg_k += mean_k[i] / double(mean_k.size()), avg_across += mean_across[i] / double(mean_k.size());
+        std::printf("\nagainst the true geometry: lambda %.2f, %zu hair points x %zu directions, %d rays a lobe; mean "
+                    "E[k] %.2f, "
+                    "mean E[sum 1/sin] %.2f\n",
+                    lambda, verts.size(), dirs.size(), n_rays, avg_k, avg_across);
         std::printf("| resolution | voxel | tau~ - E[k] (mean) | mean abs | tau~ - E[sum 1/sin] (mean) | mean abs | "
                     "exp(-s tau~) - exp(-s E[k]) mean abs | exp(-s tau~) - E[exp(-s k)] mean abs |\n"
                     "|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -350,8 +367,8 @@ void study_truth(const StrandSet& hair, float sigma) {
                     ++m;
                 }
             double M = double(m);
-            std::printf("| %d | %.3f | %+.3f | %.3f | %+.3f | %.3f | %.4f | %.4f |\n", n, v.voxel, bias / M, abs_err / M, bias_a / M,
-                        abs_a / M, t_model / M, t_truth / M);
+            std::printf("| %d | %.3f | %+.3f | %.3f | %+.3f | %.3f | %.4f | %.4f |\n", n, v.voxel, bias / M,
+                        abs_err / M, bias_a / M, abs_a / M, t_model / M, t_truth / M);
         }
     }
 }
@@ -385,10 +402,11 @@ int main(int argc, char** argv) {
         Bounds b = bounds_of(hair);
         std::printf("hair: %zu strands, %zu segments, radius %.3f, bounds %.1f x %.1f x %.1f; %zu lights; %d threads; "
                     "auto resolution %d\n",
-                    hair.strand_count(), hair.segment_count(), double(spec.radius), b.max.x - b.min.x, b.max.y - b.min.y,
-                    b.max.z - b.min.z, lights.size(), threads, auto_density_resolution(hair));
+                    hair.strand_count(), hair.segment_count(), double(spec.radius), b.max.x - b.min.x,
+                    b.max.y - b.min.y, b.max.z - b.min.z, lights.size(), threads, auto_density_resolution(hair));
         std::printf("| resolution | density dims | levels | density MiB | density s | grid dims | marched voxels | "
-                    "grid MiB | transmittance s | transmittance cpu s | total s |\n|---:|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
+                    "grid MiB | transmittance s | transmittance cpu s | total s "
+                    "|\n|---:|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
         for (int n : resolutions) {
             DensityOptions o;
             o.resolution = n;
@@ -408,9 +426,10 @@ int main(int argc, char** argv) {
                 best_t = std::min(best_t, seconds_since(t0));
                 best_cpu = std::min(best_cpu, cpu_seconds() - c0);
             }
-            std::printf("| %d | %dx%dx%d | %d | %.2f | %.3f | %dx%dx%d | %zu | %.2f | %.3f | %.3f | %.3f |\n", n, v.dims.x,
-                        v.dims.y, v.dims.z, v.level_count(), double(density_bytes(v)) / 1048576.0, best_d, g.dims.x, g.dims.y,
-                        g.dims.z, g.marched_voxels, double(transmittance_bytes(g)) / 1048576.0, best_t, best_cpu, best_d + best_t);
+            std::printf("| %d | %dx%dx%d | %d | %.2f | %.3f | %dx%dx%d | %zu | %.2f | %.3f | %.3f | %.3f |\n", n,
+                        v.dims.x, v.dims.y, v.dims.z, v.level_count(), double(density_bytes(v)) / 1048576.0, best_d,
+                        g.dims.x, g.dims.y, g.dims.z, g.marched_voxels, double(transmittance_bytes(g)) / 1048576.0,
+                        best_t, best_cpu, best_d + best_t);
             std::fflush(stdout);
         }
         if (truth) study_truth(hair, sigma);

@@ -38,8 +38,8 @@ inline fs::path fresh_dir(const std::string& suite, const std::string& name) {
 // Runs `[prefix] hairshade <args>`; stdout and stderr go to files beside (not in) `dir`.
 inline CliRun run_hairshade(const std::string& args, const fs::path& dir, const std::string& prefix = "") {
     const std::string log = (dir.parent_path() / (dir.filename().string() + ".log")).string();
-    const std::string cmd = prefix + (prefix.empty() ? "" : " ") + HAIRSHADE_BIN + " " + args + " > " + log + ".out 2> " +
-                            log + ".err";
+    const std::string cmd =
+        prefix + (prefix.empty() ? "" : " ") + HAIRSHADE_BIN + " " + args + " > " + log + ".out 2> " + log + ".err";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

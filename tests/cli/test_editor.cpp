@@ -48,7 +48,8 @@ void write_text(const fs::path& file, const std::string& text) { std::ofstream(f
 CliRun run_editor(const std::string& args, const fs::path& dir, bool with_display = true) {
     const fs::path log = dir.parent_path() / (dir.filename().string() + ".log");
     const std::string out = log.string() + ".out", err = log.string() + ".err", rc = log.string() + ".rc";
-    const std::string inner = std::string(HAIRSHADE_BIN) + " edit " + args + " > " + out + " 2> " + err + "; echo $? > " + rc;
+    const std::string inner =
+        std::string(HAIRSHADE_BIN) + " edit " + args + " > " + out + " 2> " + err + "; echo $? > " + rc;
     const std::string server = std::to_string(100 + (::getpid() % 400) * 5);
     const std::string cmd = with_display ? "xvfb-run -a -n " + server + " sh -c '" + inner + "' 2> /dev/null"
                                          : "env -u DISPLAY -u WAYLAND_DISPLAY sh -c '" + inner + "'";
@@ -69,8 +70,8 @@ CliRun run_editor(const std::string& args, const fs::path& dir, bool with_displa
 CliRun run_script(const fs::path& dir, const std::string& script, const std::string& size = "128x96") {
     write_text(dir / "scene.json", kSheetScene);
     write_text(dir / "script.json", script);
-    return run_editor("--scene " + (dir / "scene.json").string() + " --script " + (dir / "script.json").string() + " --size " +
-                          size + " --viewport-scale 1",
+    return run_editor("--scene " + (dir / "scene.json").string() + " --script " + (dir / "script.json").string() +
+                          " --size " + size + " --viewport-scale 1",
                       dir);
 }
 
@@ -151,7 +152,8 @@ TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("painted "), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("painted 0 strands"), std::string::npos) << r.out;
-    Image base = load(dir / "base.png"), dark = load(dir / "dark.png"), undone = load(dir / "undone.png"), wide = load(dir / "wide.png");
+    Image base = load(dir / "base.png"), dark = load(dir / "dark.png"), undone = load(dir / "undone.png"),
+          wide = load(dir / "wide.png");
     ASSERT_EQ(base.width, 128);
     // under the brush every pixel changed; whole strands are painted, so the band runs along them, and
     // strands 20 px to either side are untouched
@@ -205,7 +207,8 @@ TEST(Editor, PresetsRoundTripAndTheWindowShowsTheFrame) {
     EXPECT_EQ(slurp(dir / "preset.json"), slurp(dir / "preset_again.json")) << "the same preset saved twice differs";
     EXPECT_NE(slurp(dir / "preset.json").find("\"eta\": 1.55"), std::string::npos) << slurp(dir / "preset.json");
     size_t temporaries = 0; // none left beside the presets
-    for (const auto& e : fs::directory_iterator(dir)) temporaries += e.path().filename().string().find(".tmp") != std::string::npos;
+    for (const auto& e : fs::directory_iterator(dir))
+        temporaries += e.path().filename().string().find(".tmp") != std::string::npos;
     EXPECT_EQ(temporaries, 0u);
     // the window: its viewport shows exactly the offscreen frame (above the status line), the panel is drawn
     // left of it, and an edit shows in the very next window frame
@@ -220,7 +223,8 @@ TEST(Editor, PresetsRoundTripAndTheWindowShowsTheFrame) {
     EXPECT_EQ(edited_vs_window, 0u) << "the window after the edit is not the edited frame";
     size_t panel_pixels_unlike_grey = 0;
     for (int y = 40; y < kAboveStatus; ++y)
-        for (int x = 10; x < kPanel - 10; ++x) panel_pixels_unlike_grey += std::abs(window.at(x, y, 0) - window.at(x, y, 2)) > 0.05f;
+        for (int x = 10; x < kPanel - 10; ++x)
+            panel_pixels_unlike_grey += std::abs(window.at(x, y, 0) - window.at(x, y, 2)) > 0.05f;
     EXPECT_GT(panel_pixels_unlike_grey, 1000u) << "no panel drawn (its blue frames and sliders)";
 }
 
@@ -241,14 +245,16 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
     ])");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("| reference"), std::string::npos) << r.out;
-    Image xu = load(dir / "xu.png"), error = load(dir / "error.png"), r_only = load(dir / "r_only.png"), reference = load(dir / "reference.png");
+    Image xu = load(dir / "xu.png"), error = load(dir / "error.png"), r_only = load(dir / "r_only.png"),
+          reference = load(dir / "reference.png");
     ASSERT_EQ(error.width, 128);
     // the error view: dark grey where there is no hair (a corner), colours of the ramp over the sheet
     EXPECT_NEAR(error.at(2, 2, 0), 0.12f, 0.01f);
     EXPECT_NEAR(error.at(2, 2, 1), 0.12f, 0.01f);
     size_t coloured = 0;
     for (int y = 30; y < 66; ++y)
-        for (int x = 40; x < 88; ++x) coloured += std::abs(error.at(x, y, 0) - error.at(x, y, 2)) > 0.2f || error.at(x, y, 1) > 0.5f;
+        for (int x = 40; x < 88; ++x)
+            coloured += std::abs(error.at(x, y, 0) - error.at(x, y, 2)) > 0.2f || error.at(x, y, 1) > 0.5f;
     EXPECT_GT(coloured, size_t(0.9 * 48 * 36));
     EXPECT_GT(differing(xu, r_only, 40, 30, 88, 66), 1000u);
     // the reference sees the same hair: same background, different shading
@@ -263,7 +269,8 @@ TEST(Editor, LightsShadowsAndHairChange) {
     const fs::path dir = fresh_dir("lights_shadows_hair");
     write_text(dir / "scene.json", R"({
       "hair": {"procedural": {"style": "head", "strands": 500, "segments": 8, "radius": 0.05}},
-      "lights": {"env": ")" + std::string(HAIRSHADE_SOURCE_DIR) + R"(/data/envmaps/studio.exr", "count": 2},
+      "lights": {"env": ")" + std::string(HAIRSHADE_SOURCE_DIR) +
+                                       R"(/data/envmaps/studio.exr", "count": 2},
       "render": {"samples": 4, "max_shades": 1}
     })");
     write_text(dir / "script.json", R"([
@@ -298,7 +305,8 @@ TEST(Editor, LightsShadowsAndHairChange) {
     ASSERT_EQ(two.width, 128);
     EXPECT_GT(differing(two, three), 100u) << "the refit did not change the frame";
     EXPECT_EQ(differing(two, three, 0, 0, 128, 8), 0u) << "the background is the map, not the lights: it stays";
-    EXPECT_GT(differing(three, turned), 100u) << "turning the map did not turn the lights (the studio's background is the same all round)";
+    EXPECT_GT(differing(three, turned), 100u)
+        << "turning the map did not turn the lights (the studio's background is the same all round)";
     EXPECT_GT(differing(turned, shadowed), 100u) << "self-shadowing did not change the frame";
     EXPECT_EQ(differing(turned, shadowed, 0, 0, 128, 8), 0u) << "self-shadowing changed the background";
     EXPECT_NEAR(transmittance.at(2, 2, 0), 0.0f, 1e-6f) << "the transmittance view has no background";
@@ -335,8 +343,8 @@ TEST(Editor, BadScriptsAndFilesExitTwoWithAMessage) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.name);
         write_text(dir / (std::string(c.name) + ".json"), c.script);
-        CliRun r = run_editor("--scene " + (dir / "scene.json").string() + " --script " + (dir / (std::string(c.name) + ".json")).string() +
-                                  " --size 128x96",
+        CliRun r = run_editor("--scene " + (dir / "scene.json").string() + " --script " +
+                                  (dir / (std::string(c.name) + ".json")).string() + " --size 128x96",
                               dir);
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << r.err;
@@ -358,7 +366,8 @@ TEST(Editor, WithoutADisplayExitsTwo) {
     }
     // `hairshade` with no subcommand is the editor
     const std::string log = (dir.parent_path() / "no_display_bare.err").string();
-    int status = std::system(("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HAIRSHADE_BIN) + " > /dev/null 2> " + log).c_str());
+    int status = std::system(
+        ("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HAIRSHADE_BIN) + " > /dev/null 2> " + log).c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
     EXPECT_NE(slurp(log).find("needs a display"), std::string::npos) << slurp(log);
 }

@@ -35,16 +35,16 @@ fs::path write_small_map(const fs::path& dir, int width = 64, int height = 32) {
                                            {glm::normalize(glm::vec3(-0.7f, 0.1f, 0.5f)), 0.5f, {1.0f, 2.0f, 3.0f}},
                                            {glm::normalize(glm::vec3(0.2f, -0.9f, 0.3f)), 0.8f, {0.5f, 0.4f, 0.2f}}};
     const fs::path file = dir / "map.exr";
-    write_image(file.string(), equirect_image([&](const glm::vec3& w) { return srbf_radiance(lights, w); }, width, height));
+    write_image(file.string(),
+                equirect_image([&](const glm::vec3& w) { return srbf_radiance(lights, w); }, width, height));
     return file;
 }
 
 TEST(FitEnvCli, WritesLightsWithTheFitsErrorsAndAPreview) {
     const fs::path in = fresh_dir("ok_in"), dir = fresh_dir("ok");
     const fs::path map = write_small_map(in), out = dir / "lights.json", preview = dir / "fit.exr";
-    const CliRun r = run_fit_env("--in " + map.string() + " --lights 3 --seed 7 --out " + out.string() + " --preview " +
-                                     preview.string(),
-                                 dir);
+    const CliRun r = run_fit_env(
+        "--in " + map.string() + " --lights 3 --seed 7 --out " + out.string() + " --preview " + preview.string(), dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("optimise"), std::string::npos) << "progress on stderr: " << r.err;
     EXPECT_NE(r.out.find(out.string()), std::string::npos) << r.out;
@@ -80,14 +80,16 @@ TEST(FitEnvCli, RefusesLightCountsOutsideOneTo128) {
     const fs::path in = fresh_dir("count_in"), dir = fresh_dir("count");
     const fs::path map = write_small_map(in);
     for (const char* n : {"0", "129", "-3", "many"})
-        expect_refused(run_fit_env("--in " + map.string() + " --lights " + n + " --out " + (dir / "l.json").string(), dir),
-                       dir, "--lights");
+        expect_refused(
+            run_fit_env("--in " + map.string() + " --lights " + n + " --out " + (dir / "l.json").string(), dir), dir,
+            "--lights");
 }
 
 TEST(FitEnvCli, RefusesAMissingMap) {
     const fs::path dir = fresh_dir("missing");
     const std::string missing = (dir.parent_path() / "no_such_map.exr").string();
-    expect_refused(run_fit_env("--in " + missing + " --lights 4 --out " + (dir / "l.json").string(), dir), dir, missing);
+    expect_refused(run_fit_env("--in " + missing + " --lights 4 --out " + (dir / "l.json").string(), dir), dir,
+                   missing);
 }
 
 TEST(FitEnvCli, RefusesAMapThatIsNotTwoToOne) {
@@ -114,8 +116,8 @@ TEST(FitEnvCli, RefusesNanTexelsUnlessAskedToRepair) {
 TEST(FitEnvCli, RefusesAnUnwritableOrWrongDestinationBeforeFitting) {
     const fs::path in = fresh_dir("dest_in"), dir = fresh_dir("dest");
     const std::string map = write_small_map(in).string();
-    expect_refused(run_fit_env("--in " + map + " --lights 2 --out " + (dir / "no_folder" / "l.json").string(), dir), dir,
-                   "does not exist");
+    expect_refused(run_fit_env("--in " + map + " --lights 2 --out " + (dir / "no_folder" / "l.json").string(), dir),
+                   dir, "does not exist");
     expect_refused(run_fit_env("--in " + map + " --lights 2 --out " + (dir / "l.txt").string(), dir), dir, ".json");
     expect_refused(run_fit_env("--in " + map + " --lights 2 --out " + (dir / "l.json").string() + " --preview " +
                                    (dir / "p.png").string(),

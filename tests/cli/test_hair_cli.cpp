@@ -49,7 +49,9 @@ TEST(HairCli, RendersAUscDataFileAndWarnsOfOnePointStrands) {
     {
         // 30 strands falling from a ring, every third of them a single point
         std::vector<unsigned char> bytes;
-        auto put = [&](const void* p, size_t n) { bytes.insert(bytes.end(), (const unsigned char*)p, (const unsigned char*)p + n); };
+        auto put = [&](const void* p, size_t n) {
+            bytes.insert(bytes.end(), (const unsigned char*)p, (const unsigned char*)p + n);
+        };
         int32_t strands = 30;
         put(&strands, 4);
         for (int k = 0; k < strands; ++k) {
@@ -77,7 +79,8 @@ TEST(HairCli, RendersTheProceduralStyles) {
         const fs::path dir = fresh_dir(std::string("procedural_") + style);
         const fs::path file = dir / "x.png";
         CliRun r = run_hairshade(std::string("render --hair procedural:") + style + " " + kSmall +
-                                     " --set hair.procedural.strands=300 --set hair.procedural.segments=16 --out " + file.string(),
+                                     " --set hair.procedural.strands=300 --set hair.procedural.segments=16 --out " +
+                                     file.string(),
                                  dir);
         expect_rendered(r, file);
         EXPECT_NE(r.out.find("300 strands"), std::string::npos) << r.out;
@@ -86,8 +89,9 @@ TEST(HairCli, RendersTheProceduralStyles) {
 
 TEST(HairCli, BadHairFilesExitTwoNameTheFileAndWriteNothing) {
     const fs::path inputs = fresh_dir("bad_inputs");
-    std::ofstream(inputs / "garbage.hair") << "this is not a hair file, but it is long enough to hold a header of 128 bytes, "
-                                              "so the magic is what is wrong with it............................";
+    std::ofstream(inputs / "garbage.hair")
+        << "this is not a hair file, but it is long enough to hold a header of 128 bytes, "
+           "so the magic is what is wrong with it............................";
     std::ofstream(inputs / "short.hair") << "HAIR";
     std::ofstream(inputs / "hair.obj") << "v 0 0 0";
     struct Case {

@@ -97,7 +97,8 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
     const std::string broken = (scenes / "broken.json").string(), unknown = (scenes / "unknown_key.json").string();
 
     const BadCase cases[] = {
-        {"missing_scene", "--scene " + (scenes / "missing.json").string() + " --out OUT/x.png", "cannot open scene file"},
+        {"missing_scene", "--scene " + (scenes / "missing.json").string() + " --out OUT/x.png",
+         "cannot open scene file"},
         {"invalid_json", "--scene " + broken + " --out OUT/x.png", "not valid JSON"},
         {"unknown_scene_key", "--scene " + unknown + " --out OUT/x.png", "unknown key 'scene.colour'"},
         {"unknown_param", "--set nosuchparam=1 --out OUT/x.png", "unknown parameter 'nosuchparam'"},
@@ -107,7 +108,9 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"missing_out_dir", "--out OUT/missing/x.png", "does not exist"},
         {"unknown_backend", "--backend vulkan --out OUT/x.png", "vulkan"},
         {"missing_environment_map", "--env /nowhere/map.exr --out OUT/x.png", "/nowhere/map.exr"},
-        {"non_2_to_1_environment_map", "--env " + std::string(HAIRSHADE_SOURCE_DIR) + "/tests/golden/head_default.png --out OUT/x.png", "twice as wide"},
+        {"non_2_to_1_environment_map",
+         "--env " + std::string(HAIRSHADE_SOURCE_DIR) + "/tests/golden/head_default.png --out OUT/x.png",
+         "twice as wide"},
         // kSmallScene sets hair.procedural keys, which a hair file does not take
         {"hair_file_and_procedural_keys", "--hair some.hair --out OUT/x.png", "hair.file or hair.procedural, not both"},
         {"zero_lights", "--lights 0 --out OUT/x.png", "--lights"},

@@ -51,8 +51,7 @@ std::string write_evidence(const Image& actual, const Image* expected, const std
     const std::string diff_path = file_in(failure_dir, name, ".diff.png");
     try {
         write_creating_folders(actual_path, actual);
-        if (!expected || !same_shape(actual, *expected))
-            return "actual image written to " + actual_path;
+        if (!expected || !same_shape(actual, *expected)) return "actual image written to " + actual_path;
         write_creating_folders(diff_path, difference_image(actual, *expected, difference_scale));
     } catch (const std::exception& e) {
         return std::string("could not write the failure images: ") + e.what();
@@ -70,23 +69,22 @@ std::string default_golden_failure_dir() {
     return (fs::path(HAIRSHADE_BINARY_DIR) / "golden_failures").string();
 }
 
-::testing::AssertionResult matches_golden(const Image& actual_display_encoded, const std::string& name,
-                                          float threshold, double allowed_fraction) {
+::testing::AssertionResult matches_golden(const Image& actual_display_encoded, const std::string& name, float threshold,
+                                          double allowed_fraction) {
     return matches_golden(actual_display_encoded, name, threshold, allowed_fraction, default_golden_dir(),
                           default_golden_failure_dir());
 }
 
-::testing::AssertionResult matches_golden(const Image& actual_display_encoded, const std::string& name,
-                                          float threshold, double allowed_fraction, const std::string& golden_dir,
+::testing::AssertionResult matches_golden(const Image& actual_display_encoded, const std::string& name, float threshold,
+                                          double allowed_fraction, const std::string& golden_dir,
                                           const std::string& failure_dir) {
     const std::string golden_path = file_in(golden_dir, name, ".png");
     if (update_requested()) return update_golden(actual_display_encoded, golden_path);
 
     if (!fs::exists(golden_path))
-        return ::testing::AssertionFailure()
-               << "golden image " << golden_path << " is missing; "
-               << write_evidence(actual_display_encoded, nullptr, name, failure_dir)
-               << "; create it with: " << regenerate_command;
+        return ::testing::AssertionFailure() << "golden image " << golden_path << " is missing; "
+                                             << write_evidence(actual_display_encoded, nullptr, name, failure_dir)
+                                             << "; create it with: " << regenerate_command;
 
     Image expected;
     try {
@@ -95,13 +93,12 @@ std::string default_golden_failure_dir() {
         return ::testing::AssertionFailure() << e.what() << "; regenerate with: " << regenerate_command;
     }
 
-    const ImageComparison comparison =
-        compare_images(actual_display_encoded, expected, threshold, allowed_fraction);
+    const ImageComparison comparison = compare_images(actual_display_encoded, expected, threshold, allowed_fraction);
     if (comparison.matches) return ::testing::AssertionSuccess() << "'" << name << "' " << comparison.message;
-    return ::testing::AssertionFailure()
-           << "'" << name << "' differs from " << golden_path << ": " << comparison.message << "; "
-           << write_evidence(actual_display_encoded, &expected, name, failure_dir)
-           << "; if the change is intended: " << regenerate_command;
+    return ::testing::AssertionFailure() << "'" << name << "' differs from " << golden_path << ": "
+                                         << comparison.message << "; "
+                                         << write_evidence(actual_display_encoded, &expected, name, failure_dir)
+                                         << "; if the change is intended: " << regenerate_command;
 }
 
 } // namespace hairshade

@@ -26,7 +26,8 @@ EnvironmentMap two_light_map() {
     std::vector<SrbfLight> lights = {{glm::normalize(glm::vec3(0.4f, 0.6f, 0.7f)), 0.35f, {6.0f, 5.0f, 4.0f}},
                                      {glm::normalize(glm::vec3(-0.6f, 0.2f, -0.75f)), 0.5f, {1.0f, 1.5f, 2.5f}}};
     EnvironmentMap map;
-    map.radiance = equirect_image([&](const glm::vec3& w) { return srbf_radiance(lights, w) + glm::vec3(0.02f); }, 128, 64);
+    map.radiance =
+        equirect_image([&](const glm::vec3& w) { return srbf_radiance(lights, w) + glm::vec3(0.02f); }, 128, 64);
     map.source = "two-light test map";
     return map;
 }
@@ -91,7 +92,9 @@ TEST(SceneEnvironment, AMapIsFittedAndItsErrorsAreNamed) {
     setenv("HAIRSHADE_CACHE_DIR", temp_dir("scene_cache").c_str(), 1);
     nlohmann::json j = read_scene_file(default_scene_path());
     j["hair"]["procedural"]["strands"] = 100;
-    j["lights"] = {{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", 3}, {"fit_width", 32},
+    j["lights"] = {{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"},
+                   {"count", 3},
+                   {"fit_width", 32},
                    {"rotation_deg", 20}};
     Scene s = build_scene(j, ".");
     ASSERT_TRUE(s.environment);
@@ -112,9 +115,11 @@ TEST(SceneEnvironment, AMapIsFittedAndItsErrorsAreNamed) {
     };
     EXPECT_NE(message({{"env", "/nowhere/map.exr"}}).find("/nowhere/map.exr"), std::string::npos);
     EXPECT_NE(message({{"env", "x.exr"}, {"preset", "studio"}}).find("one of"), std::string::npos);
-    EXPECT_NE(message({{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", 0}}).find("lights.count"),
+    EXPECT_NE(message({{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", 0}})
+                  .find("lights.count"),
               std::string::npos);
-    EXPECT_NE(message({{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", "many"}}).find("auto"),
+    EXPECT_NE(message({{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", "many"}})
+                  .find("auto"),
               std::string::npos);
     unsetenv("HAIRSHADE_CACHE_DIR");
 }
@@ -126,7 +131,8 @@ TEST(ChooseLights, StopsAtTheFirstCountWithinTheBudget) {
     EnvironmentMap map = two_light_map();
     SrbfFitOptions o;
     o.fit_width = 64;
-    LightCountChoice c = choose_light_count(map, FiberParams{}, 0.5, o, {}, 384); // few directions: a test of the search
+    LightCountChoice c =
+        choose_light_count(map, FiberParams{}, 0.5, o, {}, 384); // few directions: a test of the search
     ASSERT_FALSE(c.trials.empty());
     EXPECT_LE(c.image_error, 0.5);
     EXPECT_EQ(c.trials.back().lights, c.lights);
@@ -134,7 +140,8 @@ TEST(ChooseLights, StopsAtTheFirstCountWithinTheBudget) {
     // a tighter budget needs at least as many lights
     LightCountChoice tight = choose_light_count(map, FiberParams{}, 0.08, o, {}, 384);
     EXPECT_GE(tight.lights, c.lights);
-    for (const LightCountTrial& t : tight.trials) std::printf("[ choose   ] N = %d: hair error %.4f\n", t.lights, t.image_error);
+    for (const LightCountTrial& t : tight.trials)
+        std::printf("[ choose   ] N = %d: hair error %.4f\n", t.lights, t.image_error);
     unsetenv("HAIRSHADE_CACHE_DIR");
 }
 

@@ -17,7 +17,8 @@ TEST(GlProgram, CompileErrorsNameTheFileAndLine) {
     std::system(("mkdir -p " + dir).c_str());
     std::ofstream(dir + "/ok.vert") << "void main() { gl_Position = vec4(0.0); }\n";
     std::ofstream(dir + "/hs_broken.glsl") << "// a helper\nfloat helper() {\n    return undefined_name;\n}\n";
-    std::ofstream(dir + "/bad.frag") << "#include \"hs_broken.glsl\"\nout vec4 o;\nvoid main() { o = vec4(helper()); }\n";
+    std::ofstream(dir + "/bad.frag")
+        << "#include \"hs_broken.glsl\"\nout vec4 o;\nvoid main() { o = vec4(helper()); }\n";
     std::ofstream(dir + "/good.frag") << "out vec4 o;\nvoid main() { o = vec4(1.0); }\n";
     setenv("HAIRSHADE_GLSL_DIR", dir.c_str(), 1);
     std::string message;

@@ -83,13 +83,15 @@ RenderedFrame render_on_egl(const GoldenScene& g) {
     renderer.set_params(g.params);
     auto radiance = [&](const glm::vec3& w) { return srbf_radiance(g.lights, w); };
     renderer.set_environment(equirect_image(radiance, 256, 128));
-    if (g.reference_directions > 0) renderer.set_reference_directions(cube_directions(radiance, g.reference_directions));
+    if (g.reference_directions > 0)
+        renderer.set_reference_directions(cube_directions(radiance, g.reference_directions));
     renderer.render(g.camera, g.settings);
     return {renderer.read_display(), renderer.read_linear()};
 }
 
 bool all_finite_and_non_negative(const Image& linear) {
-    return std::all_of(linear.pixels.begin(), linear.pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; });
+    return std::all_of(linear.pixels.begin(), linear.pixels.end(),
+                       [](float v) { return std::isfinite(v) && v >= 0.0f; });
 }
 
 // Which pixels the hair covers, found without the renderer: every segment projected by the camera and
@@ -104,7 +106,8 @@ HairCoverage project_hair(const StrandSet& hair, const Camera& camera, int width
     auto to_pixel = [&](const glm::vec3& p) {
         glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
         glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        return glm::vec2((0.5f * ndc.x + 0.5f) * float(width), (0.5f - 0.5f * ndc.y) * float(height)); // row 0 at the top
+        return glm::vec2((0.5f * ndc.x + 0.5f) * float(width),
+                         (0.5f - 0.5f * ndc.y) * float(height)); // row 0 at the top
     };
     HairCoverage c{std::vector<bool>(size_t(width) * height, false), std::vector<bool>(size_t(width) * height, false)};
     auto mark = [&](const glm::vec2& q) {
@@ -185,7 +188,8 @@ float spread_inside(const Image& img, const HairCoverage& coverage, int margin, 
                 for (int dx = -margin; dx <= margin && inside; ++dx) inside = on_hair(x + dx, y + dy);
             if (!inside) continue;
             ++count;
-            for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], img.at(x, y, c)), hi[c] = std::max(hi[c], img.at(x, y, c));
+            for (int c = 0; c < 3; ++c)
+                lo[c] = std::min(lo[c], img.at(x, y, c)), hi[c] = std::max(hi[c], img.at(x, y, c));
         }
     return count ? std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) : 0.0f;
 }

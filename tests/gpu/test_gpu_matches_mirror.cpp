@@ -14,8 +14,8 @@ namespace {
 
 constexpr int kSize = 64;
 constexpr int kStrands = 8;
-constexpr float kPixel = 0.25f;             // world units a pixel: the view is 16 units high
-constexpr float kRadius = 2.6f * kPixel;    // ribbons 5.2 pixels wide: the central rows are fully covered
+constexpr float kPixel = 0.25f;          // world units a pixel: the view is 16 units high
+constexpr float kRadius = 2.6f * kPixel; // ribbons 5.2 pixels wide: the central rows are fully covered
 
 // Strand k runs across the image at pixel row 4 + 8k, its tangent tilted by a_k out of the image plane
 // (and its major axis, modifiers varied per strand).
@@ -38,8 +38,10 @@ Sheet tilted_strands() {
         s.hair.radius.push_back(kRadius);
         s.hair.radius.push_back(kRadius);
         s.hair.strand_start.push_back(uint32_t(s.hair.points.size()));
-        s.hair.major_axis.push_back(glm::normalize(glm::vec3(0.0f, std::cos(0.4f * float(k)), std::sin(0.4f * float(k)))));
-        s.hair.modifiers.push_back(glm::vec4(0.5f + 0.2f * float(k), 1.0f, 1.5f - 0.1f * float(k), 0.8f + 0.06f * float(k)));
+        s.hair.major_axis.push_back(
+            glm::normalize(glm::vec3(0.0f, std::cos(0.4f * float(k)), std::sin(0.4f * float(k)))));
+        s.hair.modifiers.push_back(
+            glm::vec4(0.5f + 0.2f * float(k), 1.0f, 1.5f - 0.1f * float(k), 0.8f + 0.06f * float(k)));
         s.tangents.push_back(t);
     }
     finalize_strands(s.hair, "test strands");
@@ -71,7 +73,7 @@ Comparison compare_rows(const Image& gpu, Expected expected, float floor) {
         for (int row = 3 + 8 * k; row <= 5 + 8 * k; ++row)
             for (int x = 8; x < kSize - 8; ++x)
                 for (int ch = 0; ch < 3; ++ch) {
-                                if (want[ch] < floor) continue;
+                    if (want[ch] < floor) continue;
                     double rel = std::abs(gpu.at(x, row, ch) - want[ch]) / want[ch];
                     c.worst = std::max(c.worst, rel);
                     ++c.compared;
@@ -120,7 +122,8 @@ TEST_F(GpuMirror, XuMatchesCpuPerPixel) {
         peak = std::max({peak, want.back().x, want.back().y, want.back().z});
     }
     ASSERT_GT(peak, 0.01f);
-    Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
     EXPECT_GT(c.compared, kStrands * 3 * 48 * 2); // most channels are above the floor
     EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
     // and the pixels between strands are empty: the rows really are each strand's own
@@ -143,7 +146,8 @@ TEST_F(GpuMirror, EachLobeAloneMatchesCpu) {
             peak = std::max({peak, want.back().x, want.back().y, want.back().z});
         }
         ASSERT_GT(peak, 0.0f);
-        Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+        Comparison c = compare_rows(
+            gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
         EXPECT_GT(c.compared, 0);
         EXPECT_LT(c.worst, 1e-3) << "lobe gains " << gains.x << " " << gains.y << " " << gains.z;
     }
@@ -169,7 +173,8 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
         peak = std::max({peak, want.back().x, want.back().y, want.back().z});
     }
     ASSERT_GT(peak, 0.01f);
-    Comparison c = compare_rows(gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
     EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
     EXPECT_LT(c.worst, 1e-3);
 }

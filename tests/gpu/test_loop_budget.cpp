@@ -52,8 +52,10 @@ protected:
             lights.push_back({d, 0.17f, glm::vec3(1.0f)});
             dirs.push_back({d, glm::vec3(0.01f)});
         }
-        if (method == ShadingMethod::Xu) renderer_->set_lights(lights);
-        else renderer_->set_reference_directions(dirs);
+        if (method == ShadingMethod::Xu)
+            renderer_->set_lights(lights);
+        else
+            renderer_->set_reference_directions(dirs);
     }
     std::unique_ptr<GlContext> ctx;
     std::unique_ptr<HairRenderer> renderer_; // made once the context is current
@@ -99,7 +101,8 @@ TEST_F(LoopBudget, ShadowedReferenceDirectionsAddUp) {
 // The limit is real where it is meant to be guarded against: on llvmpipe, one pass of 128 lights is cut
 // short. (Skipped on other drivers, which have no such limit.)
 TEST_F(LoopBudget, OnePassOfManyLightsIsCutShortOnLlvmpipe) {
-    if (ctx->info().renderer.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not llvmpipe: " << ctx->info().renderer;
+    if (ctx->info().renderer.find("llvmpipe") == std::string::npos)
+        GTEST_SKIP() << "not llvmpipe: " << ctx->info().renderer;
     double r = ratio_of_copies(settings, 128, 128);
     std::printf("[ budget   ] 128 lights in one pass on llvmpipe: ratio %.4f\n", r);
     EXPECT_LT(r, 0.9);

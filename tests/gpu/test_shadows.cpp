@@ -101,10 +101,11 @@ TEST_F(Shadows, InteriorGetsDarkerThanTheLitRim) {
     auto [rim1, in1] = rim_and_interior(shadowed);
     auto [rim_kept, in_kept] = rim_and_interior(darkening);
     std::printf("[ shadows  ] mean luminance without: rim %.4f interior %.4f; with: rim %.4f interior %.4f; "
-                "light kept: rim %.3f interior %.3f\n", rim0, in0, rim1, in1, rim_kept, in_kept);
+                "light kept: rim %.3f interior %.3f\n",
+                rim0, in0, rim1, in1, rim_kept, in_kept);
     EXPECT_LT(in_kept, 0.75 * rim_kept); // the interior loses much more of its light than the rim
     EXPECT_LT(in1 / rim1, 0.8 * in0 / rim0);
-    EXPECT_GT(rim_kept, 0.5);            // the lit rim keeps most of it
+    EXPECT_GT(rim_kept, 0.5); // the lit rim keeps most of it
     // the golden image of the shadowed head (display-encoded)
     on.background = true;
     renderer->set_environment(equirect_image([&](const glm::vec3& w) { return srbf_radiance(lights, w); }, 256, 128));
@@ -121,7 +122,7 @@ TEST_F(Shadows, ParameterEditsDoNotTouchTheTransmittance) {
     Image a = render(on);
     EXPECT_FALSE(shadowing.update(hair, lights, options)); // nothing changed: nothing recomputed
     std::vector<SrbfLight> brighter = lights;
-    for (SrbfLight& l : brighter) l.L *= 2.0f;            // amplitudes do not shadow
+    for (SrbfLight& l : brighter) l.L *= 2.0f; // amplitudes do not shadow
     EXPECT_FALSE(shadowing.update(hair, brighter, options));
     std::vector<SrbfLight> moved = lights;
     moved[0].xi = glm::normalize(moved[0].xi + glm::vec3(0.3f, 0.0f, 0.0f));
@@ -164,7 +165,8 @@ TEST_F(Shadows, XuAndTheReferenceStayComparableForNarrowLightsAndPartForWideOnes
         std::vector<SrbfLight> ls = lights;
         for (SrbfLight& l : ls) l.L *= (l.lambda * l.lambda) / (lambda * lambda), l.lambda = lambda; // same power
         renderer->set_lights(ls);
-        renderer->set_reference_directions(cube_directions([&](const glm::vec3& w) { return srbf_radiance(ls, w); }, 1536));
+        renderer->set_reference_directions(
+            cube_directions([&](const glm::vec3& w) { return srbf_radiance(ls, w); }, 1536));
         SelfShadowing sh;
         sh.update(hair, ls, options);
         renderer->set_shadowing(&sh.volume(), &sh.grid(), options.extinction);
@@ -172,7 +174,8 @@ TEST_F(Shadows, XuAndTheReferenceStayComparableForNarrowLightsAndPartForWideOnes
         double off = relative_difference(render(a), render(b)).l1;
         a.shadows = b.shadows = true;
         double on = relative_difference(render(a), render(b)).l1;
-        std::printf("[ shadows  ] lights of lambda %.2f: xu vs reference %.4f without shadowing, %.4f with\n", lambda, off, on);
+        std::printf("[ shadows  ] lights of lambda %.2f: xu vs reference %.4f without shadowing, %.4f with\n", lambda,
+                    off, on);
         return std::make_pair(off, on);
     };
     auto [narrow_off, narrow_on] = errors(0.15f);

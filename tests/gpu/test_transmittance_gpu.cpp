@@ -28,7 +28,8 @@ GLuint upload_density(const DensityVolume& v) {
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, v.level_count() - 1);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, w, GL_CLAMP_TO_BORDER);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTexParameteri(GL_TEXTURE_3D, w, GL_CLAMP_TO_BORDER);
     const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
     return tex;
@@ -78,7 +79,8 @@ TEST(TransmittanceGpu, MarchAndSamplerMatchTheMirror) {
         q.push_back(glm::vec4(1.2f * u(rng) - 0.1f, 1.2f * u(rng) - 0.1f, 1.2f * u(rng) - 0.1f, 7.0f * u(rng) - 1.0f));
     }
     GlTexture tex(upload_density(v));
-    GlProgramHandle program(compile_compute(std::string(HAIRSHADE_SOURCE_DIR) + "/tests/glsl/check_transmittance.comp"));
+    GlProgramHandle program(
+        compile_compute(std::string(HAIRSHADE_SOURCE_DIR) + "/tests/glsl/check_transmittance.comp"));
     GlBuffer in(gl_create_buffer()), out(gl_create_buffer());
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, in.get());
     glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(q.size() * sizeof(glm::vec4)), q.data(), GL_STATIC_DRAW);
@@ -113,8 +115,9 @@ TEST(TransmittanceGpu, MarchAndSamplerMatchTheMirror) {
         worst_tau = std::max(worst_tau, std::abs(double(r[size_t(i)].x) - tau) / std::max(1.0, double(tau)));
         worst_t = std::max(worst_t, std::abs(double(r[size_t(i)].y) - t));
     }
-    std::printf("[ mirror   ] %s: worst lookup %.2e of the peak density, tau %.2e relative (absolute below 1), T %.2e\n",
-                ctx->info().renderer.c_str(), worst_lookup, worst_tau, worst_t);
+    std::printf(
+        "[ mirror   ] %s: worst lookup %.2e of the peak density, tau %.2e relative (absolute below 1), T %.2e\n",
+        ctx->info().renderer.c_str(), worst_lookup, worst_tau, worst_t);
     EXPECT_LT(worst_lookup, 1e-3);
     EXPECT_LT(worst_tau, 1e-3);
     EXPECT_LT(worst_t, 1e-3);

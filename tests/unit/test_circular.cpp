@@ -80,8 +80,10 @@ TEST(Circular, FitKeepsEnergyExactly) {
             sl::hs_gc_fit(peak, energy, amplitude, kappa);
             EXPECT_NEAR(amplitude * sl::hs_gc_integral(kappa) / energy, 1.0, 1e-5);
             // the peak is kept unless the lobe would be wider than flat (then amplitude = energy / 2 pi)
-            if (energy / peak < 2.0f * float(kPi)) EXPECT_NEAR(amplitude / peak, 1.0, 2e-3);
-            else EXPECT_NEAR(amplitude, energy / (2.0 * kPi), 1e-6 * energy);
+            if (energy / peak < 2.0f * float(kPi))
+                EXPECT_NEAR(amplitude / peak, 1.0, 2e-3);
+            else
+                EXPECT_NEAR(amplitude, energy / (2.0 * kPi), 1e-6 * energy);
         }
 }
 

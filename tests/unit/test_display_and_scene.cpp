@@ -36,7 +36,8 @@ TEST(Environment, EquirectMappingRoundTripsAndPointsTheWayDocumented) {
             EXPECT_NEAR(back.x, u, 1e-5f);
             EXPECT_NEAR(back.y, v, 1e-5f);
         }
-    glm::vec3 centre = sl::hs_equirect_direction(glm::vec2(0.5f, 0.5f)), top = sl::hs_equirect_direction(glm::vec2(0.3f, 0.0f));
+    glm::vec3 centre = sl::hs_equirect_direction(glm::vec2(0.5f, 0.5f)),
+              top = sl::hs_equirect_direction(glm::vec2(0.3f, 0.0f));
     EXPECT_NEAR(centre.z, -1.0f, 1e-6f); // the map's centre looks along -z
     EXPECT_NEAR(top.y, 1.0f, 1e-6f);     // row 0 is the zenith
 }
@@ -85,7 +86,8 @@ TEST(Camera, FramingKeepsEveryCornerOfTheBoundsInView) {
             glm::mat4 vp = c.projection(4.0f / 3.0f) * c.view();
             float widest = 0.0f;
             for (int i = 0; i < 8; ++i) {
-                glm::vec4 p = vp * glm::vec4((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z, 1.0f);
+                glm::vec4 p = vp * glm::vec4((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                                             (i & 4) ? b.max.z : b.min.z, 1.0f);
                 glm::vec3 ndc = glm::vec3(p) / p.w;
                 EXPECT_LE(std::abs(ndc.x), 1.0f);
                 EXPECT_LE(std::abs(ndc.y), 1.0f);

@@ -124,7 +124,8 @@ TEST(EnvMap, TexelSolidAnglesSumToFourPi) {
         double sum = 0.0;
         for (int y = 0; y < width / 2; ++y) sum += map.texel_solid_angle(y) * width;
         EXPECT_NEAR(sum, kFourPi, 1e-12 * kFourPi) << "width " << width;
-        EXPECT_DOUBLE_EQ(map.texel_solid_angle(0), map.texel_solid_angle(width / 2 - 1)) << "rows symmetric about the equator";
+        EXPECT_DOUBLE_EQ(map.texel_solid_angle(0), map.texel_solid_angle(width / 2 - 1))
+            << "rows symmetric about the equator";
     }
 }
 
@@ -135,7 +136,8 @@ TEST(EnvMap, LookupAtTexelCentresReturnsTheTexel) {
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 64; ++x) {
                 const glm::vec3 seen = map.lookup(map.texel_direction(x, y));
-                for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::fabs(seen[c] - map.radiance.at(x, y, c))));
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, double(std::fabs(seen[c] - map.radiance.at(x, y, c))));
             }
         EXPECT_LT(worst, 2e-3) << "rotation " << rotation << " (values 0 .. 10)";
     }
@@ -200,7 +202,8 @@ TEST(EnvMap, DownsampleKeepsTotalPower) {
         ASSERT_EQ(small.radiance.height, width / 2);
         EXPECT_EQ(small.rotation_deg, 20.0f);
         const glm::dvec3 after = total_power(small);
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(after[c], before[c], 1e-4 * before[c]) << "width " << width << " channel " << c;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(after[c], before[c], 1e-4 * before[c]) << "width " << width << " channel " << c;
     }
 }
 
@@ -216,7 +219,8 @@ TEST(EnvMap, DownsampleOfConstantMapIsConstantAndFollowsTheFeature) {
 
 TEST(EnvMap, DownsampleRejectsBadWidths) {
     const EnvironmentMap map = map_of(Image(64, 32, 3));
-    for (int width : {0, 1, 3, 66, -4}) EXPECT_TRUE(contains(input_error_of([&] { downsample(map, width); }), "cannot downsample"));
+    for (int width : {0, 1, 3, 66, -4})
+        EXPECT_TRUE(contains(input_error_of([&] { downsample(map, width); }), "cannot downsample"));
 }
 
 // ---- in-memory checks ---------------------------------------------------------------------------
@@ -243,7 +247,8 @@ TEST(EnvMap, SlightlyNegativeTexelsAreClampedWithAWarning) {
     EXPECT_EQ(map.radiance.at(4, 4, 2), 0.0f);
     EXPECT_EQ(map.radiance.at(5, 4, 0), 0.0f);
     EXPECT_GT(map.radiance.at(4, 4, 0), 0.0f) << "only the negative channel is clamped";
-    EXPECT_TRUE(contains(joined(map.warnings), "clamped 2 slightly negative texels to 0 (lowest -0.01")) << joined(map.warnings);
+    EXPECT_TRUE(contains(joined(map.warnings), "clamped 2 slightly negative texels to 0 (lowest -0.01"))
+        << joined(map.warnings);
 }
 
 TEST(EnvMap, GreyMapIsReplicatedToRgbWithAWarning) {
@@ -407,7 +412,8 @@ TEST(EnvMapBlender, EachOfTheEightMapsLoads) {
     const char* names[] = {"city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset"};
     for (const char* name : names)
         if (!fs::exists(dir / (std::string(name) + ".exr")))
-            GTEST_SKIP() << "the Blender HDRIs are not in " << dir << "; extract them with: bash scripts/extract_blender_hdris.sh";
+            GTEST_SKIP() << "the Blender HDRIs are not in " << dir
+                         << "; extract them with: bash scripts/extract_blender_hdris.sh";
     for (const char* name : names) {
         const EnvironmentMap map = load_environment_map((dir / (std::string(name) + ".exr")).string());
         EXPECT_EQ(map.radiance.width, 1024) << name;

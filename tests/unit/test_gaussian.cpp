@@ -32,7 +32,8 @@ TEST(Gaussian, LinearIntegralMatchesQuadrature) {
         for (double lambda : {0.05, 0.3, 1.2}) {
             double a = -0.5, b = 0.9, slope = 1.7, intercept = -0.3;
             double numeric = integrate(
-                [&](double x) { return sl::hs_gu(float(x), float(mu), float(lambda)) * (slope * x + intercept); }, a, b);
+                [&](double x) { return sl::hs_gu(float(x), float(mu), float(lambda)) * (slope * x + intercept); }, a,
+                b);
             double closed = sl::hs_gu_linear_integral(float(a), float(b), float(mu), float(lambda), float(slope),
                                                       float(slope * a + intercept));
             EXPECT_NEAR(closed, numeric, 2e-6) << "mu " << mu << " lambda " << lambda;

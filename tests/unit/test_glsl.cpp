@@ -60,7 +60,8 @@ TEST(Glsl, AssemblerNamesMissingFilesAndCycles) {
         FAIL() << "no error";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("hs_nowhere.glsl (included from " + dir + "/hs_bad.glsl:2)"),
-                  std::string::npos) << e.what();
+                  std::string::npos)
+            << e.what();
     }
     std::ofstream(dir + "/hs_c1.glsl") << "#include \"hs_c2.glsl\"\n";
     std::ofstream(dir + "/hs_c2.glsl") << "#include \"hs_c1.glsl\"\n";

@@ -70,7 +70,13 @@ Bytes two_hairs(uint32_t arrays, float d_thickness = 0.1f, const std::vector<uin
     for (uint16_t n : segments) points += n + 1u;
     Bytes b;
     b.data = {'H', 'A', 'I', 'R'};
-    b.u32(uint32_t(segments.size())).u32(points).u32(arrays).u32(segments[0]).f32(d_thickness).f32(0.25f).vec3({0.5f, 0.4f, 0.3f});
+    b.u32(uint32_t(segments.size()))
+        .u32(points)
+        .u32(arrays)
+        .u32(segments[0])
+        .f32(d_thickness)
+        .f32(0.25f)
+        .vec3({0.5f, 0.4f, 0.3f});
     for (int i = 0; i < 88; ++i) b.data.push_back(i < 4 ? (unsigned char)"test"[i] : 0);
     if (arrays & kSegments)
         for (uint16_t n : segments) b.u16(n);
@@ -147,8 +153,9 @@ TEST(HairFile, RoundTripOfUniformHairUsesTheHeaderDefaults) {
 
 TEST(HairFile, ReadsEachCombinationOfArrays) {
     const fs::path dir = fresh_dir("arrays");
-    for (uint32_t arrays : {kPoints, kPoints | kSegments, kPoints | kThickness, kPoints | kSegments | kThickness | kTransparency,
-                            kPoints | kSegments | kColors, kPoints | kSegments | kThickness | kTransparency | kColors}) {
+    for (uint32_t arrays :
+         {kPoints, kPoints | kSegments, kPoints | kThickness, kPoints | kSegments | kThickness | kTransparency,
+          kPoints | kSegments | kColors, kPoints | kSegments | kThickness | kTransparency | kColors}) {
         SCOPED_TRACE("arrays " + std::to_string(arrays));
         // without a segments array every hair has d_segments: two of 3 here (8 points)
         const bool listed = arrays & kSegments;
@@ -240,22 +247,47 @@ TEST(HairFile, EveryMalformedHairFileIsRejectedByNameAndProblem) {
         {"point_count_too_small", with([](Bytes& b) { b.set_u32(8, 6); }), "trailing bytes"},
         {"segments_sum_lies", with([](Bytes& b) { b.data[128 + 2] = 4; }), "the segments array makes 8 points"},
         {"hair_of_one_point", with([](Bytes& b) { b.data[128] = 0, b.data[130] = 5; }), "hair 0 has 0 segments"},
-        {"d_segments_zero", with([](Bytes& b) { b.set_u32(12, kPoints); b.set_u32(16, 0); }), "d_segments is 0"},
-        {"d_segments_lies", with([](Bytes& b) { b.set_u32(12, kPoints | kThickness); b.set_u32(16, 2); }), "the header lies"},
+        {"d_segments_zero", with([](Bytes& b) {
+             b.set_u32(12, kPoints);
+             b.set_u32(16, 0);
+         }),
+         "d_segments is 0"},
+        {"d_segments_lies", with([](Bytes& b) {
+             b.set_u32(12, kPoints | kThickness);
+             b.set_u32(16, 2);
+         }),
+         "the header lies"},
         {"truncated_thickness", with([](Bytes& b) { b.data.resize(b.data.size() - 5); }), "truncated thickness array"},
         {"truncated_segments", with([](Bytes& b) { b.data.resize(129); }), "truncated segments array"},
-        {"trailing_bytes", with([](Bytes& b) { b.data.insert(b.data.end(), {1, 2, 3}); }), "3 trailing bytes"},
-        {"nan_point", with([](Bytes& b) { b.set_f32(132 + 12 * 4 + 4, std::nanf("")); }), "point 4 has a coordinate that is NaN"},
-        {"inf_point", with([](Bytes& b) { b.set_f32(132, std::numeric_limits<float>::infinity()); }), "point 0 has a coordinate"},
-        {"nan_thickness", with([](Bytes& b) { b.set_f32(132 + 84 + 8, std::nanf("")); }), "thickness of point 2 is NaN"},
+        {"trailing_bytes", with([](Bytes& b) {
+             b.data.insert(b.data.end(), {1, 2, 3});
+         }),
+         "3 trailing bytes"},
+        {"nan_point", with([](Bytes& b) { b.set_f32(132 + 12 * 4 + 4, std::nanf("")); }),
+         "point 4 has a coordinate that is NaN"},
+        {"inf_point", with([](Bytes& b) { b.set_f32(132, std::numeric_limits<float>::infinity()); }),
+         "point 0 has a coordinate"},
+        {"nan_thickness", with([](Bytes& b) { b.set_f32(132 + 84 + 8, std::nanf("")); }),
+         "thickness of point 2 is NaN"},
         {"zero_thickness", with([](Bytes& b) { b.set_f32(132 + 84, 0.0f); }), "must be positive"},
-        {"nan_d_thickness", with([](Bytes& b) { b.set_u32(12, kSegments | kPoints); b.data.resize(132 + 84); b.set_f32(20, std::nanf("")); }),
+        {"nan_d_thickness", with([](Bytes& b) {
+             b.set_u32(12, kSegments | kPoints);
+             b.data.resize(132 + 84);
+             b.set_f32(20, std::nanf(""));
+         }),
          "d_thickness is NaN"},
         // counts that would ask for gigabytes are refused from the file's size, before any allocation
-        {"absurd_counts", with([](Bytes& b) { b.set_u32(4, 0x7fffffffu); b.set_u32(8, 0xffffffffu); }),
+        {"absurd_counts", with([](Bytes& b) {
+             b.set_u32(4, 0x7fffffffu);
+             b.set_u32(8, 0xffffffffu);
+         }),
          "truncated segments array: it needs 4294967294 bytes"},
-        {"absurd_point_count",
-         with([](Bytes& b) { b.set_u32(4, 1); b.set_u32(8, 0xffffffffu); b.set_u32(12, kPoints); b.set_u32(16, 0xfffffffeu); }),
+        {"absurd_point_count", with([](Bytes& b) {
+             b.set_u32(4, 1);
+             b.set_u32(8, 0xffffffffu);
+             b.set_u32(12, kPoints);
+             b.set_u32(16, 0xfffffffeu);
+         }),
          "truncated points array: it needs 51539607540 bytes"},
     };
     for (const BadFile& c : cases) {
@@ -293,7 +325,8 @@ Bytes usc(const std::vector<std::vector<glm::vec3>>& strands) {
 
 TEST(HairFile, ReadsUscDataAndSkipsOnePointStrandsWithACountedWarning) {
     const fs::path file = fresh_dir("usc") / "hair.data";
-    write_bytes(file, usc({{{0, 0, 0}, {0, -1, 0}, {0, -2, 0.5f}}, {{5, 5, 5}}, {{1, 0, 0}, {1, -1, 0}}, {{2, 2, 2}}}).data);
+    write_bytes(file,
+                usc({{{0, 0, 0}, {0, -1, 0}, {0, -2, 0.5f}}, {{5, 5, 5}}, {{1, 0, 0}, {1, -1, 0}}, {{2, 2, 2}}}).data);
     std::vector<std::string> warnings;
     HairFileOptions options;
     options.warnings = &warnings;
@@ -321,7 +354,8 @@ TEST(HairFile, EveryMalformedUscFileIsRejectedByNameAndProblem) {
         {"empty", {}, "no strand count"},
         {"zero_strands", usc({}).data, "the strand count is 0"},
         {"negative_strands", with([](Bytes& b) { b.set_u32(0, uint32_t(-3)); }), "the strand count is -3"},
-        {"absurd_strands", with([](Bytes& b) { b.set_u32(0, 1000000000u); }), "the strand count 1000000000 needs at least"},
+        {"absurd_strands", with([](Bytes& b) { b.set_u32(0, 1000000000u); }),
+         "the strand count 1000000000 needs at least"},
         {"strand_of_no_points", usc({two, {}, two}).data, "strand 1 has no points (n = 0)"},
         {"negative_points", with([](Bytes& b) { b.set_u32(4, uint32_t(-1)); }), "strand 0 has a negative point count"},
         {"absurd_points", with([](Bytes& b) { b.set_u32(4, 0x7fffffffu); }), "truncated in strand 0"},
@@ -329,7 +363,8 @@ TEST(HairFile, EveryMalformedUscFileIsRejectedByNameAndProblem) {
         {"truncated_count", with([](Bytes& b) { b.data.resize(4 + 4 + 24 + 2); }), "truncated at strand 1 of 2"},
         {"trailing_bytes", with([](Bytes& b) { b.data.push_back(0); }), "1 trailing bytes"},
         {"only_single_points", usc({{{1, 1, 1}}, {{2, 2, 2}}}).data, "none of its 2 strands has two or more points"},
-        {"nan_point", with([](Bytes& b) { b.set_f32(4 + 4 + 12 + 4, std::nanf("")); }), "point 1 of strand 0 has a coordinate that is NaN"},
+        {"nan_point", with([](Bytes& b) { b.set_f32(4 + 4 + 12 + 4, std::nanf("")); }),
+         "point 1 of strand 0 has a coordinate that is NaN"},
     };
     for (const BadFile& c : cases) {
         SCOPED_TRACE(c.name);
@@ -352,7 +387,8 @@ TEST(HairFile, WritingFailsCleanly) {
         }
         return std::string("no error");
     };
-    EXPECT_NE(write_error(dir / "missing" / "h.hair", hair).find("cannot write hair file " + (dir / "missing" / "h.hair").string()),
+    EXPECT_NE(write_error(dir / "missing" / "h.hair", hair)
+                  .find("cannot write hair file " + (dir / "missing" / "h.hair").string()),
               std::string::npos);
     EXPECT_NE(write_error(dir / "h.data", hair).find("must end in .hair"), std::string::npos);
     StrandSet long_strand;
@@ -385,7 +421,8 @@ TEST(HairFile, SceneHairFileKeys) {
     const fs::path dir = fresh_dir("scene");
     write_bytes(dir / "two.hair", two_hairs(kSegments | kPoints | kThickness).data);
     auto build = [&](const std::string& hair) {
-        nlohmann::json j = nlohmann::json::parse(R"({"hair": )" + hair + R"(, "lights": {"preset": "studio", "count": 2}})");
+        nlohmann::json j =
+            nlohmann::json::parse(R"({"hair": )" + hair + R"(, "lights": {"preset": "studio", "count": 2}})");
         return build_scene(j, dir.string());
     };
     auto error = [&](const std::string& hair) {

@@ -66,7 +66,8 @@ TEST(Hairstyles, ShareTheHeadsRootsAndStraightIsTheHeadWithoutAWave) {
 
 // Sums the signed angle the offset from the straight strand turns through around the straight strand's
 // tangent, from the first point where the offset is not zero.
-float curl_winding(const StrandSet& curly, const StrandSet& straight, const std::vector<glm::vec3>& tangents, size_t k) {
+float curl_winding(const StrandSet& curly, const StrandSet& straight, const std::vector<glm::vec3>& tangents,
+                   size_t k) {
     float total = 0.0f;
     glm::vec3 previous(0.0f);
     for (uint32_t i = curly.strand_start[k]; i < curly.strand_start[k + 1]; ++i) {

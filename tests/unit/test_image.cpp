@@ -76,7 +76,8 @@ TEST_F(ImageFiles, PngRoundTripIsWithinOneStepOf255ForOneToFourChannels) {
         ASSERT_EQ(read.height, 7);
         ASSERT_EQ(read.channels, channels);
         for (size_t i = 0; i < original.pixels.size(); ++i) {
-            EXPECT_NEAR(read.pixels[i], original.pixels[i], 0.5f / 255.0f + 1e-6f) << channels << " channels, value " << i;
+            EXPECT_NEAR(read.pixels[i], original.pixels[i], 0.5f / 255.0f + 1e-6f)
+                << channels << " channels, value " << i;
             EXPECT_NEAR(read.pixels[i] * 255.0f, std::round(read.pixels[i] * 255.0f), 1e-3f);
         }
     }

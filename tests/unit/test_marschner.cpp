@@ -100,7 +100,8 @@ TEST(Azimuth, TrtForwardShortcutEqualsEveryRootSum) {
                 EXPECT_NEAR(one[c], all[c], 1e-5f * std::max(all[c], 1e-6f)) << "eta " << eta << " sin_td " << sin_td;
                 // (at eta' = 2 the root h = 0 is the caustic: N is singular and the scan's value is its own)
                 if (std::abs(eta1 - 2.0f) > 0.02f)
-                    EXPECT_NEAR(one[c], scan[c], 2e-3 * std::max(1e-3, scan[c])) << "eta " << eta << " sin_td " << sin_td;
+                    EXPECT_NEAR(one[c], scan[c], 2e-3 * std::max(1e-3, scan[c]))
+                        << "eta " << eta << " sin_td " << sin_td;
             }
         }
 }
@@ -117,13 +118,14 @@ TEST(Azimuth, EnergyOfEachLobeIsHalfTheAttenuationIntegral) {
                 auto n = [&](double phi) {
                     return double(sl::hs_azimuthal_exact(p, float(phi), eta1, eta2, sigma, 1.55f, sin_td)[c]);
                 };
-                double over_phi = integrate(n, -kPi, -pc, 1e-6) + integrate(n, -pc, pc, 1e-6) + integrate(n, pc, kPi, 1e-6);
+                double over_phi =
+                    integrate(n, -kPi, -pc, 1e-6) + integrate(n, -pc, pc, 1e-6) + integrate(n, pc, kPi, 1e-6);
                 double over_h = 0.5 * integrate(
-                    [&](double h) {
-                        glm::vec3 t1 = sl::hs_absorption(sigma, 1.55f, sin_td, float(h), eta1);
-                        return double(sl::hs_attenuation(p, float(h), eta1, eta2, t1)[c]);
-                    },
-                    -1.0, 1.0, 1e-9);
+                                          [&](double h) {
+                                              glm::vec3 t1 = sl::hs_absorption(sigma, 1.55f, sin_td, float(h), eta1);
+                                              return double(sl::hs_attenuation(p, float(h), eta1, eta2, t1)[c]);
+                                          },
+                                          -1.0, 1.0, 1e-9);
                 EXPECT_NEAR(over_phi / over_h, 1.0, 3e-3) << "p " << p << " sin_td " << sin_td << " c " << c;
             }
     }
@@ -186,9 +188,11 @@ TEST(Physics, ReciprocityHolds) {
 // and with no absorption the three lobes carry less than all the light.
 TEST(Physics, LobeEnergiesBehave) {
     auto energy = [](int p, float sigma) {
-        return integrate([&](double phi) {
-            return double(sl::hs_azimuthal_exact(p, float(phi), 1.55f, 1.55f, glm::vec3(sigma), 1.55f, 0.0f).x);
-        }, -kPi, kPi, 1e-7);
+        return integrate(
+            [&](double phi) {
+                return double(sl::hs_azimuthal_exact(p, float(phi), 1.55f, 1.55f, glm::vec3(sigma), 1.55f, 0.0f).x);
+            },
+            -kPi, kPi, 1e-7);
     };
     double r0 = energy(0, 0.0f), r1 = energy(0, 2.0f);
     EXPECT_NEAR(r0, r1, 1e-9);
@@ -263,8 +267,8 @@ TEST(Sweep, ExactModelIsFiniteAtTheExtremes) {
                             for (double phi : phis) {
                                 Lobes s = marschner_S(p, fiber_direction(ti, 0.0), fiber_direction(to, phi));
                                 ASSERT_TRUE(test::finite(s.total()))
-                                    << "beta " << beta << " sigma " << sigma << " a " << a << " eta " << eta
-                                    << " ti " << ti << " to " << to << " phi " << phi;
+                                    << "beta " << beta << " sigma " << sigma << " a " << a << " eta " << eta << " ti "
+                                    << ti << " to " << to << " phi " << phi;
                                 ASSERT_GE(s.total().x, 0.0);
                             }
                 }

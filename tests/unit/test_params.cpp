@@ -53,11 +53,17 @@ TEST(Params, JsonRoundTripAndErrors) {
     EXPECT_EQ(q.eta, 1.6);
     EXPECT_EQ(q.sigma_a[1], 0.2);
     EXPECT_EQ(params_from_json(nlohmann::json{{"sigma_a", 0.7}}).sigma_a[2], 0.7);
-    EXPECT_NE(message_of([] { params_from_json(nlohmann::json{{"eta", "high"}}); }).find("params.eta"),
+    EXPECT_NE(message_of([] {
+                  params_from_json(nlohmann::json{{"eta", "high"}});
+              }).find("params.eta"),
               std::string::npos);
-    EXPECT_NE(message_of([] { params_from_json(nlohmann::json{{"colour", 1}}); }).find("unknown parameter 'colour'"),
+    EXPECT_NE(message_of([] {
+                  params_from_json(nlohmann::json{{"colour", 1}});
+              }).find("unknown parameter 'colour'"),
               std::string::npos);
-    EXPECT_NE(message_of([] { params_from_json(nlohmann::json{{"sigma_a", {1, 2}}}); }).find("sigma_a"),
+    EXPECT_NE(message_of([] {
+                  params_from_json(nlohmann::json{{"sigma_a", {1, 2}}});
+              }).find("sigma_a"),
               std::string::npos);
 }
 

@@ -21,9 +21,11 @@ using test::kPi;
 TEST(Reference, ConvergedToOneInTenThousand) {
     FiberParams p;
     p.sigma_a = {0.2, 0.4, 0.8};
-    struct Case { double to, po, tj, pj, lambda; };
-    const Case cases[] = {{0, 0, 10, 180, 0.05}, {20, 40, -30, -120, 0.1}, {-45, 90, 30, 60, 0.5},
-                          {70, -30, -60, 150, 1.0}, {5, 170, 85, 0, 2.0}, {-80, 10, 0, 10, 0.3}};
+    struct Case {
+        double to, po, tj, pj, lambda;
+    };
+    const Case cases[] = {{0, 0, 10, 180, 0.05},    {20, 40, -30, -120, 0.1}, {-45, 90, 30, 60, 0.5},
+                          {70, -30, -60, 150, 1.0}, {5, 170, 85, 0, 2.0},     {-80, 10, 0, 10, 0.3}};
     for (const Case& c : cases) {
         glm::dvec3 wo = fiber_direction(deg(c.to), deg(c.po)), xi = fiber_direction(deg(c.tj), deg(c.pj));
         ReferenceResult normal = convolve_reference(p, wo, xi, c.lambda);

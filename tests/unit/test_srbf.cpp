@@ -72,7 +72,10 @@ TEST(Srbf, ProductIsScaledSrbf) {
 // seed §1's closed form (with the e^{-(k1+k2)} prefactor the seed drops, DESIGN §4.3), its Legendre
 // series, and direct quadrature all agree.
 TEST(Srbf, ConvolutionClosedFormSeriesAndQuadratureAgree) {
-    struct Case { glm::dvec3 a, b; double la, lb; };
+    struct Case {
+        glm::dvec3 a, b;
+        double la, lb;
+    };
     const Case cases[] = {{{0, 1, 0}, {0, 1, 0}, 0.5, 0.5},
                           {{0, 1, 0}, glm::normalize(glm::dvec3(0.5, 0.5, 0.7)), 0.6, 0.9},
                           {{1, 0, 0}, glm::normalize(glm::dvec3(0.9, 0.1, 0.0)), 0.3, 1.5},
@@ -81,9 +84,9 @@ TEST(Srbf, ConvolutionClosedFormSeriesAndQuadratureAgree) {
         double closed = srbf_convolution(c.a, c.la, c.b, c.lb);
         double series = srbf_convolution_legendre(c.a, c.la, c.b, c.lb, 60);
         double ta = std::asin(c.a.x), tb = std::asin(c.b.x);
-        double numeric = sphere_integral(
-            [&](const glm::dvec3& w) { return srbf_eval(w, c.a, c.la) * srbf_eval(w, c.b, c.lb); },
-            {ta - 0.3, ta, ta + 0.3, tb - 0.3, tb, tb + 0.3});
+        double numeric =
+            sphere_integral([&](const glm::dvec3& w) { return srbf_eval(w, c.a, c.la) * srbf_eval(w, c.b, c.lb); },
+                            {ta - 0.3, ta, ta + 0.3, tb - 0.3, tb, tb + 0.3});
         EXPECT_NEAR(closed / numeric, 1.0, 2e-5);
         EXPECT_NEAR(series / numeric, 1.0, 1e-5);
         // the seed's printed form 4 pi sinh|r| / |r| without the prefactor is off by orders of magnitude
@@ -95,8 +98,8 @@ TEST(Srbf, ConvolutionClosedFormSeriesAndQuadratureAgree) {
 
 TEST(Srbf, ReferenceSphereIntegratorHandlesNarrowLightsAndPoles) {
     for (double lambda : {0.05, 0.1, 0.5, 1.0, 2.0})
-        for (glm::dvec3 xi : {glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0.95, 0.2, 0.1),
-                              glm::dvec3(-0.3, -0.7, 0.6)})
+        for (glm::dvec3 xi :
+             {glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0), glm::dvec3(0.95, 0.2, 0.1), glm::dvec3(-0.3, -0.7, 0.6)})
             EXPECT_NEAR(reference_srbf_integral(xi, lambda, 1e-7) / srbf_integral(lambda), 1.0, 2e-6)
                 << "lambda " << lambda << " xi.x " << xi.x;
 }

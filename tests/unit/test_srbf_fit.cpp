@@ -25,7 +25,8 @@ SrbfLight light(glm::vec3 xi, float lambda, glm::vec3 L) { return {glm::normaliz
 // Four distinct lights, narrow to wide, of different colours.
 std::vector<SrbfLight> known_lights() {
     return {light({0.3f, 0.8f, -0.5f}, 0.2f, {8.0f, 6.0f, 4.0f}), light({-0.7f, 0.2f, 0.4f}, 0.4f, {1.0f, 2.0f, 3.0f}),
-            light({0.5f, -0.3f, 0.8f}, 0.6f, {2.0f, 1.0f, 0.5f}), light({-0.2f, -0.9f, -0.3f}, 0.8f, {0.5f, 0.7f, 0.3f})};
+            light({0.5f, -0.3f, 0.8f}, 0.6f, {2.0f, 1.0f, 0.5f}),
+            light({-0.2f, -0.9f, -0.3f}, 0.8f, {0.5f, 0.7f, 0.3f})};
 }
 
 EnvironmentMap map_of(const std::vector<SrbfLight>& lights, int width, const std::string& name) {
@@ -170,12 +171,15 @@ TEST(SrbfFit, PerfectLightsMeasureZeroError) {
 // 64 x 32 to keep the test short.
 TEST(SrbfFitBlender, ErrorFallsWithNOnEveryRealMapAndRefitsAreIdentical) {
     std::filesystem::path dir;
-    if (const char* d = std::getenv("HAIRSHADE_HDRI_DIR"); d && *d) dir = d;
-    else dir = std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/root") / ".cache/hairshade/hdri";
+    if (const char* d = std::getenv("HAIRSHADE_HDRI_DIR"); d && *d)
+        dir = d;
+    else
+        dir = std::filesystem::path(std::getenv("HOME") ? std::getenv("HOME") : "/root") / ".cache/hairshade/hdri";
     const char* names[] = {"city", "courtyard", "forest", "interior", "night", "studio", "sunrise", "sunset"};
     for (const char* name : names)
         if (!std::filesystem::exists(dir / (std::string(name) + ".exr")))
-            GTEST_SKIP() << "the Blender HDRIs are not in " << dir << "; extract them with: bash scripts/extract_blender_hdris.sh";
+            GTEST_SKIP() << "the Blender HDRIs are not in " << dir
+                         << "; extract them with: bash scripts/extract_blender_hdris.sh";
     for (const char* name : names) {
         const EnvironmentMap map = load_environment_map((dir / (std::string(name) + ".exr")).string());
         double previous_fit = 1e300, diffuse_at_one = 0.0;
@@ -184,8 +188,9 @@ TEST(SrbfFitBlender, ErrorFallsWithNOnEveryRealMapAndRefitsAreIdentical) {
             options.lights = n;
             options.fit_width = 64;
             const SrbfFitResult fit = fit_srbf_lights(map, options);
-            std::printf("[ %-9s] N = %2d: radiance at the fitting resolution %.4f, diffuse %.4f, glossy %.4f (%.2f s)\n",
-                        name, n, fit.fit_radiance_rel_l2, fit.diffuse_rel_error, fit.glossy_rel_error, fit.seconds);
+            std::printf(
+                "[ %-9s] N = %2d: radiance at the fitting resolution %.4f, diffuse %.4f, glossy %.4f (%.2f s)\n", name,
+                n, fit.fit_radiance_rel_l2, fit.diffuse_rel_error, fit.glossy_rel_error, fit.seconds);
             EXPECT_LT(fit.fit_radiance_rel_l2, previous_fit) << name << ", " << n << " lights";
             if (n == 1) diffuse_at_one = fit.diffuse_rel_error;
             if (n == 16) EXPECT_LT(fit.diffuse_rel_error, 0.5 * diffuse_at_one) << name;

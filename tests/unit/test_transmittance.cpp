@@ -44,7 +44,7 @@ StrandSet small_head(int strands = 800) {
 // fibres on average: the analytic optical depth.
 struct Slab {
     StrandSet hair;
-    float tau = 0.0f;      // analytic optical depth across the slab along z
+    float tau = 0.0f; // analytic optical depth across the slab along z
     float half_thick = 0.0f;
 };
 
@@ -78,7 +78,8 @@ TEST(DensityVolume, ConservesTheHairsProjectedArea) {
     // a radius varying along each strand (tapered tips) to check the midpoint rule's exactness
     for (size_t k = 0; k < hair.strand_count(); ++k)
         for (uint32_t i = hair.strand_start[k]; i < hair.strand_start[k + 1]; ++i)
-            hair.radius[i] = 0.02f * (1.0f - 0.7f * float(i - hair.strand_start[k]) / float(hair.strand_start[k + 1] - hair.strand_start[k]));
+            hair.radius[i] = 0.02f * (1.0f - 0.7f * float(i - hair.strand_start[k]) /
+                                                 float(hair.strand_start[k + 1] - hair.strand_start[k]));
     double expected = hair_mass(hair);
     for (int n : {0, 24, 64, 128}) {
         DensityOptions o;
@@ -107,7 +108,8 @@ TEST(DensityVolume, PyramidIsAGlMipChainAndConservesTheMean) {
     // the padding: the outermost voxels of level 0 are empty
     for (int z = 0; z < v.dims.z; ++z)
         for (int y = 0; y < v.dims.y; ++y)
-            for (int x : {0, v.dims.x - 1}) EXPECT_EQ(v.levels[0][size_t(x) + size_t(v.dims.x) * (y + size_t(v.dims.y) * z)], 0.0f);
+            for (int x : {0, v.dims.x - 1})
+                EXPECT_EQ(v.levels[0][size_t(x) + size_t(v.dims.x) * (y + size_t(v.dims.y) * z)], 0.0f);
 }
 
 TEST(DensityVolume, SamplerFiltersLikeGlLinearMipmapLinearWithBorder) {
@@ -118,13 +120,16 @@ TEST(DensityVolume, SamplerFiltersLikeGlLinearMipmapLinearWithBorder) {
     for (int i = 0; i < 16; ++i) v.levels[0][size_t(i)] = float(i);
     v.levels.push_back({0.0f, 0.0f});
     v.levels[1][0] = 10.0f, v.levels[1][1] = 20.0f; // level 1: 2 x 1 x 1
-    auto uvw0 = [&](float x, float y, float z) { return glm::vec3((x + 0.5f) / 4.0f, (y + 0.5f) / 2.0f, (z + 0.5f) / 2.0f); };
-    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1, 1, 0), 0.0f), 5.0f);              // a texel centre
-    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1.5f, 0, 0), 0.0f), 1.5f);           // half-way along x
-    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1, 0.5f, 0.5f), 0.0f), 7.0f);           // (1 + 5 + 9 + 13) / 4
-    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(0.0f, 0.25f, 0.25f), 0.0f), 0.0f);    // the face: half border (0), half texel 0
-    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(1.0f, 0.25f, 0.25f), 0.0f), 1.5f);    // half texel 3, half border
-    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(-0.5f, 0.5f, 0.5f), 0.0f), 0.0f);     // outside: the border
+    auto uvw0 = [&](float x, float y, float z) {
+        return glm::vec3((x + 0.5f) / 4.0f, (y + 0.5f) / 2.0f, (z + 0.5f) / 2.0f);
+    };
+    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1, 1, 0), 0.0f), 5.0f);       // a texel centre
+    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1.5f, 0, 0), 0.0f), 1.5f);    // half-way along x
+    EXPECT_FLOAT_EQ(sample_density(v, uvw0(1, 0.5f, 0.5f), 0.0f), 7.0f); // (1 + 5 + 9 + 13) / 4
+    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(0.0f, 0.25f, 0.25f), 0.0f),
+                    0.0f); // the face: half border (0), half texel 0
+    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(1.0f, 0.25f, 0.25f), 0.0f), 1.5f); // half texel 3, half border
+    EXPECT_FLOAT_EQ(sample_density(v, glm::vec3(-0.5f, 0.5f, 0.5f), 0.0f), 0.0f);  // outside: the border
     // level 1 and between levels; levels clamp to [0, last]
     glm::vec3 c1(0.25f, 0.5f, 0.5f); // level 1's first texel centre
     EXPECT_FLOAT_EQ(sample_density(v, c1, 1.0f), 10.0f);
@@ -247,7 +252,8 @@ TEST(Transmittance, NarrowLightConvergesToTheThinRay) {
                 }
         ASSERT_EQ(n, g.marched_voxels);
         mean /= double(n);
-        std::printf("lambda %.2f: cone against thin ray over %zu voxels, mean %.2e, worst %.2e\n", lambda, n, mean, worst);
+        std::printf("lambda %.2f: cone against thin ray over %zu voxels, mean %.2e, worst %.2e\n", lambda, n, mean,
+                    worst);
         EXPECT_LT(mean, previous);
         previous = mean;
         if (lambda == 0.01f) {
@@ -267,7 +273,8 @@ TEST(Transmittance, LightFromAnEmptySideIsUnshadowed) {
     DensityVolume v = build_density_volume(slab.hair, o);
     TransmittanceOptions to;
     to.max_grid = 32;
-    std::vector<SrbfLight> lights = {{glm::vec3(0, 0, 1), 0.3f, glm::vec3(1.0f)}, {glm::vec3(0, 0, -1), 0.3f, glm::vec3(1.0f)}};
+    std::vector<SrbfLight> lights = {{glm::vec3(0, 0, 1), 0.3f, glm::vec3(1.0f)},
+                                     {glm::vec3(0, 0, -1), 0.3f, glm::vec3(1.0f)}};
     TransmittanceGrid g = effective_transmittance(v, lights, to);
     ASSERT_LE(std::max({g.dims.x, g.dims.y, g.dims.z}), 32);
     std::vector<bool> marched = marched_voxels(v, g);

@@ -41,7 +41,8 @@ TEST(XuPieces, LongitudinalLobeAsGaussianInThetaI) {
     for (double theta_o : {-0.6, 0.2})
         for (double theta_i = -1.5; theta_i <= 1.5; theta_i += 0.1) {
             double m = sl::hs_longitudinal(float(0.5 * (theta_i + theta_o)), -0.13f, 0.12f);
-            double g = 2.0 * sl::hs_gu(float(theta_i), float(2.0 * -0.13 - theta_o), float(2.0 * std::sqrt(2.0) * 0.12));
+            double g =
+                2.0 * sl::hs_gu(float(theta_i), float(2.0 * -0.13 - theta_o), float(2.0 * std::sqrt(2.0) * 0.12));
             EXPECT_NEAR(m, g, 1e-5 * std::max(m, 1.0));
         }
 }
@@ -69,9 +70,11 @@ TEST(XuPieces, TTFitKeepsPeakAndEnergy) {
     a.theta_d = 0.2f;
     float sin_td = std::sin(a.theta_d);
     float eta1 = sl::hs_bravais_eta1(f.eta, sin_td), eta2 = sl::hs_bravais_eta2(f.eta, sin_td);
-    double exact = integrate([&](double phi) {
-        return double(sl::hs_azimuthal_exact(1, float(phi), eta1, eta2, f.sigma_a, f.eta, sin_td).x);
-    }, -kPi, kPi, 1e-8);
+    double exact = integrate(
+        [&](double phi) {
+            return double(sl::hs_azimuthal_exact(1, float(phi), eta1, eta2, f.sigma_a, f.eta, sin_td).x);
+        },
+        -kPi, kPi, 1e-8);
     double fit = sl::hs_xu_azimuthal_TT(f, a).x;
     EXPECT_NEAR(fit / exact, 1.0, 5e-3);
 }
@@ -91,9 +94,8 @@ TEST(XuPieces, TRTFitEnergyNearTheGlintRule) {
         a.phi_sum = 0.0f;
         a.theta_d = td;
         float sin_td = std::sin(td);
-        double exact = integrate([&](double phi) {
-            return double(sl::hs_azimuthal_trt(float(phi), f.eta, sin_td, f).x);
-        }, -kPi, kPi, 1e-6);
+        double exact = integrate(
+            [&](double phi) { return double(sl::hs_azimuthal_trt(float(phi), f.eta, sin_td, f).x); }, -kPi, kPi, 1e-6);
         double fit = sl::hs_xu_azimuthal_TRT(f, a).x;
         EXPECT_NEAR(fit / exact, 1.0, bound[i]) << "theta_d " << td;
     }
@@ -149,8 +151,8 @@ TEST(XuAccuracy, WithinMeasuredBoundAgainstReference) {
                          std::max(luminance(ref.total()), floor));
     std::sort(errors.begin(), errors.end());
     double median = errors[errors.size() / 2], p90 = errors[size_t(0.9 * double(errors.size()))];
-    std::printf("xu vs reference, valid regime, %zu samples: median %.3f, p90 %.3f, max %.3f\n", errors.size(),
-                median, p90, errors.back());
+    std::printf("xu vs reference, valid regime, %zu samples: median %.3f, p90 %.3f, max %.3f\n", errors.size(), median,
+                p90, errors.back());
     // measured: median 0.031, p90 0.159, max 0.51 (the max is TT leaking outside its azimuthal range)
     EXPECT_LT(median, 0.05);
     EXPECT_LT(p90, 0.22);
@@ -181,7 +183,8 @@ TEST(XuAccuracy, NarrowLightsStayClose) {
     std::mt19937 rng(3);
     auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
     std::vector<std::pair<glm::dvec3, glm::dvec3>> dirs;
-    for (int i = 0; i < 60; ++i) dirs.push_back({fiber_direction(u(-1, 1), u(-3, 3)), fiber_direction(u(-1, 1), u(-3, 3))});
+    for (int i = 0; i < 60; ++i)
+        dirs.push_back({fiber_direction(u(-1, 1), u(-3, 3)), fiber_direction(u(-1, 1), u(-3, 3))});
     FiberParams p;
     auto error_at = [&](double lambda) {
         double l1 = 0.0, total = 0.0;
@@ -221,7 +224,8 @@ TEST(XuSweep, FiniteAtTheExtremes) {
                     for (double to : thetas)
                         for (double tj : thetas)
                             for (double dphi : {0.0, 0.3, kPi}) {
-                                Lobes l = convolve_xu(p, fiber_direction(to, 0.1), fiber_direction(tj, 0.1 + dphi), lambda);
+                                Lobes l =
+                                    convolve_xu(p, fiber_direction(to, 0.1), fiber_direction(tj, 0.1 + dphi), lambda);
                                 ++count;
                                 for (int lobe = 0; lobe < 3; ++lobe) {
                                     ASSERT_TRUE(test::finite(l.lobe(lobe)))

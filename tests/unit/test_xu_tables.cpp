@@ -20,9 +20,11 @@ TEST(XuTables, CkAtNodesIsExactAndDirectMatchesQuadrature) {
     for (int k : {0, 1, 2, 5})
         for (double kappa : {0.0, 0.5, 30.0})
             for (double phi : {0.0, 1.0, 3.0}) {
-                double num = integrate([&](double x) {
-                    return std::pow(std::abs(std::cos(0.5 * (phi - x))), k) * std::exp(kappa * (std::cos(x) - 1.0));
-                }, -kPi, kPi);
+                double num = integrate(
+                    [&](double x) {
+                        return std::pow(std::abs(std::cos(0.5 * (phi - x))), k) * std::exp(kappa * (std::cos(x) - 1.0));
+                    },
+                    -kPi, kPi);
                 double den = integrate([&](double x) { return std::exp(kappa * (std::cos(x) - 1.0)); }, -kPi, kPi);
                 EXPECT_NEAR(ck_direct(k, kappa, phi), num / den, 3e-6); // 32-point rule per piece
             }
@@ -66,7 +68,8 @@ TEST(XuTables, KInterpolationErrorBetweenNodes) {
             if (td > 85.0 * kPi / 180.0) continue; // see below
             glm::vec2 uv = sl::hs_k_coord(float(eta), float(td));
             glm::dvec3 tt = k_tt_direct(eta, td), trt = k_trt_direct(eta, td);
-            double tt_scale = std::max(tt.x, k_tt_direct(eta, 0.0).x), trt_scale = std::max(trt.x, k_trt_direct(eta, 0.0).x);
+            double tt_scale = std::max(tt.x, k_tt_direct(eta, 0.0).x),
+                   trt_scale = std::max(trt.x, k_trt_direct(eta, 0.0).x);
             glm::dvec3 st(sample_k(t.k_tt, uv)), sr(sample_k(t.k_trt, uv));
             for (int c = 0; c < 3; ++c) {
                 worst_tt = std::max(worst_tt, std::abs(st[c] - tt[c]) / tt_scale);
@@ -82,22 +85,28 @@ TEST(XuTables, KInterpolationErrorBetweenNodes) {
 TEST(XuTables, KMatchesTheDefinition) {
     // K^TT_0 at theta_d = 0 is the integral of (1 - F)^2 over h
     double eta = 1.55;
-    double direct = integrate([&](double h) {
-        double f = sl::hs_fresnel(1.55f, 1.55f, float(h));
-        return (1 - f) * (1 - f);
-    }, -1.0, 1.0, 1e-9);
+    double direct = integrate(
+        [&](double h) {
+            double f = sl::hs_fresnel(1.55f, 1.55f, float(h));
+            return (1 - f) * (1 - f);
+        },
+        -1.0, 1.0, 1e-9);
     EXPECT_NEAR(k_tt_direct(eta, 0.0).x / direct, 1.0, 1e-5);
     // K^TRT_k at a tilted fibre: the integral of (1 - F)^2 F_inner h^k, F_inner at gamma_t with 1/eta', 1/eta''
     double td = 0.7;
     float s = float(std::sin(td));
     float e1 = sl::hs_bravais_eta1(1.55f, s), e2 = sl::hs_bravais_eta2(1.55f, s);
     for (int k = 0; k < 3; ++k) {
-        double trt = integrate([&](double h) {
-            double f = sl::hs_fresnel_perp(e1, float(std::abs(h))) * 0.5 + sl::hs_fresnel_par(e2, float(std::abs(h))) * 0.5;
-            double sin_t = std::abs(h) / e1;
-            double fi = 0.5 * (sl::hs_fresnel_perp(1.0f / e1, float(sin_t)) + sl::hs_fresnel_par(1.0f / e2, float(sin_t)));
-            return (1 - f) * (1 - f) * fi * std::pow(h, 2 * k);
-        }, -1.0, 1.0, 1e-9);
+        double trt = integrate(
+            [&](double h) {
+                double f = sl::hs_fresnel_perp(e1, float(std::abs(h))) * 0.5 +
+                           sl::hs_fresnel_par(e2, float(std::abs(h))) * 0.5;
+                double sin_t = std::abs(h) / e1;
+                double fi =
+                    0.5 * (sl::hs_fresnel_perp(1.0f / e1, float(sin_t)) + sl::hs_fresnel_par(1.0f / e2, float(sin_t)));
+                return (1 - f) * (1 - f) * fi * std::pow(h, 2 * k);
+            },
+            -1.0, 1.0, 1e-9);
         EXPECT_NEAR(k_trt_direct(1.55, td)[k] / trt, 1.0, 1e-4) << k;
     }
 }
@@ -118,8 +127,12 @@ TEST(XuTables, EccentricityAverageThroughC2) {
 double taylor_energy_error(float s, float eta1) {
     glm::vec3 a0, a2, a4;
     sl::hs_absorption_taylor(glm::vec3(s), eta1, a0, a2, a4);
-    auto w = [&](double h) { double f = sl::hs_fresnel(eta1, eta1, float(h)); return (1 - f) * (1 - f); };
-    double exact = integrate([&](double h) { return w(h) * std::exp(-s * std::sqrt(1 - h * h / (eta1 * eta1))); }, -1, 1);
+    auto w = [&](double h) {
+        double f = sl::hs_fresnel(eta1, eta1, float(h));
+        return (1 - f) * (1 - f);
+    };
+    double exact =
+        integrate([&](double h) { return w(h) * std::exp(-s * std::sqrt(1 - h * h / (eta1 * eta1))); }, -1, 1);
     double taylor = integrate([&](double h) { return w(h) * (a0.x + a2.x * h * h + a4.x * h * h * h * h); }, -1, 1);
     return std::abs(taylor / exact - 1.0);
 }
@@ -130,7 +143,7 @@ TEST(XuTables, TaylorExpansionsOfAbsorptionWhereUsed) {
     EXPECT_LT(taylor_energy_error(1.0f, 1.55f), 2e-3);
     EXPECT_LT(taylor_energy_error(2.0f, 1.55f), 7e-3);
     EXPECT_LT(taylor_energy_error(4.0f, 1.55f), 3e-2);
-    EXPECT_LT(taylor_energy_error(2.0f, 2.5f), 5e-4); // larger eta': shorter range of gamma_t
+    EXPECT_LT(taylor_energy_error(2.0f, 2.5f), 5e-4);  // larger eta': shorter range of gamma_t
     EXPECT_GT(taylor_energy_error(10.0f, 1.55f), 0.1); // where it fails: dark hair (sigma_a >~ 5)
     // pointwise at the centre the expansion is exact
     glm::vec3 a0, a2, a4;
