@@ -12,6 +12,9 @@ endif()
 
 option(HAIRSHADE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAIRSHADE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HAIRSHADE_BUILD_TOOLS "Build the data-making tools (tools/)" ON)
+option(HAIRSHADE_WERROR "Treat compiler warnings as errors (the ci preset, which CI builds with)" OFF)
+option(HAIRSHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -31,9 +34,19 @@ find_package(Ceres REQUIRED)
 include(cmake/glad.cmake)
 
 add_compile_options(-Wall -Wextra)
+if(HAIRSHADE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HAIRSHADE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(app)
+if(HAIRSHADE_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
 
 if(HAIRSHADE_BUILD_TESTS)
   enable_testing()

@@ -15,8 +15,9 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "io/atomic_file.h"
-#include "render/environment.h"
-#include "srbf/fit.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
+#include "fit/fit.h"
 
 namespace hairshade {
 

@@ -12,9 +12,10 @@
 #include "gpu/gl_context.h"
 #include "image/image.h"
 #include "input_error.h"
+#include "render/choose_lights.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
-#include "render/scene_upload.h"
+#include "scene/scene_upload.h"
 #include "scene/scene.h"
 
 namespace hairshade {
@@ -132,7 +133,8 @@ int run_render(const RenderOptions& o) {
         };
     // the context first: choosing the number of lights (lights.count "auto") renders
     std::unique_ptr<GlContext> context = make_context(o.backend, 64, 64);
-    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress);
+    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress,
+                              light_count_by_rendering());
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "hairshade: warning: %s\n", w.c_str());
     const RenderSettings& rs = scene.render;
     HairRenderer renderer;

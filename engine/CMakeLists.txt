@@ -1,40 +1,83 @@
-# hairshade_engine: the exact model, SRBF math, Xu's approximation and the reference; no windowing.
-add_library(hairshade_engine STATIC
+# The engine as link targets along its folders, each depending only on those below it (README, "How the
+# code is laid out"; tests/unit/test_layering.cpp checks the includes against this order):
+#   base   input_error.h, the include roots (engine/, glsl/)
+#   math   scattering/ srbf/ approx/ reference/, glsl_mirror.h, lobes.h   -> base
+#   assets io/ image/ hair/                                              -> math
+#   fit    fit/ (Ceres)                                                  -> assets
+#   gpu    gpu/ (GL contexts, programs, resources)                       -> base
+#   render render/                                                       -> gpu, fit
+#   scene  scene/                                                        -> render
+# No windowing (GLFW, ImGui) anywhere in the engine.
+
+add_library(hairshade_base INTERFACE)
+target_include_directories(hairshade_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/glsl)
+target_link_libraries(hairshade_base INTERFACE glm::glm)
+
+# math: the exact fibre model, SRBF math and lights, Xu's approximation and the reference convolution.
+add_library(hairshade_math STATIC
   scattering/fiber_params.cpp
   scattering/marschner.cpp
   srbf/srbf.cpp
-  srbf/fit.cpp
+  srbf/srbf_lights.cpp
   approx/xu_tables.cpp
   approx/xu.cpp
   reference/convolution.cpp
-  scene/params_json.cpp
-  gpu/shader_source.cpp
-  gpu/gl_context.cpp
-  gpu/egl_context.cpp
-  gpu/osmesa_context.cpp
+)
+target_link_libraries(hairshade_math PUBLIC hairshade_base nlohmann_json::nlohmann_json Boost::headers
+  Threads::Threads)
+
+# assets: images and environment maps (OpenImageIO), hair files and styles, density and transmittance.
+add_library(hairshade_assets STATIC
   io/atomic_file.cpp
   image/image.cpp
   image/env_map.cpp
-  gpu/gl_program.cpp
+  image/env_sampling.cpp
   hair/strands.cpp
   hair/procedural.cpp
   hair/density_volume.cpp
   hair/transmittance.cpp
   hair/hair_file.cpp
-  render/environment.cpp
-  srbf/fit_cache.cpp
+)
+target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO)
+
+# fit: Gaussian SRBF lights fitted to an environment map (Ceres), and the fit cache.
+add_library(hairshade_fit STATIC
+  fit/fit.cpp
+  fit/fit_cache.cpp
+)
+target_link_libraries(hairshade_fit PUBLIC hairshade_assets Ceres::ceres)
+
+# gpu: OpenGL 4.3 contexts (EGL, OSMesa), shader programs and GL resources; knows nothing of hair.
+add_library(hairshade_gpu STATIC
+  gpu/shader_source.cpp
+  gpu/gl_context.cpp
+  gpu/egl_context.cpp
+  gpu/osmesa_context.cpp
+  gpu/gl_program.cpp
+)
+target_link_libraries(hairshade_gpu PUBLIC hairshade_base hairshade_glad OpenGL::EGL PkgConfig::OSMESA
+  ${CMAKE_DL_LIBS})
+target_compile_definitions(hairshade_gpu PRIVATE HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl")
+
+# render: the camera, the renderer and its passes, self-shadowing, and the light-count choice (it renders).
+add_library(hairshade_render STATIC
   render/camera.cpp
   render/hair_renderer.cpp
   render/cpu_shading.cpp
-  render/scene_upload.cpp
   render/choose_lights.cpp
   render/self_shadowing.cpp
-  scene/scene.cpp
 )
-target_include_directories(hairshade_engine PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/glsl)
-target_link_libraries(hairshade_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Boost::headers Threads::Threads
-  hairshade_glad PkgConfig::OIIO OpenGL::EGL PkgConfig::OSMESA Ceres::ceres ${CMAKE_DL_LIBS})
-target_compile_definitions(hairshade_engine PUBLIC HAIRSHADE_GLSL_DIR="${PROJECT_SOURCE_DIR}/glsl"
-  HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(hairshade_render PUBLIC hairshade_gpu hairshade_fit)
+
+# scene: scene files (JSON) with overrides, and handing a built scene to the renderer.
+add_library(hairshade_scene STATIC
+  scene/params_json.cpp
+  scene/scene.cpp
+  scene/scene_upload.cpp
+)
+target_link_libraries(hairshade_scene PUBLIC hairshade_render)
+target_compile_definitions(hairshade_scene PRIVATE HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# hairshade_engine: all of it, for the program and the tests.
+add_library(hairshade_engine INTERFACE)
+target_link_libraries(hairshade_engine INTERFACE hairshade_scene)

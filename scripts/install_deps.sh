@@ -14,6 +14,10 @@ packages=(
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then
   packages+=(python3 python3-numpy python3-matplotlib)
 fi
+# scripts/lint.sh (not the tests) formats and tidies with clang's tools.
+if [[ "${HAIRSHADE_LINT_DEPS:-0}" == 1 ]]; then
+  packages+=(clang-format clang-tidy)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

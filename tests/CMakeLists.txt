@@ -1,7 +1,28 @@
-# One GoogleTest binary (unit + CLI tests) run by ctest, and the Google Benchmark programs.
+# The GoogleTest suite in four binaries, one a CTest label, so that a developer can run one group
+# (`ctest -L unit`): unit (no GL), gpu (GL contexts on llvmpipe), cli (the hairshade program), editor
+# (the editor window under Xvfb). Google Benchmark programs in bench/.
 find_package(GTest REQUIRED)
+include(GoogleTest)
 
-add_executable(hairshade_tests
+# golden-image assertions, shared by the unit tests of the comparison and the GPU tests that use them
+add_library(hairshade_test_support STATIC gpu/golden.cpp)
+target_link_libraries(hairshade_test_support PUBLIC hairshade_assets GTest::gtest)
+target_compile_definitions(hairshade_test_support PRIVATE
+  HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+function(hairshade_test_binary name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hairshade_engine hairshade_test_support GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HAIRSHADE_BIN="$<TARGET_FILE:hairshade>"
+    HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(${name} hairshade)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${label})
+endfunction()
+
+hairshade_test_binary(hairshade_unit_tests unit
   unit/test_special.cpp
   unit/test_gaussian.cpp
   unit/test_circular.cpp
@@ -13,14 +34,17 @@ add_executable(hairshade_tests
   unit/test_xu.cpp
   unit/test_reference.cpp
   unit/test_transmittance.cpp
-  gpu/test_transmittance_gpu.cpp
   unit/test_glsl.cpp
   unit/test_display_and_scene.cpp
   unit/test_image.cpp
   unit/test_env_map.cpp
   unit/test_hair_file.cpp
   unit/test_hairstyles.cpp
-  gpu/golden.cpp
+  unit/test_layering.cpp
+)
+
+hairshade_test_binary(hairshade_gpu_tests gpu
+  gpu/test_transmittance_gpu.cpp
   gpu/test_contexts.cpp
   gpu/test_gl_program.cpp
   gpu/test_environment_lights.cpp
@@ -30,21 +54,18 @@ add_executable(hairshade_tests
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
+)
+
+hairshade_test_binary(hairshade_cli_tests cli
   cli/test_eval_cli.cpp
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
+)
+
+hairshade_test_binary(hairshade_editor_tests editor
   cli/test_editor.cpp
 )
-target_link_libraries(hairshade_tests PRIVATE hairshade_engine GTest::gtest GTest::gtest_main)
-target_compile_definitions(hairshade_tests PRIVATE
-  HAIRSHADE_BIN="$<TARGET_FILE:hairshade>"
-  HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(hairshade_tests hairshade)
-
-include(GoogleTest)
-gtest_discover_tests(hairshade_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(HAIRSHADE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

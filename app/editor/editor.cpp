@@ -7,7 +7,8 @@
 #include "input_error.h"
 #include "orbit_controls.h"
 #include "presets.h"
-#include "render/scene_upload.h"
+#include "render/choose_lights.h"
+#include "scene/scene_upload.h"
 #include "scene/params_json.h"
 #include "scene_parts.h"
 
@@ -58,7 +59,7 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
         std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%%s", stage.c_str(), int(100.0 * f),
                      f >= 1.0 && stage == "measure" ? "\n" : "");
     };
-    scene_ = build_scene(json_, base_dir_, fit_progress);
+    scene_ = build_scene(json_, base_dir_, fit_progress, light_count_by_rendering()); // on the GL thread
     for (const std::string& w : scene_.warnings) note("warning: " + w);
     settings_ = scene_.render;
     shadows_ = scene_.shadows;

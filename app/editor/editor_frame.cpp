@@ -8,7 +8,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "orbit_controls.h"
-#include "render/scene_upload.h"
+#include "scene/scene_upload.h"
 
 namespace hairshade {
 

@@ -6,7 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "hair/density_volume.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 
 namespace hairshade {
 

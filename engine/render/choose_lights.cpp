@@ -3,7 +3,7 @@
 
 #include "hair/procedural.h"
 #include "render/hair_renderer.h"
-#include "srbf/fit_cache.h"
+#include "fit/fit_cache.h"
 
 namespace hairshade {
 
@@ -43,8 +43,7 @@ double HairErrorProbe::error_with(const std::vector<SrbfLight>& lights) {
 
 LightCountChoice choose_light_count(const EnvironmentMap& map, const FiberParams& params, double budget,
                                     const SrbfFitOptions& fit_options,
-                                    const std::function<void(const LightCountTrial&)>& progress,
-                                    int reference_directions) {
+                                    const LightTrialFn& progress, int reference_directions) {
     HairErrorProbe probe(map, params, 96, reference_directions);
     LightCountChoice choice;
     for (int n = 1; n <= 128; n *= 2) {
@@ -60,6 +59,11 @@ LightCountChoice choose_light_count(const EnvironmentMap& map, const FiberParams
         if (t.image_error <= budget) break;
     }
     return choice;
+}
+
+LightCountStep light_count_by_rendering() {
+    return [](const EnvironmentMap& map, const FiberParams& params, double budget, const SrbfFitOptions& fit_options,
+              const LightTrialFn& trial) { return choose_light_count(map, params, budget, fit_options, trial); };
 }
 
 } // namespace hairshade

@@ -6,7 +6,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 #include "scattering/fiber_params.h"
 
 namespace hairshade {

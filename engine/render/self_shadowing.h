@@ -9,7 +9,7 @@
 #include "hair/density_volume.h"
 #include "hair/strands.h"
 #include "hair/transmittance.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 
 namespace hairshade {
 

@@ -12,8 +12,7 @@
 #include "hair/hair_file.h"
 #include "input_error.h"
 #include "scene/params_json.h"
-#include "render/choose_lights.h"
-#include "srbf/fit_cache.h"
+#include "fit/fit_cache.h"
 
 namespace hairshade {
 
@@ -153,7 +152,8 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
 }
 
 // lights.env: the map, rotated, fitted with N SRBFs (through the cache)   seed §2
-void fit_environment(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
+void fit_environment(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress,
+                     const LightCountStep& choose_light_count) {
     std::string path = resolve(text(j, "env", "", "lights"), base_dir);
     bool repair = boolean(j, "repair", false, "lights");
     auto map = std::make_shared<EnvironmentMap>(
@@ -170,6 +170,9 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
         if (j["count"].get<std::string>() != "auto") throw InputError("lights.count must be 1 .. 128 or \"auto\"");
         double budget = number(j, "budget", kDefaultLightBudget, "lights");
         if (!(budget > 0.0 && budget < 1.0)) throw InputError("lights.budget must be in (0, 1)");
+        if (!choose_light_count)
+            throw InputError("lights.count \"auto\" chooses N by rendering, which this program does not do here; "
+                             "give a number of lights (1 .. 128)");
         LightCountChoice c = choose_light_count(*map, s.params, budget, o, [&](const LightCountTrial& t) {
             char line[160];
             std::snprintf(line, sizeof line,
@@ -201,13 +204,14 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
     s.environment = map;
 }
 
-void build_lights(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress) {
+void build_lights(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress,
+                  const LightCountStep& choose_light_count) {
     check_keys(j, kLightKeys, "lights");
     int sources =
         int(j.contains("srbf")) + int(j.contains("file")) + int(j.contains("env")) + int(j.contains("preset"));
     if (sources > 1) throw InputError("lights: give one of env, file, srbf or preset");
     if (j.contains("env")) {
-        fit_environment(s, j, base_dir, progress);
+        fit_environment(s, j, base_dir, progress, choose_light_count);
     } else if (j.contains("srbf")) {
         s.lights = lights_from_json(j, "lights");
         s.lights_description = "scene SRBF list";
@@ -382,12 +386,13 @@ void apply_override(json& scene, const std::string& assignment) {
     }
 }
 
-Scene build_scene(const json& j, const std::string& base_dir, const FitProgressFn& fit_progress) {
+Scene build_scene(const json& j, const std::string& base_dir, const FitProgressFn& fit_progress,
+                  const LightCountStep& choose_light_count) {
     check_keys(j, kTopKeys, "scene");
     Scene s;
     build_hair(s, j.value("hair", json::object()), base_dir);
     s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
-    build_lights(s, j.value("lights", json::object()), base_dir, fit_progress);
+    build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));
     build_shadows(s, j.value("shadows", json::object()));

@@ -9,9 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "hair/procedural.h"
+#include "fit/light_count.h"
 #include "image/env_map.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 #include "render/render_settings.h"
 #include "render/self_shadowing.h"
 #include "scattering/fiber_params.h"
@@ -54,7 +55,10 @@ void apply_override(nlohmann::json& scene, const std::string& assignment);
 using FitProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 // Builds the scene (generating or reading hair, reading lights or fitting them to the environment map,
-// through the fit cache). `base_dir` resolves relative paths.
-Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const FitProgressFn& fit_progress = {});
+// through the fit cache). `base_dir` resolves relative paths. Building never renders: lights.count "auto"
+// needs `choose_light_count` (render/choose_lights.h's light_count_by_rendering(), with a GL context
+// current), and without it is an InputError that says so.
+Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const FitProgressFn& fit_progress = {},
+                  const LightCountStep& choose_light_count = {});
 
 } // namespace hairshade

@@ -11,14 +11,6 @@ target_link_libraries(hairshade_table_study PRIVATE hairshade_engine)
 add_executable(hairshade_render_bench render_bench.cpp)
 target_link_libraries(hairshade_render_bench PRIVATE hairshade_engine CLI11::CLI11)
 
-# hairshade_make_studio_map: writes the bundled environment map data/envmaps/studio.exr (deterministic).
-add_executable(hairshade_make_studio_map make_studio_map.cpp)
-target_link_libraries(hairshade_make_studio_map PRIVATE hairshade_engine)
-
-# hairshade_make_hair: writes the bundled hair data/hair/curly.hair (procedural curly, deterministic).
-add_executable(hairshade_make_hair make_hair.cpp)
-target_link_libraries(hairshade_make_hair PRIVATE hairshade_engine)
-
 # hairshade_env_study: SRBF fit error and hair image error against N (scripts/env_fit_report.py).
 add_executable(hairshade_env_study env_study.cpp)
 target_link_libraries(hairshade_env_study PRIVATE hairshade_engine CLI11::CLI11)

@@ -10,7 +10,7 @@
 #include "gpu/gl_context.h"
 #include "input_error.h"
 #include "render/choose_lights.h"
-#include "srbf/fit_cache.h"
+#include "fit/fit_cache.h"
 
 using namespace hairshade;
 

@@ -8,7 +8,7 @@
 #include "gpu/gl_context.h"
 #include "hair/procedural.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 #include "render/hair_renderer.h"
 
 using namespace hairshade;

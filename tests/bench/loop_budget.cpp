@@ -9,7 +9,8 @@
 #include "gpu/gl_context.h"
 #include "hair/procedural.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 #include "render/hair_renderer.h"
 
 using namespace hairshade;

@@ -16,7 +16,7 @@
 #include "hair/procedural.h"
 #include "hair/transmittance.h"
 #include "input_error.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 #include "scene/scene.h"
 
 using namespace hairshade;

@@ -18,7 +18,7 @@
 #include "hair/procedural.h"
 #include "image/image.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 #include "render/hair_renderer.h"
 
 namespace hairshade {

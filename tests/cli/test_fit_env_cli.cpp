@@ -19,7 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 
 namespace hairshade {
 namespace {

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 constexpr float difference_scale = 4.0f;
 constexpr const char* regenerate_command =
-    "HAIRSHADE_UPDATE_GOLDEN=1 build/bin/hairshade_tests --gtest_filter='Golden*'";
+    "HAIRSHADE_UPDATE_GOLDEN=1 build/bin/hairshade_gpu_tests --gtest_filter='Golden*'";
 
 bool update_requested() {
     const char* value = std::getenv("HAIRSHADE_UPDATE_GOLDEN");

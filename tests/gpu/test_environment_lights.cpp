@@ -12,9 +12,9 @@
 #include "gpu/gl_context.h"
 #include "input_error.h"
 #include "render/choose_lights.h"
-#include "render/scene_upload.h"
+#include "scene/scene_upload.h"
 #include "scene/scene.h"
-#include "srbf/fit_cache.h"
+#include "fit/fit_cache.h"
 
 namespace hairshade {
 namespace {
@@ -121,6 +121,48 @@ TEST(SceneEnvironment, AMapIsFittedAndItsErrorsAreNamed) {
     EXPECT_NE(message({{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"}, {"count", "many"}})
                   .find("auto"),
               std::string::npos);
+    unsetenv("HAIRSHADE_CACHE_DIR");
+}
+
+// lights.count "auto" is a step the caller passes: building the scene never renders by itself.
+TEST(SceneEnvironment, AutoLightCountIsTheCallersStep) {
+    setenv("HAIRSHADE_CACHE_DIR", temp_dir("scene_auto_cache").c_str(), 1);
+    nlohmann::json j = read_scene_file(default_scene_path());
+    j["hair"]["procedural"]["strands"] = 100;
+    j["lights"] = {{"env", std::string(HAIRSHADE_SOURCE_DIR) + "/data/envmaps/studio.exr"},
+                   {"count", "auto"},
+                   {"fit_width", 32},
+                   {"budget", 0.2}};
+    try {
+        build_scene(j, ".");
+        ADD_FAILURE() << "lights.count \"auto\" without a step built a scene";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("auto"), std::string::npos) << e.what();
+    }
+    // a step that answers without rendering: the scene fits what it chose and says why
+    int calls = 0;
+    double budget_seen = 0.0;
+    LightCountStep step = [&](const EnvironmentMap& map, const FiberParams&, double budget, const SrbfFitOptions& o,
+                              const LightTrialFn& trial) {
+        ++calls;
+        budget_seen = budget;
+        EXPECT_EQ(o.fit_width, 32);
+        EXPECT_GT(map.radiance.width, 0);
+        LightCountChoice c;
+        c.lights = 2, c.image_error = 0.1;
+        c.trials.push_back({2, 0.1, 0.0});
+        if (trial) trial(c.trials.back());
+        return c;
+    };
+    std::vector<std::string> lines;
+    Scene s = build_scene(
+        j, ".", [&](const std::string& stage, double) { lines.push_back(stage); }, step);
+    EXPECT_EQ(calls, 1);
+    EXPECT_DOUBLE_EQ(budget_seen, 0.2);
+    EXPECT_EQ(s.lights.size(), 2u);
+    EXPECT_NE(s.lights_description.find("N chosen"), std::string::npos) << s.lights_description;
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.front().rfind("choose: N = 2", 0), 0u) << lines.front();
     unsetenv("HAIRSHADE_CACHE_DIR");
 }
 

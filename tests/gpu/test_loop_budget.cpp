@@ -7,7 +7,8 @@
 #include "gpu/gl_context.h"
 #include "hair/procedural.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
 
@@ -95,7 +96,9 @@ TEST_F(LoopBudget, ShadowedReferenceDirectionsAddUp) {
     std::printf("[ budget   ] 1024 shadowed directions, 4 shades: %d passes, ratio %.6f\n", passes, r);
     EXPECT_NEAR(r, 1.0, 1e-4);
     // and one pass of them all is cut short: the budget is needed
-    if (ctx->info().renderer.find("llvmpipe") != std::string::npos) EXPECT_LT(ratio_of_copies(s, 1024, 1024), 0.99);
+    if (ctx->info().renderer.find("llvmpipe") != std::string::npos) {
+        EXPECT_LT(ratio_of_copies(s, 1024, 1024), 0.99);
+    }
 }
 
 // The limit is real where it is meant to be guarded against: on llvmpipe, one pass of 128 lights is cut

@@ -12,7 +12,8 @@
 #include "hair/procedural.h"
 #include "input_error.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
 

@@ -10,7 +10,8 @@
 #include "hair/procedural.h"
 #include "input_error.h"
 #include "render/camera.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
 #include "scene/scene.h"
 
 namespace hairshade {

@@ -21,7 +21,7 @@
 #include "image/env_map.h"
 #include "image/image.h"
 #include "input_error.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 
 namespace hairshade {
 namespace {

@@ -370,7 +370,7 @@ TEST_F(ImageGolden, MissingGoldenFailsWithTheRegenerateCommand) {
     EXPECT_FALSE(result);
     const std::string message = result.message();
     EXPECT_TRUE(contains(message, "missing")) << message;
-    EXPECT_TRUE(contains(message, "HAIRSHADE_UPDATE_GOLDEN=1 build/bin/hairshade_tests --gtest_filter='Golden*'"))
+    EXPECT_TRUE(contains(message, "HAIRSHADE_UPDATE_GOLDEN=1 build/bin/hairshade_gpu_tests --gtest_filter='Golden*'"))
         << message;
     EXPECT_TRUE(fs::exists(failure_dir() + "/scene.actual.png"));
 }

@@ -99,9 +99,10 @@ TEST(Azimuth, TrtForwardShortcutEqualsEveryRootSum) {
             for (int c = 0; c < 3; ++c) {
                 EXPECT_NEAR(one[c], all[c], 1e-5f * std::max(all[c], 1e-6f)) << "eta " << eta << " sin_td " << sin_td;
                 // (at eta' = 2 the root h = 0 is the caustic: N is singular and the scan's value is its own)
-                if (std::abs(eta1 - 2.0f) > 0.02f)
+                if (std::abs(eta1 - 2.0f) > 0.02f) {
                     EXPECT_NEAR(one[c], scan[c], 2e-3 * std::max(1e-3, scan[c]))
                         << "eta " << eta << " sin_td " << sin_td;
+                }
             }
         }
 }

@@ -12,8 +12,9 @@
 
 #include "image/env_map.h"
 #include "input_error.h"
-#include "render/environment.h"
-#include "srbf/fit.h"
+#include "srbf/srbf_lights.h"
+#include "image/env_sampling.h"
+#include "fit/fit.h"
 
 namespace hairshade {
 namespace {
@@ -193,7 +194,9 @@ TEST(SrbfFitBlender, ErrorFallsWithNOnEveryRealMapAndRefitsAreIdentical) {
                 n, fit.fit_radiance_rel_l2, fit.diffuse_rel_error, fit.glossy_rel_error, fit.seconds);
             EXPECT_LT(fit.fit_radiance_rel_l2, previous_fit) << name << ", " << n << " lights";
             if (n == 1) diffuse_at_one = fit.diffuse_rel_error;
-            if (n == 16) EXPECT_LT(fit.diffuse_rel_error, 0.5 * diffuse_at_one) << name;
+            if (n == 16) {
+                EXPECT_LT(fit.diffuse_rel_error, 0.5 * diffuse_at_one) << name;
+            }
             previous_fit = fit.fit_radiance_rel_l2;
             if (n == 4 && std::string(name) == "sunset") {
                 const SrbfFitResult again = fit_srbf_lights(map, options);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "image/env_map.h"
-#include "render/environment.h"
+#include "srbf/srbf_lights.h"
 
 namespace hairshade {
 

@@ -1,5 +1,5 @@
 // SRBF fit cache: content hash, JSON files (lights plus the fit's measures), atomic writes.
-#include "srbf/fit_cache.h"
+#include "fit/fit_cache.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,5 +1,5 @@
 // Scene to renderer uploads.
-#include "render/scene_upload.h"
+#include "scene/scene_upload.h"
 
 #include "glsl_mirror.h"
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "srbf/fit.h"
+#include "fit/fit.h"
 
 namespace hairshade {
 

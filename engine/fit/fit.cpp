@@ -1,6 +1,6 @@
 // SRBF fitting: texels of the downsampled map, weighted spherical k-means, NNLS amplitudes, Ceres
 // Levenberg-Marquardt over all parameters, and the radiance / diffuse / glossy error measures.
-#include "srbf/fit.h"
+#include "fit/fit.h"
 
 #include <algorithm>
 #include <array>
