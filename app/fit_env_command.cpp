@@ -14,6 +14,7 @@
 #include "image/env_map.h"
 #include "image/image.h"
 #include "input_error.h"
+#include "io/file_names.h"
 #include "io/atomic_file.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"
@@ -41,12 +42,6 @@ CLI::App* add_fit_env_command(CLI::App& app, FitEnvOptions& o) {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lower_extension(const std::string& path) {
-    std::string e = fs::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
 
 // The output's folder must exist and be writable, and the output must not be a folder: checked before the
 // fit, so that a bad destination costs nothing.

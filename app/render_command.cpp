@@ -12,6 +12,7 @@
 #include "gpu/gl_context.h"
 #include "image/image.h"
 #include "input_error.h"
+#include "io/file_names.h"
 #include "render/choose_lights.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
@@ -54,19 +55,6 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
 }
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-    size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string e = path.substr(dot);
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
-
-std::string directory_of(const std::string& path) {
-    size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? "." : path.substr(0, slash);
-}
 
 nlohmann::json scene_with_options(const RenderOptions& o) {
     nlohmann::json j = read_scene_file(o.scene.empty() ? default_scene_path() : o.scene);

@@ -29,6 +29,7 @@ target_link_libraries(hairshade_math PUBLIC hairshade_base nlohmann_json::nlohma
 # assets: images and environment maps (OpenImageIO), hair files and styles, density and transmittance.
 add_library(hairshade_assets STATIC
   io/atomic_file.cpp
+  io/file_names.cpp
   image/image.cpp
   image/env_map.cpp
   image/env_sampling.cpp

@@ -6,7 +6,7 @@
 // C_k(lambda', Phi) of seed §3.1, stored divided by the integral of the light's circular Gaussian, so
 // that each entry is a mean of |cos^k((Phi - phi)/2)| in [0, 1]. Axes: the light's azimuthal width
 // sigma' = kappa'^{-1/2}, as t = (2/pi) atan(sigma') in [0, 1]; and |Phi| in [0, pi]. Sizes chosen by
-// the measured interpolation error (tests/bench/table_study.cpp, README).
+// the measured interpolation error (tests/bench/table_study.cpp, docs/measurements.md).
 const int HS_CK_SIGMA_SIZE = 48;
 const int HS_CK_PHI_SIZE = 96;
 const int HS_CK_ORDERS = 7;

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "glsl_mirror.h"
+#include "constants.h"
 #include "image/env_map.h"
 #include "image/image.h"
 
@@ -16,7 +17,6 @@ namespace {
 
 using namespace hairshade;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSubsamples = 4; // per texel and axis, so that the disc edges are smooth
 
 // A round light with a soft edge: full radiance out to `radius_deg` from `centre`, falling smoothly to

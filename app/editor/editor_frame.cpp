@@ -7,20 +7,13 @@
 #include "false_colour.h"
 #include "image/image.h"
 #include "input_error.h"
+#include "io/file_names.h"
 #include "orbit_controls.h"
 #include "scene/scene_upload.h"
 
 namespace hairshade {
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-    size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string e = path.substr(dot);
-    for (char& c : e) c = char(std::tolower((unsigned char)c));
-    return e;
-}
 
 std::string thousands(size_t n) {
     std::string digits = std::to_string(n), out;

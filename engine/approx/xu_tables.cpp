@@ -9,6 +9,7 @@
 #include <boost/math/quadrature/gauss.hpp>
 
 #include "glsl_mirror.h"
+#include "constants.h"
 
 namespace hairshade {
 
@@ -16,7 +17,6 @@ namespace {
 
 using Gauss32 = boost::math::quadrature::gauss<double, 32>;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Integral of f over [a, b] by 32-point Gauss-Legendre.
 template <class F>

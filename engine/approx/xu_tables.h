@@ -2,7 +2,7 @@
 // (seed §3.3, §3.4), their direct (untabulated) values, and GL_LINEAR-style sampling for the CPU mirror.
 //
 // Resolutions (glsl/hs_tables.glsl) were chosen by the interpolation error measured at cell centres
-// against direct integration (tests/bench/table_study.cpp; the README has its table): C_k 48 x 96 x 7
+// against direct integration (tests/bench/table_study.cpp; docs/measurements.md has its table): C_k 48 x 96 x 7
 // (worst 2.6e-3 on means in [0, 1]) and K 48 x 64 (worst 1.0% for TT, 2.9% for TRT, of the lobe's
 // K_0, up to theta_d = 85 degrees).
 #pragma once
@@ -14,7 +14,7 @@
 namespace hairshade {
 
 struct XuTables {
-    // C_k means, texture layout: sigma fastest, then Phi, then k (a 3D texture of HS_CK_ORDERS layers).
+    // C_k means, texture layout: sigma fastest, then Phi, then k (a 2D array texture of HS_CK_ORDERS layers).
     std::vector<float> ck;
     // (K_0, K_2, K_4), eta fastest, then theta_d (2D RGB textures).
     std::vector<glm::vec3> k_tt;

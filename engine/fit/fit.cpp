@@ -13,12 +13,12 @@
 #include <glm/geometric.hpp>
 
 #include "input_error.h"
+#include "constants.h"
 
 namespace hairshade {
 namespace {
 
 using Vec3 = glm::dvec3;
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxLights = 128;
 constexpr double kMaxLambda = 4.0; // wider than this a light is nearly constant over the sphere
 // The optimisation runs in rounds over fixed sparse supports (the texels each light can reach). Within a
@@ -493,7 +493,7 @@ Supports round_supports(const FitProblem& p, const std::vector<RoundLight>& ligh
     return supports;
 }
 
-// Seed §2's environment light sum_j L_j G(w . xi_j; lambda_j), fitted by least squares weighted by solid angle:
+// seed §2's environment light sum_j L_j G(w . xi_j; lambda_j), fitted by least squares weighted by solid angle:
 // the three residuals sqrt(Omega) (background + sum_k L_k Gbar_k - map) of one texel over the lights of its
 // support, Gbar the texel mean of G; background holds the (frozen) contribution of the lights outside it.
 // Parameter blocks per light: s (2), t (1), a (3) of RoundLight. The quadrature follows the light's current

@@ -30,8 +30,8 @@ using LightTrialFn = std::function<void(const LightCountTrial&)>;
 
 // Chooses N for a map, the scene's fibre, an error budget and the fit's options, calling `trial` after
 // each N tried. render/choose_lights.h's light_count_by_rendering() is the one the program uses.
-using LightCountStep = std::function<LightCountChoice(const EnvironmentMap& map, const FiberParams& params,
-                                                      double budget, const SrbfFitOptions& fit_options,
-                                                      const LightTrialFn& trial)>;
+using LightCountStep =
+    std::function<LightCountChoice(const EnvironmentMap& map, const FiberParams& params, double budget,
+                                   const SrbfFitOptions& fit_options, const LightTrialFn& trial)>;
 
 } // namespace hairshade

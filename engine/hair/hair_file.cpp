@@ -16,6 +16,7 @@
 
 #include "input_error.h"
 #include "io/atomic_file.h"
+#include "io/file_names.h"
 
 namespace hairshade {
 
@@ -29,12 +30,6 @@ constexpr size_t kMaxPoints = std::numeric_limits<uint32_t>::max(); // StrandSet
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
     throw InputError("hair file " + path + ": " + problem);
-}
-
-std::string lower_extension(const std::string& path) {
-    std::string e = fs::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
 }
 
 std::vector<unsigned char> read_bytes(const std::string& path) {

@@ -11,11 +11,11 @@
 
 #include "glsl_mirror.h"
 #include "input_error.h"
+#include "constants.h"
 
 namespace hairshade {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string dimensions(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 

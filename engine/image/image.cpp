@@ -18,6 +18,7 @@
 
 #include "input_error.h"
 #include "io/atomic_file.h"
+#include "io/file_names.h"
 
 namespace hairshade {
 namespace {
@@ -76,13 +77,8 @@ ImageFileInfo file_info(const OIIO::ImageInput& input) {
 
 enum class FileKind { png, exr };
 
-std::string lowercase(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return text;
-}
-
 FileKind kind_from_extension(const std::string& path) {
-    const std::string extension = lowercase(fs::path(path).extension().string());
+    const std::string extension = lower_extension(path);
     if (extension == ".png") return FileKind::png;
     if (extension == ".exr") return FileKind::exr;
     fail_writing(path, "unsupported extension '" + fs::path(path).extension().string() +

@@ -7,12 +7,12 @@
 #include "glsl_mirror.h"
 #include "reference/adaptive_quadrature.h"
 #include "scattering/marschner.h"
+#include "constants.h"
 
 namespace hairshade {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Nested quadrature: theta in [-pi/2, pi/2] outside, phi over one period centred on phi_c inside.
 // inner(theta) returns the phi break points and the integrand in phi; the measure cos theta is the

@@ -42,8 +42,8 @@ double HairErrorProbe::error_with(const std::vector<SrbfLight>& lights) {
 }
 
 LightCountChoice choose_light_count(const EnvironmentMap& map, const FiberParams& params, double budget,
-                                    const SrbfFitOptions& fit_options,
-                                    const LightTrialFn& progress, int reference_directions) {
+                                    const SrbfFitOptions& fit_options, const LightTrialFn& progress,
+                                    int reference_directions) {
     HairErrorProbe probe(map, params, 96, reference_directions);
     LightCountChoice choice;
     for (int n = 1; n <= 128; n *= 2) {

@@ -31,8 +31,8 @@ private:
 // parameters) until the error is within `budget`. Fits go through the fit cache. Needs a current GL 4.3
 // context. `progress` gets a line per trial.
 LightCountChoice choose_light_count(const EnvironmentMap& map, const FiberParams& params, double budget,
-                                    const SrbfFitOptions& fit_options,
-                                    const LightTrialFn& progress = {}, int reference_directions = 6144);
+                                    const SrbfFitOptions& fit_options, const LightTrialFn& progress = {},
+                                    int reference_directions = 6144);
 
 // choose_light_count as the step build_scene takes for lights.count "auto" (scene/scene.h); the GL context
 // must be current on the thread that builds the scene.

@@ -6,6 +6,7 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/special_functions/legendre.hpp>
 
+#include "constants.h"
 #include "glsl_mirror.h"
 
 namespace hairshade {
@@ -30,8 +31,7 @@ double circular_gaussian_integral(double lambda) { return sl::hs_gc_integral(sl:
 double circular_gaussian_integral_narrow(double lambda) { return sl::hs_gc_integral_narrow(float(lambda)); }
 
 double sphere_volume(int m) {
-    const double pi = 3.14159265358979323846;
-    return 2.0 * std::pow(pi, 0.5 * (m + 1)) / std::tgamma(0.5 * (m + 1));
+    return 2.0 * std::pow(kPi, 0.5 * (m + 1)) / std::tgamma(0.5 * (m + 1));
 }
 
 double harmonic_dimension(int m, int l) {

@@ -1,4 +1,4 @@
-// Measures the interpolation error of Xu's tables at several resolutions, to choose them (README).
+// Measures the interpolation error of Xu's tables at several resolutions, to choose them (docs/measurements.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "approx/xu_tables.h"
+#include "constants.h"
 #include "glsl_mirror.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using hairshade::kPi;
 
 // Worst error at cell centres of bilinear interpolation between direct values on an nx x ny grid over
 // [0, 1]^2 (in the table's own axes), relative to scale(x, y).
@@ -54,7 +55,7 @@ int main() {
                                         [](double, double) { return 1.0; }));
             std::printf("| %d | %d | %.2e |\n", ns, np, worst);
         }
-    // the K tables' eta axis; theta_d up to 85 degrees (beyond, K drops to 0 within a cell: README)
+    // the K tables' eta axis; theta_d up to 85 degrees (beyond, K drops to 0 within a cell: docs/measurements.md)
     const double eta_min = hairshade::sl::HS_K_ETA_MIN, eta_max = hairshade::sl::HS_K_ETA_MAX;
     const double theta_max = 85.0 * kPi / 180.0;
     std::printf("\nK^TT and K^TRT (eta %.2f..%.2f, theta_d 0..85 deg on this study's grid): worst error relative "

@@ -151,8 +151,8 @@ TEST_F(Shadows, TransmittanceViewShowsValuesInZeroToOne) {
 
 // The effective transmittance exp(-sigma tau~) of a cone-averaged depth is the approximation, and where
 // it fails is tested on purpose: for narrow lights xu with shadowing stays as close to the reference (a
-// thin-ray transmittance per direction) as without it; for wide lights exp of a mean depth is brighter
-// than the mean of exp (Jensen), and the gap grows. Measured (64 x 48, 6,144 directions; the test uses
+// thin-ray transmittance per direction) as without it; for wide lights the gap grows (exp of a mean depth
+// is darker than the mean of exp, by Jensen, yet xu comes out brighter: the cause is not yet measured). Measured (64 x 48, 6,144 directions; the test uses
 // 1,536 for time), relative L1
 // without / with shadowing: lambda 0.05: 0.054 / 0.067; 0.15: 0.050 / 0.063; 0.4: 0.035 / 0.106; the
 // studio set of 5 (up to lambda 1.4): 0.032 / 0.191, xu 8% brighter in the mean.

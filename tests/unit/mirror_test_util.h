@@ -6,10 +6,10 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include "glsl_mirror.h"
+#include "constants.h"
 
 namespace hairshade::test {
 
-constexpr double kPi = 3.14159265358979323846;
 inline double deg(double d) { return d * kPi / 180.0; }
 
 // Adaptive Gauss-Kronrod integral of a scalar function, tight tolerance.

@@ -11,7 +11,6 @@ namespace hairshade {
 namespace {
 
 using test::integrate;
-using test::kPi;
 
 double gc_numeric(double lambda) {
     return integrate([&](double x) { return std::exp(2.0 * (std::cos(x) - 1.0) / (lambda * lambda)); }, -kPi, kPi);
@@ -29,7 +28,7 @@ double narrow_gap(double lambda) {
     return circular_gaussian_integral(lambda) / circular_gaussian_integral_narrow(lambda) - 1.0;
 }
 
-// Where the two part (measured; the README states these numbers): the narrow form is within 1% up to
+// Where the two part (measured; docs/measurements.md states these numbers): the narrow form is within 1% up to
 // lambda = 0.39, 5% up to 0.79, 10% up to 1.03; the gap peaks near 17% at lambda ~ 1.5.
 TEST(Circular, NarrowFormPartsFromExactWhereMeasured) {
     auto crossing = [](double gap) {

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "constants.h"
 #include "glsl_mirror.h"
 #include "hair/procedural.h"
 #include "input_error.h"
@@ -53,12 +54,12 @@ TEST(Environment, CubeDirectionsCoverTheSphereOnce) {
         mean += glm::dvec3(e.direction) * double(e.radiance_solid_angle.x);
         EXPECT_NEAR(glm::length(e.direction), 1.0f, 1e-6f);
     }
-    EXPECT_NEAR(total, 4.0 * M_PI, 1e-4); // solid angles are exact
+    EXPECT_NEAR(total, kFourPi, 1e-4); // solid angles are exact
     EXPECT_LT(glm::length(mean), 1e-4);
     // a constant environment of radiance 1 gives E = pi on a plane: the cosine-weighted sum
     double irradiance = 0.0;
     for (const EnvDirection& e : d) irradiance += std::max(0.0f, e.direction.y) * e.radiance_solid_angle.x;
-    EXPECT_NEAR(irradiance, M_PI, 2e-3);
+    EXPECT_NEAR(irradiance, kPi, 2e-3);
     EXPECT_THROW(cube_directions([](const glm::vec3&) { return glm::vec3(1.0f); }, 3), InputError);
 }
 

@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include "image/env_map.h"
+#include "constants.h"
 #include "image/image.h"
 #include "input_error.h"
 #include "srbf/srbf_lights.h"
@@ -27,8 +28,6 @@ namespace hairshade {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kFourPi = 4.0 * 3.14159265358979323846;
 
 std::string input_error_of(const std::function<void()>& f) {
     try {

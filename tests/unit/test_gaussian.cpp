@@ -9,7 +9,6 @@ namespace hairshade {
 namespace {
 
 using test::integrate;
-using test::kPi;
 
 TEST(Gaussian, UnitAreaWithStandardDeviationLambdaOverSqrt2) {
     double area = integrate([](double x) { return sl::hs_gu(float(x), 0.3f, 0.2f); }, -3.0, 3.0);

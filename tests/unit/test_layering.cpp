@@ -72,6 +72,7 @@ std::set<std::string> reachable(const TargetGraph& g, const std::string& t) {
 // The files directly under engine/ belong to a layer by what they hold.
 const std::map<std::string, std::string> kTopLevelHeaders = {
     {"input_error.h", "base"}, // the error type of every layer
+    {"constants.h", "base"},   // kPi and its multiples
     {"glsl_mirror.h", "math"}, // glsl/'s math compiled as C++
     {"lobes.h", "math"},
 };

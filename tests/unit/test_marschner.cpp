@@ -12,7 +12,6 @@ namespace {
 
 using test::deg;
 using test::integrate;
-using test::kPi;
 
 TEST(Oracle, BravaisEtaPrime) {
     const double theta_d[] = {0, 30, 45, 60, 75};

@@ -13,7 +13,6 @@ namespace hairshade {
 namespace {
 
 using test::deg;
-using test::kPi;
 
 // How we know the reference is converged to 1e-4 relative: for lights from lambda = 0.05 to 2 and
 // viewers across the sphere, each lobe at the default tolerance (1e-5) matches a run at 1e-7 to 1e-4 of

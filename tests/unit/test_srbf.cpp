@@ -13,8 +13,6 @@
 namespace hairshade {
 namespace {
 
-using test::kPi;
-
 // Integral over the sphere of f by nested adaptive quadrature in (theta, phi), break points at the lights.
 template <class F>
 double sphere_integral(F f, std::vector<double> theta_breaks) {

@@ -18,7 +18,6 @@ namespace {
 
 using test::deg;
 using test::integrate;
-using test::kPi;
 
 // seed §3: the light factorises exactly, G = g^c(theta_i; theta_j, lambda) g^c(phi_i; phi_j, lambda'),
 // lambda' = lambda / sqrt(cos theta_i cos theta_j).

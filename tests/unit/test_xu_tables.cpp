@@ -12,7 +12,6 @@ namespace hairshade {
 namespace {
 
 using test::integrate;
-using test::kPi;
 
 TEST(XuTables, CkAtNodesIsExactAndDirectMatchesQuadrature) {
     const XuTables& t = xu_tables();
