@@ -57,8 +57,10 @@ void add_edit_options(CLI::App& cmd, EditOptions& o) {
            "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.3 on a software GL such as "
            "llvmpipe, where a frame of the default scene then takes about 1.3 s; 1 on a GPU)")
         ->check(CLI::Range(0.05f, 1.0f));
-    cmd.add_option("--size", o.size, "window size WIDTHxHEIGHT");
-    cmd.add_option("--set", o.overrides, "override as `render --set` (eta=1.6, lights.count=8, ...); repeatable")
+    cmd.add_option("--size", o.size, "window size WIDTHxHEIGHT, 64x48 .. 8192x8192 (default " + o.size + ")");
+    cmd.add_option("--set", o.overrides,
+                   "override as `render --set` (eta=1.6, lights.count=8, ...; `hairshade params` and `hairshade "
+                   "settings` list the keys); repeatable")
         ->take_all();
 }
 

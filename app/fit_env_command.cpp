@@ -30,9 +30,12 @@ CLI::App* add_fit_env_command(CLI::App& app, FitEnvOptions& o) {
         ->required();
     cmd->add_option("--preview", o.preview,
                     "also write the fitted lights as an equirectangular .exr the size of the map");
-    cmd->add_option("--seed", o.seed, "seed of the k-means++ initialisation (the same seed gives the same lights)");
+    cmd->add_option("--seed", o.seed,
+                    "seed of the k-means++ initialisation (the same seed gives the same lights; default " +
+                        std::to_string(o.seed) + ")");
     cmd->add_flag("--repair", o.repair,
-                  "set NaN, infinite and negative texels to 0 (with a warning) instead of refusing the map");
+                  "set NaN, infinite and negative texels to 0 (with a warning) instead of refusing the map (texels "
+                  "barely below 0, from compression, are set to 0 with a warning either way); a scene's lights.repair");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
     return cmd;
 }
@@ -117,10 +120,9 @@ int run_fit_env(const FitEnvOptions& o) {
     j["fit"] = fit_record(o, map, fo, fit);
     write_file_atomically(o.out, j.dump(2) + "\n", "--out");
 
-    std::printf("fitted %d SRBF lights to %s (%dx%d) in %.2f s, %d iterations: radiance rel. L2 %.4f (%.4f at the "
-                "fitting resolution), diffuse %.4f, glossy %.4f\n",
-                o.lights, o.in.c_str(), map.radiance.width, map.radiance.height, fit.seconds, fit.iterations,
-                fit.radiance_rel_l2, fit.fit_radiance_rel_l2, fit.diffuse_rel_error, fit.glossy_rel_error);
+    std::printf("fitted %d SRBF lights to %s (%dx%d) in %.2f s, %d iterations: %s\n", o.lights, o.in.c_str(),
+                map.radiance.width, map.radiance.height, fit.seconds, fit.iterations,
+                fit_error_summary(fit, true).c_str());
     std::printf("wrote %s%s%s\n", o.out.c_str(), o.preview.empty() ? "" : " and ", o.preview.c_str());
     return 0;
 }

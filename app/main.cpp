@@ -8,6 +8,9 @@
 #include "eval_command.h"
 #include "fit_env_command.h"
 #include "input_error.h"
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/self_shadowing.h"
 #include "render_command.h"
 #include "scattering/fiber_params.h"
 
@@ -29,6 +32,31 @@ int list_params() {
     return 0;
 }
 
+// One line a key of a settings table: key, type, default (the struct's own), valid values, meaning.
+template <class S>
+void print_settings(const char* section, const std::vector<hairshade::SettingSpec<S>>& specs) {
+    const S defaults{};
+    for (const hairshade::SettingSpec<S>& s : specs) {
+        std::string valid = s.range.text(s.unit);
+        if (auto c = std::get_if<hairshade::ChoiceField<S>>(&s.field)) valid = hairshade::choice_names(*c);
+        if (std::holds_alternative<bool S::*>(s.field)) valid = "true, false";
+        std::printf("%-28s %-6s %-9s %-27s %s\n", (std::string(section) + "." + s.key).c_str(),
+                    hairshade::setting_type_name(s), hairshade::setting_value_text(s, defaults).c_str(), valid.c_str(),
+                    s.meaning);
+    }
+}
+
+int list_settings() {
+    std::cout << "The scene's render, camera and shadows keys: set them in a scene file's objects or with --set "
+                 "KEY=VALUE (render, edit).\nThe default is a scene's without the key; data/scenes/default.json, "
+                 "which render and edit use without --scene, sets some.\n\n";
+    std::cout << "key                          type   default   valid                       meaning\n";
+    print_settings("render", hairshade::render_settings_spec());
+    print_settings("camera", hairshade::camera_settings_spec());
+    print_settings("shadows", hairshade::shadow_settings_spec());
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +73,9 @@ int main(int argc, char** argv) {
     eval->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
 
     CLI::App* params = app.add_subcommand("params", "List the scattering parameters, defaults and ranges");
+    CLI::App* settings = app.add_subcommand(
+        "settings", "List the scene's render, camera and shadows keys (what --set takes besides the parameters): type, "
+                    "default, valid values and meaning");
 
     hairshade::RenderOptions render_options;
     CLI::App* render = hairshade::add_render_command(app, render_options);
@@ -72,6 +103,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (*params) return list_params();
+        if (*settings) return list_settings();
         if (*render) return hairshade::run_render(render_options);
         if (*fit_env) return hairshade::run_fit_env(fit_env_options);
         return hairshade::run_edit(edit_options); // `edit`, or no subcommand

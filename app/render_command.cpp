@@ -19,6 +19,29 @@
 
 namespace hairshade {
 
+namespace {
+
+const SettingSpec<RenderSettings>& render_key(const char* key) { return *find_setting(render_settings_spec(), key); }
+
+// The names of a choice render key ("xu", "reference").
+std::vector<std::string> choices_of(const char* key) {
+    const auto& choice = std::get<ChoiceField<RenderSettings>>(render_key(key).field);
+    std::vector<std::string> names;
+    for (int i = 0; i < choice.count; ++i) names.push_back(choice.name(i));
+    return names;
+}
+
+// "--width" and "--height": a render key's range, checked by CLI11 before the scene is read.
+void add_size_option(CLI::App* cmd, const char* flag, int& value, const char* key) {
+    const SettingSpec<RenderSettings>& spec = render_key(key);
+    cmd->add_option(flag, value,
+                    std::string(spec.meaning) + " in pixels, " + spec.range.text("") + " (render." + key +
+                        "; the scene's when not given)")
+        ->check(CLI::Range(int(spec.range.min), int(spec.range.max)));
+}
+
+} // namespace
+
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd =
         app.add_subcommand("render", "Render a scene headless to PNG (tone-mapped 8-bit sRGB) or EXR (linear float)");
@@ -28,21 +51,30 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
         "hair: a file (.hair, Cem Yuksel's; .data, USC-HairSalon's) or procedural:STYLE, STYLE one of head, "
         "straight, wavy, curly, sheet (the scene's other hair.procedural keys kept)");
     cmd->add_option("--env", o.env,
-                    "lights file (JSON list of Gaussian SRBFs: {\"srbf\": [{\"xi\", \"lambda\", \"L\"}]})");
-    cmd->add_option("--lights", o.lights, "number of SRBF lights of the studio preset (1 .. 128)")
+                    "the lights: an environment map (.exr or .hdr, latitude-longitude 2:1; lights.env), fitted with "
+                    "lights.count SRBF lights through the fit cache; or a lights file (.json, as fit-env writes: "
+                    "{\"srbf\": [{\"xi\", \"lambda\", \"L\"}]}; lights.file)");
+    cmd->add_option("--lights", o.lights,
+                    "number of SRBF lights (lights.count), 1 .. 128: those fitted to the scene's environment map, or "
+                    "of the studio preset; not for a lights file")
         ->check(CLI::Range(1, 128));
+    const std::vector<std::string> methods = choices_of("method");
     cmd->add_option("--method", o.method,
-                    "shading method: xu (default) or reference (exact model over the environment's directions)")
-        ->check(CLI::IsMember({"xu", "reference"}));
-    cmd->add_option("--width", o.width, "image width in pixels")->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", o.height, "image height in pixels")->check(CLI::Range(1, 16384));
+                    "shading method, one of " + CLI::detail::join(methods, ", ") +
+                        " (render.method; the scene's when not given, " +
+                        setting_value_text(render_key("method"), RenderSettings{}) + " by default). " +
+                        render_key("method").meaning)
+        ->check(CLI::IsMember(methods));
+    add_size_option(cmd, "--width", o.width, "width");
+    add_size_option(cmd, "--height", o.height, "height");
     cmd->add_option("--backend", o.backend,
                     "GL context: auto (EGL, then OSMesa; never a window), egl, osmesa, or glfw (a hidden window; needs "
                     "a display)")
         ->check(CLI::IsMember({"auto", "egl", "osmesa", "glfw"}));
     cmd->add_option("--set", o.overrides,
-                    "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2) or a scene key (render.exposure=1, "
-                    "camera.yaw_deg=40); repeatable")
+                    "override: a parameter (eta=1.6, sigma_a=0.3,0.5,1.2; `hairshade params` lists them) or a scene "
+                    "key (render.exposure=1, camera.yaw_deg=40, lights.count=8; `hairshade settings` lists the "
+                    "render, camera and shadows keys); repeatable; applied after the options above")
         ->take_all();
     cmd->add_option("--out", o.out, "output image, .png or .exr (written atomically)")->required();
     cmd->add_flag(

@@ -29,6 +29,10 @@ add_library(hairshade_engine STATIC
   render/scene_upload.cpp
   render/choose_lights.cpp
   render/self_shadowing.cpp
+  render/setting_spec.cpp
+  render/render_settings.cpp
+  render/shadow_options.cpp
+  scene/settings_json.cpp
   scene/scene.cpp
 )
 target_include_directories(hairshade_engine PUBLIC

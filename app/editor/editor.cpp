@@ -9,6 +9,7 @@
 #include "presets.h"
 #include "render/scene_upload.h"
 #include "scene/params_json.h"
+#include "scene/settings_json.h"
 #include "scene_parts.h"
 
 namespace hairshade {
@@ -37,16 +38,6 @@ DebugView parse_debug_view(const std::string& name) {
         if (name == debug_view_name(v)) return v;
     throw InputError("unknown view '" + name + "' (known: shaded, R, TT, TRT, transmittance, error)");
 }
-
-namespace {
-
-const char* tone_curve_name(int curve) {
-    for (const char* name : {"clamp", "reinhard", "aces"})
-        if (parse_tone_curve(name) == curve) return name;
-    return "aces";
-}
-
-} // namespace
 
 Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale)
     : json_(std::move(scene_json)), base_dir_(std::move(base_dir)) {
@@ -99,7 +90,7 @@ void Editor::mark_dirty(bool edit) {
 
 void Editor::edit_appearance(const Appearance& a) {
     validate(a.params);
-    if (!(std::abs(a.exposure) <= 30.0f)) throw InputError("exposure must be within -30 .. 30 stops");
+    check_setting(render_settings_spec(), "exposure", "render", a.exposure);
     for (int k = 0; k < 3; ++k)
         if (!(a.lobe_gains[k] >= 0.0f && a.lobe_gains[k] <= 100.0f))
             throw InputError("lobe gains must be within 0 .. 100");
@@ -157,32 +148,14 @@ void Editor::apply_appearance_to_renderer() {
 nlohmann::json Editor::json_now() const {
     nlohmann::json j = json_;
     j["params"] = params_to_json(live_.params);
-    nlohmann::json& r = j["render"];
-    if (!r.is_object()) r = nlohmann::json::object();
-    r["exposure"] = live_.exposure;
-    r["lobe_gains"] = {live_.lobe_gains.x, live_.lobe_gains.y, live_.lobe_gains.z};
-    r["method"] = method_name(settings_.method);
-    r["samples"] = settings_.samples;
-    r["max_shades"] = settings_.max_shades;
-    r["quadrature_intervals"] = settings_.quadrature_intervals;
-    r["tone_curve"] = tone_curve_name(settings_.tone_curve);
-    r["background"] = settings_.background;
-    r["width_scale"] = settings_.width_scale;
-    r["reference_directions"] = settings_.reference_directions;
-    r["view"] = view_ == DebugView::Transmittance ? "transmittance" : "shaded";
-    nlohmann::json& sh = j["shadows"];
-    if (!sh.is_object()) sh = nlohmann::json::object();
-    sh["enabled"] = shadows_.enabled;
-    sh["extinction"] = shadows_.extinction;
-    nlohmann::json& c = j["camera"];
-    c = nlohmann::json::object();
-    c["yaw_deg"] = camera_.yaw_deg;
-    c["pitch_deg"] = camera_.pitch_deg;
-    c["distance"] = camera_.distance;
-    c["target"] = {camera_.target.x, camera_.target.y, camera_.target.z};
-    c["fov_deg"] = camera_.fov_deg;
-    c["orthographic"] = camera_.orthographic;
-    c["ortho_height"] = camera_.ortho_height;
+    RenderSettings r = settings_;
+    r.exposure = live_.exposure;
+    r.lobe_gains = live_.lobe_gains;
+    r.view = view_ == DebugView::Transmittance ? RenderView::Transmittance : RenderView::Shaded;
+    settings_to_json(r, render_settings_spec(), j["render"]);
+    settings_to_json(shadows_, shadow_settings_spec(), j["shadows"]);
+    j["camera"] = nlohmann::json::object(); // placed where it is now: no framing
+    settings_to_json(camera_, camera_settings_spec(), j["camera"]);
     if (scene_.environment && j["lights"].is_object()) j["lights"]["rotation_deg"] = rotation_deg_;
     return j;
 }
@@ -276,13 +249,7 @@ void Editor::set_view(DebugView v) {
 }
 
 void Editor::settings_changed() {
-    if (settings_.samples < 1 || settings_.samples > 32) throw InputError("samples must be 1 .. 32");
-    if (settings_.max_shades < 1 || settings_.max_shades > 32) throw InputError("shades must be 1 .. 32");
-    if (settings_.quadrature_intervals < 2 || settings_.quadrature_intervals > 8) throw InputError("m must be 2 .. 8");
-    if (settings_.reference_directions < 6 || settings_.reference_directions > 1572864)
-        throw InputError("reference directions must be 6 .. 1572864");
-    if (!(settings_.width_scale > 0.0f && settings_.width_scale <= 100.0f))
-        throw InputError("width scale must be in (0, 100]");
+    validate(frame_settings(settings_.width, settings_.height)); // the settings as the next frame has them
     mark_dirty();
 }
 

@@ -16,7 +16,6 @@ namespace {
 
 const char* kStyles[] = {"head", "straight", "wavy", "curly", "sheet"};
 const char* kViews[] = {"shaded", "R", "TT", "TRT", "transmittance", "error"};
-const char* kToneCurves[] = {"clamp", "reinhard", "aces"};
 
 // What a colour of absorption looks like: light through one fibre diameter (2 radii), sRGB-encoded roughly.
 ImVec4 swatch_of(const std::array<double, 3>& sigma_a) {
@@ -35,6 +34,38 @@ void help_marker(const char* text) {
         ImGui::PopTextWrapPos();
         ImGui::EndTooltip();
     }
+}
+
+// The editor's slider range of a settings key (its table's slider_min .. slider_max).
+template <class S>
+const SettingSpec<S>& slider_spec(const std::vector<SettingSpec<S>>& specs, const char* key) {
+    const SettingSpec<S>* spec = find_setting(specs, key);
+    if (!spec || spec->slider_min >= spec->slider_max) throw std::logic_error(std::string("no slider for ") + key);
+    return *spec;
+}
+
+bool int_slider(const char* label, RenderSettings& s, const char* key) {
+    const SettingSpec<RenderSettings>& spec = slider_spec(render_settings_spec(), key);
+    return ImGui::SliderInt(label, &(s.*std::get<int RenderSettings::*>(spec.field)), int(spec.slider_min),
+                            int(spec.slider_max));
+}
+
+template <class S>
+bool float_slider(const char* label, float& v, const std::vector<SettingSpec<S>>& specs, const char* key,
+                  const char* format, ImGuiSliderFlags flags = 0) {
+    const SettingSpec<S>& spec = slider_spec(specs, key);
+    return ImGui::SliderFloat(label, &v, float(spec.slider_min), float(spec.slider_max), format, flags);
+}
+
+// A combo of a choice setting's names.
+bool choice_combo(const char* label, RenderSettings& s, const char* key) {
+    const auto& choice = std::get<ChoiceField<RenderSettings>>(find_setting(render_settings_spec(), key)->field);
+    const char* names[8];
+    int count = std::min(choice.count, 8), value = choice.get(s);
+    for (int i = 0; i < count; ++i) names[i] = choice.name(i);
+    if (!ImGui::Combo(label, &value, names, count)) return false;
+    choice.set(s, value);
+    return true;
 }
 
 } // namespace
@@ -164,7 +195,7 @@ void Panel::lobes_and_views_section() {
         ImGui::SameLine(70.0f);
         float gain = editor_.appearance().lobe_gains[k];
         ImGui::SetNextItemWidth(-150.0f);
-        if (ImGui::SliderFloat("gain", &gain, 0.0f, 4.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp))
+        if (float_slider("gain", gain, render_settings_spec(), "lobe_gains", "%.2f", ImGuiSliderFlags_AlwaysClamp))
             edit([&](Appearance& a) { a.lobe_gains[k] = gain; });
         ImGui::PopID();
     }
@@ -208,18 +239,17 @@ void Panel::rendering_section() {
     help_marker(
         "the hair is rendered at this fraction of the viewport's pixels (half of it while the camera is dragged)");
     float exposure = editor_.appearance().exposure;
-    if (ImGui::SliderFloat("exposure", &exposure, -6.0f, 6.0f, "%.2f stops"))
+    if (float_slider("exposure", exposure, render_settings_spec(), "exposure", "%.2f stops"))
         edit([&](Appearance& a) { a.exposure = exposure; });
     bool changed = false;
-    int tone = std::clamp(s.tone_curve, 0, 2);
-    if (ImGui::Combo("tone curve", &tone, kToneCurves, 3)) s.tone_curve = tone, changed = true;
-    changed |= ImGui::SliderInt("MSAA samples", &s.samples, 1, 8);
-    changed |= ImGui::SliderInt("shades a pixel", &s.max_shades, 1, 8);
+    changed |= choice_combo("tone curve", s, "tone_curve");
+    changed |= int_slider("MSAA samples", s, "samples");
+    changed |= int_slider("shades a pixel", s, "max_shades");
     help_marker("distinct strands shaded a pixel (render.max_shades): 1 is about 3x faster on llvmpipe");
-    changed |= ImGui::SliderInt("quadrature m", &s.quadrature_intervals, 2, 8);
+    changed |= int_slider("quadrature m", s, "quadrature_intervals");
     changed |= ImGui::Checkbox("background", &s.background);
-    changed |= ImGui::SliderFloat("ribbon width", &s.width_scale, 0.25f, 4.0f, "%.2f");
-    changed |= ImGui::SliderInt("reference directions", &s.reference_directions, 96, 24576);
+    changed |= float_slider("ribbon width", s.width_scale, render_settings_spec(), "width_scale", "%.2f");
+    changed |= int_slider("reference directions", s, "reference_directions");
     if (changed) guarded([&] { editor_.settings_changed(); });
 }
 
@@ -254,7 +284,7 @@ void Panel::lights_section(std::vector<PanelCommand>& commands) {
         "the effective transmittance of each light through the hair's density (Ren et al. 2010): computed in the "
         "background when the hair or the lights change, never on a parameter edit");
     float extinction = editor_.shadows().extinction;
-    ImGui::SliderFloat("extinction", &extinction, 0.0f, 4.0f, "%.2f");
+    float_slider("extinction", extinction, shadow_settings_spec(), "extinction", "%.2f");
     if (ImGui::IsItemDeactivatedAfterEdit()) guarded([&] { editor_.set_shadow_extinction(extinction); });
 }
 

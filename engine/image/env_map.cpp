@@ -164,7 +164,8 @@ void check_texel_values(EnvironmentMap& map, RepairPolicy policy) {
     if (scan.bad() > 0 && !repair)
         throw InputError(name_of(map) + ": " + bad_texel_counts(scan) + " (of " + std::to_string(texels) +
                          "; negative: below -" + general(tolerance) + ", " + percent_of_mean(mean) +
-                         "); repairing sets them to 0 (RepairPolicy::Repair)");
+                         "); to set them to 0 instead, give fit-env --repair, or a scene lights.repair: true "
+                         "(--set lights.repair=true)");
     map.radiance = std::move(checked);
     if (scan.bad() > 0) map.warnings.push_back(name_of(map) + ": repaired " + bad_texel_counts(scan) + " (set to 0)");
     if (scan.slightly_negative > 0)

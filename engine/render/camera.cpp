@@ -1,4 +1,4 @@
-// Camera matrices and framing of a hair's bounds.
+// Camera matrices, framing of a hair's bounds, and the camera keys' table.
 #include "render/camera.h"
 
 #include <algorithm>
@@ -30,6 +30,25 @@ glm::mat4 Camera::projection(float aspect) const {
     }
     return glm::perspective(glm::radians(fov_deg), aspect, near_plane, far_plane);
 }
+
+const std::vector<SettingSpec<Camera>>& camera_settings_spec() {
+    using C = Camera;
+    static const std::vector<SettingSpec<C>> specs = {
+        {"yaw_deg", &C::yaw_deg, any_value(), "deg", "orbit: about +y; 0 looks along -z from +z"},
+        {"pitch_deg", &C::pitch_deg, closed(-89, 89), "deg", "orbit: up from the horizontal"},
+        {"distance", &C::distance, above(0), "world units",
+         "orbit: eye to target (without distance, eye and ortho_height the camera frames the hair)"},
+        {"target", &C::target, any_value(), "world units", "the point looked at (framing sets it)"},
+        {"eye", optional_vec3_field<&C::eye>(), any_value(), "world units",
+         "look from here at target instead of the orbit"},
+        {"fov_deg", &C::fov_deg, open(1, 170), "deg", "vertical field of view (perspective)"},
+        {"orthographic", &C::orthographic, any_value(), "", "an orthographic projection instead of perspective"},
+        {"ortho_height", &C::ortho_height, above(0), "world units", "orthographic: the height the image spans"},
+    };
+    return specs;
+}
+
+void validate(const Camera& c) { check_ranges(c, camera_settings_spec(), "camera"); }
 
 void frame_bounds(Camera& c, const Bounds& b, float aspect) {
     c.target = b.center();

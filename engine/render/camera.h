@@ -1,10 +1,12 @@
 // The camera: an orbit about a target (or an explicit eye), perspective or orthographic, and framing.
 #pragma once
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "hair/strands.h"
+#include "render/setting_spec.h"
 
 namespace hairshade {
 
@@ -25,6 +27,13 @@ struct Camera {
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
 };
+
+// The scene's camera keys (camera.*): every member but the near and far planes, which framing sets. A scene
+// without distance, eye and ortho_height frames the hair (frame_bounds); target and eye are vec3s.
+const std::vector<SettingSpec<Camera>>& camera_settings_spec();
+
+// Throws InputError naming the first camera key out of its range ("camera.pitch_deg must be -89 .. 89 deg").
+void validate(const Camera& c);
 
 // Points the camera at the bounds' centre and sets distance (or ortho_height) so that the bounding
 // sphere fits the view with a small margin, and near/far planes around it. Keeps yaw, pitch, fov.

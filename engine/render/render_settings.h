@@ -2,8 +2,11 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "render/setting_spec.h"
 
 namespace hairshade {
 
@@ -22,7 +25,15 @@ enum class RenderView { Shaded, Transmittance };
 RenderView parse_view(const std::string& name); // "shaded" | "transmittance"
 const char* view_name(RenderView v);
 
-int parse_tone_curve(const std::string& name); // "clamp" | "reinhard" | "aces" -> HS_TONEMAP_*
+// The display pass's tone curve. Its values are the shader's HS_TONEMAP_* (glsl/hs_display.glsl; checked in
+// render_settings.cpp), so that the renderer hands the setting to its int uniform as it is: an enum in a
+// struct (ToneCurve::Aces, converting to int) rather than an enum class until the renderer converts there.
+struct ToneCurve {
+    enum Value : int { Clamp = 0, Reinhard = 1, Aces = 2 };
+};
+const char* tone_curve_name(ToneCurve::Value c);                 // "clamp" | "reinhard" | "aces"
+ToneCurve::Value parse_tone_curve_name(const std::string& name); // InputError otherwise
+int parse_tone_curve(const std::string& name); // the renderer's (hair_renderer.cpp): the name's HS_TONEMAP_*
 
 struct RenderSettings {
     int width = 256;
@@ -34,9 +45,9 @@ struct RenderSettings {
     int reference_chunk = 384;       // directions per reference pass at most (progress is shown per pass)
     bool background = true;          // the environment behind the hair
     float exposure = 0.0f;           // stops
-    int tone_curve = 2;              // HS_TONEMAP_ACES
-    glm::vec3 lobe_gains{1.0f};      // R, TT, TRT
-    float width_scale = 1.0f;        // ribbon width / fibre diameter
+    ToneCurve::Value tone_curve = ToneCurve::Aces;
+    glm::vec3 lobe_gains{1.0f}; // R, TT, TRT
+    float width_scale = 1.0f;   // ribbon width / fibre diameter
     ShadingPath path = ShadingPath::Deferred;
     int max_shades = 4;        // deferred: distinct strands shaded a pixel (1 .. samples); 1 shades once a pixel
     bool depth_prepass = true; // forward path only (the deferred path's visibility pass is its pre-pass)
@@ -50,6 +61,15 @@ struct RenderSettings {
     RenderView view = RenderView::Shaded;
     bool time_passes = false; // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
+
+// The scene's render keys (render.*): every RenderSettings member but pass_items, shadows (shadows.enabled
+// sets it) and time_passes, which no scene sets.
+const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
+
+// Throws InputError naming the first render key out of its range ("render.samples must be 1 .. 32 (got
+// 0)"), or a combination the renderer cannot draw: the transmittance view without shadows, the reference
+// method on the forward path without the depth pre-pass.
+void validate(const RenderSettings& s);
 
 // Called after each reference pass with (directions done, directions in all).
 using ProgressFn = std::function<void(int, int)>;

@@ -10,6 +10,7 @@
 #include "hair/strands.h"
 #include "hair/transmittance.h"
 #include "render/environment.h"
+#include "render/setting_spec.h"
 
 namespace hairshade {
 
@@ -19,6 +20,13 @@ struct ShadowOptions {
     float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau), >= 0
     int resolution = 0;                          // density voxels along the hair's longest side; 0: auto
 };
+
+// The scene's shadows keys (shadows.*), one for each member.
+const std::vector<SettingSpec<ShadowOptions>>& shadow_settings_spec();
+
+// Throws InputError naming the first shadows key out of its range ("shadows.resolution must be 0 (auto) or
+// 8 .. 512 (got 4)").
+void validate(const ShadowOptions& o);
 
 class SelfShadowing {
 public:

@@ -16,11 +16,13 @@ FiberParams params_from_json(const nlohmann::json& obj, const std::string& where
             values.push_back(value.get<double>());
         } else if (value.is_array() && !spec->field) {
             for (const auto& v : value) {
-                if (!v.is_number()) throw InputError(where + "." + key + ": expected numbers");
+                if (!v.is_number())
+                    throw InputError(where + "." + key + ": expected numbers (got " + value.dump() + ")");
                 values.push_back(v.get<double>());
             }
         } else {
-            throw InputError(where + "." + key + ": expected " + (spec->field ? "a number" : "a number or [r, g, b]"));
+            throw InputError(where + "." + key + ": expected " + (spec->field ? "a number" : "a number or [r, g, b]") +
+                             " (got " + value.dump() + ")");
         }
         try {
             set_param(p, key, values);

@@ -12,6 +12,7 @@
 #include "hair/hair_file.h"
 #include "input_error.h"
 #include "scene/params_json.h"
+#include "scene/settings_json.h"
 #include "render/choose_lights.h"
 #include "srbf/fit_cache.h"
 
@@ -22,32 +23,14 @@ namespace {
 using json = nlohmann::json;
 
 const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render", "shadows"};
-const std::set<std::string> kShadowKeys = {"enabled", "extinction", "resolution"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
 const std::set<std::string> kLightKeys = {"preset",       "count", "file",      "srbf",   "env",
                                           "rotation_deg", "seed",  "fit_width", "repair", "budget"};
-const std::set<std::string> kCameraKeys = {"yaw_deg", "pitch_deg", "distance",     "target",
-                                           "eye",     "fov_deg",   "orthographic", "ortho_height"};
-const std::set<std::string> kRenderKeys = {"width",
-                                           "height",
-                                           "samples",
-                                           "method",
-                                           "quadrature_intervals",
-                                           "reference_directions",
-                                           "reference_chunk",
-                                           "background",
-                                           "exposure",
-                                           "tone_curve",
-                                           "lobe_gains",
-                                           "width_scale",
-                                           "shading_path",
-                                           "max_shades",
-                                           "depth_prepass",
-                                           "lod_min_width_px",
-                                           "lod_min_fraction",
-                                           "view"};
+const std::set<std::string> kCameraKeys = setting_keys(camera_settings_spec());
+const std::set<std::string> kRenderKeys = setting_keys(render_settings_spec());
+const std::set<std::string> kShadowKeys = setting_keys(shadow_settings_spec());
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -76,37 +59,17 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
 template <class T>
 T number(const json& obj, const char* key, T fallback, const std::string& where) {
     if (!obj.contains(key)) return fallback;
-    const json& v = obj[key];
-    if (!v.is_number()) throw InputError(where + "." + key + " must be a number");
-    double d = v.get<double>();
-    if (!std::isfinite(d)) throw InputError(where + "." + key + " is not finite");
-    if constexpr (std::is_integral_v<T>) {
-        if (d != std::floor(d)) throw InputError(where + "." + key + " must be a whole number");
-    }
-    return T(d);
+    return T(settings_json_detail::number_of(obj[key], where + "." + key, std::is_integral_v<T>));
 }
 
 bool boolean(const json& obj, const char* key, bool fallback, const std::string& where) {
     if (!obj.contains(key)) return fallback;
-    if (!obj[key].is_boolean()) throw InputError(where + "." + key + " must be true or false");
-    return obj[key].get<bool>();
+    return settings_json_detail::boolean_of(obj[key], where + "." + key);
 }
 
 std::string text(const json& obj, const char* key, const std::string& fallback, const std::string& where) {
     if (!obj.contains(key)) return fallback;
-    if (!obj[key].is_string()) throw InputError(where + "." + key + " must be a string");
-    return obj[key].get<std::string>();
-}
-
-glm::vec3 vec3_of(const json& v, const std::string& where) {
-    if (!v.is_array() || v.size() != 3) throw InputError(where + " must be [x, y, z]");
-    glm::vec3 out;
-    for (int c = 0; c < 3; ++c) {
-        if (!v[c].is_number() || !std::isfinite(v[c].get<double>()))
-            throw InputError(where + " must be three finite numbers");
-        out[c] = v[c].get<float>();
-    }
-    return out;
+    return settings_json_detail::string_of(obj[key], where + "." + key);
 }
 
 std::string resolve(const std::string& path, const std::string& base_dir) {
@@ -191,12 +154,8 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
     bool cached = false;
     SrbfFitResult fit = fit_srbf_lights_cached(*map, o, default_fit_cache_dir(), &cached);
     s.lights = fit.lights;
-    char what[256];
-    std::snprintf(what, sizeof what,
-                  "%s fitted with %d SRBFs (%s; radiance error %.1f%%, diffuse %.1f%%, glossy %.1f%%)", path.c_str(),
-                  o.lights, cached ? "cached" : "new fit", 100.0 * fit.radiance_rel_l2, 100.0 * fit.diffuse_rel_error,
-                  100.0 * fit.glossy_rel_error);
-    s.lights_description = what + chosen;
+    s.lights_description = path + " fitted with " + std::to_string(o.lights) + " SRBFs (" +
+                           (cached ? "cached" : "new fit") + "; " + fit_error_summary(fit) + ")" + chosen;
     s.warnings.insert(s.warnings.end(), map->warnings.begin(), map->warnings.end());
     s.environment = map;
 }
@@ -223,79 +182,27 @@ void build_lights(Scene& s, const json& j, const std::string& base_dir, const Fi
     }
 }
 
+// The camera frames the hair's bounds unless a scene places it (distance, eye or ortho_height).
 void build_camera(Scene& s, const json& j) {
     check_keys(j, kCameraKeys, "camera");
-    Camera& c = s.camera;
-    c.yaw_deg = number(j, "yaw_deg", c.yaw_deg, "camera");
-    c.pitch_deg = number(j, "pitch_deg", c.pitch_deg, "camera");
-    if (std::abs(c.pitch_deg) > 89.0f) throw InputError("camera.pitch_deg must be within -89 .. 89");
-    c.fov_deg = number(j, "fov_deg", c.fov_deg, "camera");
-    if (!(c.fov_deg > 1.0f && c.fov_deg < 170.0f)) throw InputError("camera.fov_deg must be within 1 .. 170");
-    c.orthographic = boolean(j, "orthographic", c.orthographic, "camera");
+    settings_from_json(j, camera_settings_spec(), "camera", s.camera);
+    validate(s.camera);
     s.frame_camera = !j.contains("distance") && !j.contains("eye") && !j.contains("ortho_height");
-    if (j.contains("target")) c.target = vec3_of(j["target"], "camera.target");
-    if (j.contains("eye")) c.eye = vec3_of(j["eye"], "camera.eye");
-    c.distance = number(j, "distance", c.distance, "camera");
-    c.ortho_height = number(j, "ortho_height", c.ortho_height, "camera");
-    if (!(c.distance > 0.0f) || !(c.ortho_height > 0.0f))
-        throw InputError("camera.distance and ortho_height must be positive");
 }
 
 void build_render(Scene& s, const json& j) {
     check_keys(j, kRenderKeys, "render");
-    RenderSettings& r = s.render;
-    r.width = number(j, "width", r.width, "render");
-    r.height = number(j, "height", r.height, "render");
-    if (r.width < 1 || r.height < 1 || r.width > 16384 || r.height > 16384)
-        throw InputError("render.width and render.height must be 1 .. 16384");
-    r.samples = number(j, "samples", r.samples, "render");
-    if (r.samples < 1 || r.samples > 32) throw InputError("render.samples must be 1 .. 32");
-    r.method = parse_method(text(j, "method", method_name(r.method), "render"));
-    r.quadrature_intervals = number(j, "quadrature_intervals", r.quadrature_intervals, "render");
-    if (r.quadrature_intervals < 2 || r.quadrature_intervals > 8)
-        throw InputError("render.quadrature_intervals must be 2 .. 8");
-    r.reference_directions = number(j, "reference_directions", r.reference_directions, "render");
-    if (r.reference_directions < 6 || r.reference_directions > 1572864)
-        throw InputError("render.reference_directions must be 6 .. 1572864");
-    r.reference_chunk = number(j, "reference_chunk", r.reference_chunk, "render");
-    if (r.reference_chunk < 1) throw InputError("render.reference_chunk must be at least 1");
-    r.background = boolean(j, "background", r.background, "render");
-    r.exposure = number(j, "exposure", r.exposure, "render");
-    if (std::abs(r.exposure) > 30.0f) throw InputError("render.exposure must be within -30 .. 30 stops");
-    r.tone_curve = parse_tone_curve(text(j, "tone_curve", "aces", "render"));
-    if (j.contains("lobe_gains")) {
-        r.lobe_gains = vec3_of(j["lobe_gains"], "render.lobe_gains");
-        if (r.lobe_gains.x < 0.0f || r.lobe_gains.y < 0.0f || r.lobe_gains.z < 0.0f)
-            throw InputError("render.lobe_gains must not be negative");
-    }
-    r.width_scale = number(j, "width_scale", r.width_scale, "render");
-    if (!(r.width_scale > 0.0f && r.width_scale <= 100.0f)) throw InputError("render.width_scale must be in (0, 100]");
-    r.path = parse_path(text(j, "shading_path", path_name(r.path), "render"));
-    r.max_shades = number(j, "max_shades", r.max_shades, "render");
-    if (r.max_shades < 1 || r.max_shades > 32) throw InputError("render.max_shades must be 1 .. 32");
-    r.depth_prepass = boolean(j, "depth_prepass", r.depth_prepass, "render");
-    r.lod_min_width_px = number(j, "lod_min_width_px", r.lod_min_width_px, "render");
-    if (!(r.lod_min_width_px >= 0.0f && r.lod_min_width_px <= 16.0f))
-        throw InputError("render.lod_min_width_px must be 0 (off) .. 16");
-    r.lod_min_fraction = number(j, "lod_min_fraction", r.lod_min_fraction, "render");
-    if (!(r.lod_min_fraction > 0.0f && r.lod_min_fraction <= 1.0f))
-        throw InputError("render.lod_min_fraction must be in (0, 1]");
-    r.view = parse_view(text(j, "view", view_name(r.view), "render"));
+    settings_from_json(j, render_settings_spec(), "render", s.render);
 }
 
-// seed §2 / Ren et al. 2010 §4: self-shadowing by the effective transmittance of each light.
+// seed §2 / Ren et al. 2010 §4: self-shadowing by the effective transmittance of each light. Validates the
+// render settings too, once render.shadows follows shadows.enabled.
 void build_shadows(Scene& s, const json& j) {
     check_keys(j, kShadowKeys, "shadows");
-    s.shadows.enabled = boolean(j, "enabled", s.shadows.enabled, "shadows");
-    s.shadows.extinction = number(j, "extinction", s.shadows.extinction, "shadows");
-    if (!(s.shadows.extinction >= 0.0f && s.shadows.extinction <= 100.0f))
-        throw InputError("shadows.extinction must be 0 .. 100");
-    s.shadows.resolution = number(j, "resolution", s.shadows.resolution, "shadows");
-    if (s.shadows.resolution != 0 && (s.shadows.resolution < 8 || s.shadows.resolution > 512))
-        throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512");
+    settings_from_json(j, shadow_settings_spec(), "shadows", s.shadows);
+    validate(s.shadows);
     s.render.shadows = s.shadows.enabled;
-    if (s.render.view == RenderView::Transmittance && !s.shadows.enabled)
-        throw InputError("render.view \"transmittance\" needs shadows.enabled");
+    validate(s.render);
 }
 
 json parse_value(const std::string& v) {

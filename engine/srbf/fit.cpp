@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -829,7 +830,9 @@ void check_options(const EnvironmentMap& map, const SrbfFitOptions& o) {
         throw InputError(name + ": an environment map must be a 2:1 RGB image, got " + std::to_string(img.width) + "x" +
                          std::to_string(img.height) + " with " + std::to_string(img.channels) + " channels");
     if (!std::all_of(img.pixels.begin(), img.pixels.end(), [](float v) { return std::isfinite(v); }))
-        throw InputError(name + ": has NaN or infinite texels (check_environment_map repairs them)");
+        throw InputError(
+            name + ": has NaN or infinite texels (loading the map with --repair on fit-env, or lights.repair in a "
+                   "scene, sets them to 0)");
 }
 
 } // namespace
@@ -858,6 +861,20 @@ SrbfFitResult fit_srbf_lights(const EnvironmentMap& map, const SrbfFitOptions& o
 
 SrbfFitErrors measure_srbf_fit(const EnvironmentMap& map, const std::vector<SrbfLight>& lights) {
     return measure(map, lights, nullptr);
+}
+
+std::string fit_error_summary(const SrbfFitResult& r, bool fitting_resolution) {
+    char s[320];
+    std::snprintf(s, sizeof s,
+                  "diffuse error %.1f%%, glossy %.1f%% (the lighting hair sees); radiance %.1f%% (the relative L2 of "
+                  "the map's radiance, dominated by small bright sources such as a sun",
+                  100.0 * r.diffuse_rel_error, 100.0 * r.glossy_rel_error, 100.0 * r.radiance_rel_l2);
+    std::string out = s;
+    if (fitting_resolution) {
+        std::snprintf(s, sizeof s, "; %.1f%% at the fitting resolution", 100.0 * r.fit_radiance_rel_l2);
+        out += s;
+    }
+    return out + ")";
 }
 
 } // namespace hairshade

@@ -62,4 +62,9 @@ SrbfFitResult fit_srbf_lights(const EnvironmentMap& map, const SrbfFitOptions& o
 // The error measures of any light set against a map (the fit's own, or e.g. a preset's).
 SrbfFitErrors measure_srbf_fit(const EnvironmentMap& map, const std::vector<SrbfLight>& lights);
 
+// The fit's errors in words, those of the lighting hair sees first: "diffuse error 1.2%, glossy 3.4% (the
+// lighting hair sees); radiance 101.1% (the relative L2 of the map's radiance, dominated by small bright
+// sources such as a sun)", and with `fitting_resolution` the radiance error at the fitting resolution too.
+std::string fit_error_summary(const SrbfFitResult& r, bool fitting_resolution = false);
+
 } // namespace hairshade

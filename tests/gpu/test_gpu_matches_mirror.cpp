@@ -183,7 +183,7 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
 TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
     std::vector<SrbfLight> lights = studio_lights(5);
     renderer_->set_lights(lights);
-    for (int curve : {0, 1, 2}) {
+    for (ToneCurve::Value curve : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces}) {
         settings_.tone_curve = curve;
         settings_.exposure = 0.7f;
         renderer_->render(front_orthographic(), settings_);

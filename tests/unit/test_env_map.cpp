@@ -235,7 +235,10 @@ TEST(EnvMap, CheckCountsNanInfiniteAndNegativeTexels) {
     const Image before = map.radiance;
     const std::string message = input_error_of([&] { check_environment_map(map, RepairPolicy::Reject); });
     EXPECT_TRUE(contains(message, "test map: 12 NaN, 2 infinite and 3 negative texels (of 2048")) << message;
-    EXPECT_TRUE(contains(message, "RepairPolicy::Repair")) << message;
+    // the way out in the user's words: fit-env's option and the scene key, not the C++ enum
+    EXPECT_TRUE(contains(message, "--repair")) << message;
+    EXPECT_TRUE(contains(message, "lights.repair")) << message;
+    EXPECT_FALSE(contains(message, "RepairPolicy")) << message;
     EXPECT_EQ(compare_images(map.radiance, before, 0.0f, 0.0).max_error, 0.0) << "a rejected map is left alone";
 }
 

@@ -1,0 +1,77 @@
+// The render keys' table (render.*), their validation, and the tone curves' names.
+#include "render/render_settings.h"
+
+#include "glsl_mirror.h"
+#include "input_error.h"
+
+namespace hairshade {
+
+static_assert(ToneCurve::Clamp == sl::HS_TONEMAP_CLAMP && ToneCurve::Reinhard == sl::HS_TONEMAP_REINHARD &&
+                  ToneCurve::Aces == sl::HS_TONEMAP_ACES,
+              "ToneCurve's values are the shader's");
+
+const char* tone_curve_name(ToneCurve::Value c) {
+    switch (c) {
+    case ToneCurve::Clamp:
+        return "clamp";
+    case ToneCurve::Reinhard:
+        return "reinhard";
+    case ToneCurve::Aces:
+        return "aces";
+    }
+    return "aces";
+}
+
+ToneCurve::Value parse_tone_curve_name(const std::string& name) {
+    for (ToneCurve::Value c : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces})
+        if (name == tone_curve_name(c)) return c;
+    throw InputError("unknown tone curve '" + name + "' (known: clamp, reinhard, aces)");
+}
+
+const std::vector<SettingSpec<RenderSettings>>& render_settings_spec() {
+    using R = RenderSettings;
+    static const std::vector<SettingSpec<R>> specs = {
+        {"width", &R::width, closed(1, 16384), "px", "image width"},
+        {"height", &R::height, closed(1, 16384), "px", "image height"},
+        {"samples", &R::samples, closed(1, 32), "", "MSAA samples a pixel (at most the GL's GL_MAX_SAMPLES)", 1, 8},
+        {"method", choice_field<&R::method, method_name, 2>(), any_value(), "",
+         "xu: Xu et al. 2011's approximation under the SRBF lights; reference: the exact model summed over the "
+         "environment's directions (slow)"},
+        {"quadrature_intervals", &R::quadrature_intervals, closed(2, 8), "",
+         "m, the intervals of xu's quadrature (seed §3.2)", 2, 8},
+        {"reference_directions", &R::reference_directions, closed(6, 1572864), "",
+         "environment directions the reference sums", 96, 24576},
+        {"reference_chunk", &R::reference_chunk, at_least(1), "",
+         "directions a reference pass at most (progress is shown a pass)"},
+        {"background", &R::background, any_value(), "", "draw the environment behind the hair"},
+        {"exposure", &R::exposure, closed(-30, 30), "stops", "exposure of the display image", -6, 6},
+        {"tone_curve", choice_field<&R::tone_curve, tone_curve_name, 3>(), any_value(), "",
+         "display tone curve: clamp, reinhard (x / (1 + x)) or aces (Narkowicz 2015)"},
+        {"lobe_gains", &R::lobe_gains, at_least(0), "", "gains of the R, TT and TRT lobes (0 skips a lobe)", 0, 4},
+        {"width_scale", &R::width_scale, open_closed(0, 100), "", "ribbon width / fibre diameter", 0.25, 4},
+        {"shading_path", choice_field<&R::path, path_name, 2>(), any_value(), "",
+         "deferred (a visibility pass, then each pixel shaded once) or forward (shaded as rasterised)"},
+        {"max_shades", &R::max_shades, closed(1, 32), "",
+         "deferred: distinct strands shaded a pixel (1 shades once a pixel)", 1, 8},
+        {"depth_prepass", &R::depth_prepass, any_value(), "", "forward path: a depth pre-pass first"},
+        {"lod_min_width_px", &R::lod_min_width_px, SettingRange{0, 16, false, false, "off"}, "px",
+         "level of detail: when the fibres are on average thinner than this on screen, draw a subset of the "
+         "strands, widened"},
+        {"lod_min_fraction", &R::lod_min_fraction, open_closed(0, 1), "",
+         "level of detail: the smallest fraction of the strands drawn"},
+        {"view", choice_field<&R::view, view_name, 2>(), any_value(), "",
+         "shaded, or transmittance (the self-shadowing alone, grey; needs shadows.enabled)"},
+    };
+    return specs;
+}
+
+void validate(const RenderSettings& s) {
+    check_ranges(s, render_settings_spec(), "render");
+    if (s.view == RenderView::Transmittance && !s.shadows)
+        throw InputError("render.view \"transmittance\" needs shadows.enabled (the self-shadowing it shows)");
+    if (s.method == ShadingMethod::Reference && s.path == ShadingPath::Forward && !s.depth_prepass)
+        throw InputError("render.method \"reference\" on the forward render.shading_path needs the depth pre-pass "
+                         "(render.depth_prepass true): it sums its passes over the pre-pass depth");
+}
+
+} // namespace hairshade
