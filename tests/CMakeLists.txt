@@ -16,6 +16,7 @@ add_executable(hairshade_tests
   gpu/test_transmittance_gpu.cpp
   unit/test_glsl.cpp
   unit/test_display_and_scene.cpp
+  unit/test_settings_spec.cpp
   unit/test_image.cpp
   unit/test_env_map.cpp
   unit/test_hair_file.cpp

@@ -48,7 +48,8 @@ struct SettingRange {
     std::string requirement(const char* unit) const; // after "must": "be 1 .. 32", "not be negative", "be positive"
 };
 
-// The closed range min .. max; (min, max] and the like with the open_* helpers.
+// Ranges: closed(1, 32) is 1 .. 32, at_least(1) >= 1, above(0) > 0, open_closed(0, 1) (0, 1], open(1, 170)
+// (1, 170), any_value() any finite number.
 constexpr SettingRange closed(double min, double max) { return {min, max, false, false, nullptr}; }
 constexpr SettingRange at_least(double min) {
     return {min, std::numeric_limits<double>::infinity(), false, false, nullptr};
@@ -70,7 +71,7 @@ struct SettingSpec {
     double slider_min = 0.0, slider_max = 0.0; // the editor's slider, a practical part of the range (0, 0: none)
 };
 
-// "int", "float", "bool", "choice", "vec3" (an optional vec3 too).
+// "int", "float", "bool", "vec3" (an optional vec3 too), "choice": by SettingField's alternatives, in order.
 template <class S>
 const char* setting_type_name(const SettingSpec<S>& s) {
     static const char* names[] = {"int", "float", "bool", "vec3", "vec3", "choice"};
@@ -92,11 +93,6 @@ const SettingSpec<S>* find_setting(const std::vector<SettingSpec<S>>& specs, con
         if (key == s.key) return &s;
     return nullptr;
 }
-
-// Throws InputError "<section>.<key> must ... (got <value>)" when `value` is outside the range of `key`, a
-// number setting of `specs` (a value the caller holds outside the struct, e.g. the editor's live exposure).
-template <class S>
-void check_setting(const std::vector<SettingSpec<S>>& specs, const char* key, const std::string& section, double value);
 
 // A ChoiceField for the enum member `Member` (of type E S::*) named by `Name` (const char* (*)(E)), with
 // `Count` values 0 .. Count - 1.
@@ -148,6 +144,8 @@ std::string setting_value_text(const SettingSpec<S>& s, const S& v) {
     return std::visit(Text{v}, s.field);
 }
 
+// Throws InputError "<section>.<key> must ... (got <value>)" when `value` is outside the range of `key`, a
+// number setting of `specs` (for a value held outside the struct, e.g. the editor's live exposure).
 template <class S>
 void check_setting(const std::vector<SettingSpec<S>>& specs, const char* key, const std::string& section,
                    double value) {
@@ -166,12 +164,12 @@ void check_ranges(const S& v, const std::vector<SettingSpec<S>>& specs, const st
             throw InputError(out_of_range_message(section + "." + s.key, s.range, s.unit, setting_value_text(s, v)));
         };
         if (auto m = std::get_if<int S::*>(&s.field)) {
-            if (!s.range.contains(v.**m)) fail();
+            if (!s.range.contains(v.*(*m))) fail();
         } else if (auto m = std::get_if<float S::*>(&s.field)) {
-            if (!s.range.contains(v.**m)) fail();
+            if (!s.range.contains(v.*(*m))) fail();
         } else if (auto m = std::get_if<glm::vec3 S::*>(&s.field)) {
             for (int c = 0; c < 3; ++c)
-                if (!s.range.contains((v.**m)[c])) fail();
+                if (!s.range.contains((v.*(*m))[c])) fail();
         } else if (auto f = std::get_if<OptionalVec3Field<S>>(&s.field)) {
             if (const std::optional<glm::vec3>& x = f->get(v))
                 for (int c = 0; c < 3; ++c)

@@ -41,13 +41,13 @@ void settings_from_json(const nlohmann::json& obj, const std::vector<SettingSpec
             double d = number_of(v, where, true);
             if (!(d >= -2147483648.0 && d <= 2147483647.0))
                 throw InputError(out_of_range_message(where, s.range, s.unit, number_text(d)));
-            out.** m = int(d);
+            out.*(*m) = int(d);
         } else if (auto m = std::get_if<float S::*>(&s.field)) {
-            out.** m = float(number_of(v, where, false));
+            out.*(*m) = float(number_of(v, where, false));
         } else if (auto m = std::get_if<bool S::*>(&s.field)) {
-            out.** m = boolean_of(v, where);
+            out.*(*m) = boolean_of(v, where);
         } else if (auto m = std::get_if<glm::vec3 S::*>(&s.field)) {
-            out.** m = vec3_of(v, where);
+            out.*(*m) = vec3_of(v, where);
         } else if (auto f = std::get_if<OptionalVec3Field<S>>(&s.field)) {
             f->set(out, vec3_of(v, where));
         } else if (auto c = std::get_if<ChoiceField<S>>(&s.field)) {
@@ -67,13 +67,13 @@ void settings_to_json(const S& v, const std::vector<SettingSpec<S>>& specs, nloh
     if (!obj.is_object()) obj = nlohmann::json::object();
     for (const SettingSpec<S>& s : specs) {
         if (auto m = std::get_if<int S::*>(&s.field)) {
-            obj[s.key] = v.**m;
+            obj[s.key] = v.*(*m);
         } else if (auto m = std::get_if<float S::*>(&s.field)) {
-            obj[s.key] = v.**m;
+            obj[s.key] = v.*(*m);
         } else if (auto m = std::get_if<bool S::*>(&s.field)) {
-            obj[s.key] = v.**m;
+            obj[s.key] = v.*(*m);
         } else if (auto m = std::get_if<glm::vec3 S::*>(&s.field)) {
-            const glm::vec3& x = v.**m;
+            const glm::vec3& x = v.*(*m);
             obj[s.key] = {x.x, x.y, x.z};
         } else if (auto f = std::get_if<OptionalVec3Field<S>>(&s.field)) {
             if (const std::optional<glm::vec3>& x = f->get(v))

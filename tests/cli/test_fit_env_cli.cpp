@@ -48,6 +48,10 @@ TEST(FitEnvCli, WritesLightsWithTheFitsErrorsAndAPreview) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("optimise"), std::string::npos) << "progress on stderr: " << r.err;
     EXPECT_NE(r.out.find(out.string()), std::string::npos) << r.out;
+    // the summary leads with the errors hair sees and says what the radiance error measures
+    EXPECT_LT(r.out.find("diffuse error"), r.out.find("radiance")) << r.out;
+    EXPECT_NE(r.out.find("relative L2 of the map's radiance, dominated by small bright sources"), std::string::npos)
+        << r.out;
     EXPECT_EQ(entries_of(dir), (std::vector<std::string>{"fit.exr", "lights.json"})) << "no temporary files left";
 
     const nlohmann::json j = nlohmann::json::parse(slurp(out));
@@ -107,6 +111,11 @@ TEST(FitEnvCli, RefusesNanTexelsUnlessAskedToRepair) {
     write_image(map.string(), img);
     const std::string args = "--in " + map.string() + " --lights 2 --out " + (dir / "l.json").string();
     expect_refused(run_fit_env(args, dir), dir, "NaN");
+    // the way out is named as the user gives it: this command's option (and a scene's key), not the C++ enum
+    const CliRun refused = run_fit_env(args, dir);
+    expect_refused(refused, dir, "--repair");
+    EXPECT_NE(refused.err.find("lights.repair"), std::string::npos) << refused.err;
+    EXPECT_EQ(refused.err.find("RepairPolicy"), std::string::npos) << refused.err;
     const CliRun repaired = run_fit_env(args + " --repair --quiet", dir);
     EXPECT_EQ(repaired.code, 0) << repaired.err;
     EXPECT_NE(repaired.err.find("repaired"), std::string::npos) << repaired.err;

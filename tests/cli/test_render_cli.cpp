@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "image/image.h"
+#include "render/camera.h"
+#include "render/render_settings.h"
+#include "render/self_shadowing.h"
 
 namespace hairshade {
 namespace {
@@ -103,6 +106,9 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"unknown_scene_key", "--scene " + unknown + " --out OUT/x.png", "unknown key 'scene.colour'"},
         {"unknown_param", "--set nosuchparam=1 --out OUT/x.png", "unknown parameter 'nosuchparam'"},
         {"param_out_of_range", "--set eta=7 --out OUT/x.png", "'eta' = 7"},
+        {"param_not_a_number", "--set eta=abc --out OUT/x.png", "params.eta: expected a number (got \"abc\")"},
+        {"render_key_out_of_range", "--set render.samples=40 --out OUT/x.png",
+         "render.samples must be 1 .. 32 (got 40)"},
         {"unknown_render_key", "--set render.nosuch=1 --out OUT/x.png", "unknown key 'nosuch'"},
         {"jpeg_output", "--out OUT/x.jpg", ".png or .exr"},
         {"missing_out_dir", "--out OUT/missing/x.png", "does not exist"},
@@ -145,6 +151,59 @@ TEST(RenderCli, GlfwHiddenWindowUnderXvfbMatchesEgl) {
     Image a = read_image((dir / "egl.exr").string()), b = read_image((dir / "glfw.exr").string());
     ImageComparison c = compare_images(b, a, 1e-5f, 0.0);
     EXPECT_TRUE(c.matches) << c.message;
+}
+
+// --help says what the option tables say: the choices and ranges come from the render keys' table.
+TEST(RenderCli, HelpComesFromTheSpecs) {
+    const fs::path dir = fresh_dir("help");
+    CliRun r = run_hairshade("render --help", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string& h = r.out;
+    EXPECT_NE(h.find("{xu,reference}"), std::string::npos) << h;
+    EXPECT_NE(h.find("one of xu, reference (render.method"), std::string::npos) << h;
+    EXPECT_NE(h.find("image width in pixels, 1 .. 16384 (render.width"), std::string::npos) << h;
+    EXPECT_NE(h.find("image height in pixels, 1 .. 16384 (render.height"), std::string::npos) << h;
+    EXPECT_NE(h.find("`hairshade settings`"), std::string::npos) << "--set points at the keys' listing: " << h;
+    // --env takes a map as well as a lights file, and --lights sizes the fit
+    EXPECT_NE(h.find(".exr or .hdr"), std::string::npos) << h;
+    EXPECT_NE(h.find("fitted to the scene's environment map"), std::string::npos) << h;
+    EXPECT_EQ(h.find("lights file (JSON list"), std::string::npos) << "the old --env text: " << h;
+
+    CliRun edit = run_hairshade("edit --help", dir);
+    ASSERT_EQ(edit.code, 0) << edit.err;
+    EXPECT_NE(edit.out.find("`hairshade settings`"), std::string::npos) << edit.out;
+    EXPECT_NE(edit.out.find("64x48 .. 8192x8192"), std::string::npos) << edit.out;
+    CliRun fit = run_hairshade("fit-env --help", dir);
+    ASSERT_EQ(fit.code, 0) << fit.err;
+    EXPECT_NE(fit.out.find("lights.repair"), std::string::npos) << fit.out;
+}
+
+// `hairshade settings` lists every render, camera and shadows key with its type, default and valid values.
+template <class S>
+void expect_listed(const std::string& listing, const char* section, const std::vector<SettingSpec<S>>& specs) {
+    const S defaults{};
+    for (const SettingSpec<S>& s : specs) {
+        const std::string key = std::string(section) + "." + s.key;
+        size_t at = listing.find("\n" + key + " ");
+        ASSERT_NE(at, std::string::npos) << key << " is not listed";
+        const std::string line = listing.substr(at + 1, listing.find('\n', at + 1) - at - 1);
+        EXPECT_NE(line.find(std::string(" ") + setting_type_name(s) + " "), std::string::npos) << line;
+        EXPECT_NE(line.find(" " + setting_value_text(s, defaults) + " "), std::string::npos) << line;
+        EXPECT_NE(line.find(s.meaning), std::string::npos) << line;
+        if (std::holds_alternative<int S::*>(s.field) || std::holds_alternative<float S::*>(s.field))
+            EXPECT_NE(line.find(s.range.text(s.unit)), std::string::npos) << line;
+    }
+}
+
+TEST(RenderCli, SettingsListsEveryKeyWithItsDefaultAndRange) {
+    const fs::path dir = fresh_dir("settings");
+    CliRun r = run_hairshade("settings", dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    expect_listed(r.out, "render", render_settings_spec());
+    expect_listed(r.out, "camera", camera_settings_spec());
+    expect_listed(r.out, "shadows", shadow_settings_spec());
+    EXPECT_NE(r.out.find("render.samples               int    4         1 .. 32"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("0 (auto) or 8 .. 512"), std::string::npos) << r.out;
 }
 
 // Without a display, --backend glfw says so and exits 2.

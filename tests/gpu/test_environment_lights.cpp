@@ -101,6 +101,11 @@ TEST(SceneEnvironment, AMapIsFittedAndItsErrorsAreNamed) {
     EXPECT_EQ(s.lights.size(), 3u);
     EXPECT_FLOAT_EQ(s.environment->rotation_deg, 20.0f);
     EXPECT_NE(s.lights_description.find("fitted with 3 SRBFs"), std::string::npos);
+    // the errors hair sees first, then the radiance error with what it measures
+    const std::string& d = s.lights_description;
+    EXPECT_LT(d.find("diffuse error"), d.find("radiance")) << d;
+    EXPECT_LT(d.find("glossy"), d.find("radiance")) << d;
+    EXPECT_NE(d.find("relative L2 of the map's radiance, dominated by small bright sources"), std::string::npos) << d;
     Image background = environment_background(s);
     EXPECT_EQ(background.width, s.environment->radiance.width);
     auto message = [&](nlohmann::json lights) {

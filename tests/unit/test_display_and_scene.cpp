@@ -128,7 +128,8 @@ TEST(Scene, OverridesReachTheirKeysAndUnknownKeysAreNamed) {
     EXPECT_FLOAT_EQ(s.render.exposure, 1.5f);
     EXPECT_FLOAT_EQ(s.camera.yaw_deg, 40.0f);
     EXPECT_EQ(s.hair.strand_count(), 200u);
-    EXPECT_EQ(s.render.tone_curve, sl::HS_TONEMAP_REINHARD);
+    EXPECT_EQ(s.render.tone_curve, ToneCurve::Reinhard);
+    EXPECT_EQ(s.render.tone_curve, sl::HS_TONEMAP_REINHARD); // the value the shader receives
     auto message = [&](const std::string& a) {
         nlohmann::json k = j;
         try {
@@ -146,6 +147,9 @@ TEST(Scene, OverridesReachTheirKeysAndUnknownKeysAreNamed) {
     EXPECT_NE(message("render.samples=0").find("render.samples"), std::string::npos);
     EXPECT_NE(message("camera.pitch_deg=95").find("pitch"), std::string::npos);
     EXPECT_NE(message("render.method=magic").find("magic"), std::string::npos);
+    EXPECT_NE(message("eta=abc").find("\"abc\""), std::string::npos) << message("eta=abc");
+    EXPECT_NE(message("render.exposure=bright").find("render.exposure must be a number (got \"bright\")"),
+              std::string::npos);
 }
 
 } // namespace

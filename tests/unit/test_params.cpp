@@ -57,6 +57,15 @@ TEST(Params, JsonRoundTripAndErrors) {
                   params_from_json(nlohmann::json{{"eta", "high"}});
               }).find("params.eta"),
               std::string::npos);
+    // the value given is quoted, so that a typo shows
+    EXPECT_NE(message_of([] {
+                  params_from_json(nlohmann::json{{"eta", "abc"}});
+              }).find("params.eta: expected a number (got \"abc\")"),
+              std::string::npos);
+    EXPECT_NE(message_of([] {
+                  params_from_json(nlohmann::json{{"sigma_a", {1, "x", 2}}});
+              }).find("[1,\"x\",2]"),
+              std::string::npos);
     EXPECT_NE(message_of([] {
                   params_from_json(nlohmann::json{{"colour", 1}});
               }).find("unknown parameter 'colour'"),

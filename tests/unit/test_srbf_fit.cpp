@@ -151,6 +151,34 @@ TEST(SrbfFit, RejectsLightCountsOutsideOneTo128) {
     }
 }
 
+// A map with NaN texels that reaches the fit (not through load_environment_map) is refused with the user's way
+// out: fit-env's --repair, a scene's lights.repair.
+TEST(SrbfFit, RejectsNanTexelsNamingTheRepairOptions) {
+    EnvironmentMap map = structured_map(32);
+    map.radiance.at(3, 2, 1) = std::nanf("");
+    SrbfFitOptions options;
+    options.lights = 2;
+    try {
+        fit_srbf_lights(map, options);
+        FAIL() << "a NaN texel was fitted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("NaN"), std::string::npos) << m;
+        EXPECT_NE(m.find("--repair"), std::string::npos) << m;
+        EXPECT_NE(m.find("lights.repair"), std::string::npos) << m;
+    }
+}
+
+// The fit's errors in words: those of the lighting hair sees first, the radiance error said what it is.
+TEST(SrbfFit, ErrorSummaryLeadsWithWhatHairSees) {
+    SrbfFitResult r;
+    r.diffuse_rel_error = 0.026, r.glossy_rel_error = 0.052, r.radiance_rel_l2 = 1.011, r.fit_radiance_rel_l2 = 0.5;
+    EXPECT_EQ(fit_error_summary(r), "diffuse error 2.6%, glossy 5.2% (the lighting hair sees); radiance 101.1% (the "
+                                    "relative L2 of the map's radiance, dominated by small bright sources such as a "
+                                    "sun)");
+    EXPECT_NE(fit_error_summary(r, true).find("; 50.0% at the fitting resolution)"), std::string::npos);
+}
+
 // The map's texels are means of 2 x 2 samples, the measures' texel means Gauss-Legendre quadratures: they
 // differ by about 0.1% (lambda = 0.2, the narrowest light, is 4 texels wide here).
 TEST(SrbfFit, PerfectLightsMeasureZeroError) {
