@@ -40,7 +40,7 @@ struct RenderSettings {
     int height = 256;
     int samples = 4; // MSAA samples (clamped to GL_MAX_SAMPLES)
     ShadingMethod method = ShadingMethod::Xu;
-    int quadrature_intervals = 4;    // m of seed §3.2, 2 .. 8
+    int quadrature_intervals = 4;    // m of seed §3.2 (ranges: render_settings_spec)
     int reference_directions = 6144; // environment directions of the reference method
     int reference_chunk = 384;       // directions per reference pass at most (progress is shown per pass)
     bool background = true;          // the environment behind the hair

@@ -17,7 +17,7 @@ namespace hairshade {
 // The scene's "shadows" object.
 struct ShadowOptions {
     bool enabled = false;
-    float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau), >= 0
+    float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau) (ranges: shadow_settings_spec)
     int resolution = 0;                          // density voxels along the hair's longest side; 0: auto
 };
 
