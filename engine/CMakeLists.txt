@@ -67,12 +67,16 @@ add_library(hairshade_render STATIC
   render/cpu_shading.cpp
   render/choose_lights.cpp
   render/self_shadowing.cpp
+  render/setting_spec.cpp
+  render/render_settings.cpp
+  render/shadow_options.cpp
 )
 target_link_libraries(hairshade_render PUBLIC hairshade_gpu hairshade_fit)
 
 # scene: scene files (JSON) with overrides, and handing a built scene to the renderer.
 add_library(hairshade_scene STATIC
   scene/params_json.cpp
+  scene/settings_json.cpp
   scene/scene.cpp
   scene/scene_upload.cpp
 )

@@ -36,6 +36,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_transmittance.cpp
   unit/test_glsl.cpp
   unit/test_display_and_scene.cpp
+  unit/test_settings_spec.cpp
   unit/test_image.cpp
   unit/test_env_map.cpp
   unit/test_hair_file.cpp

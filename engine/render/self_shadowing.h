@@ -9,6 +9,7 @@
 #include "hair/density_volume.h"
 #include "hair/strands.h"
 #include "hair/transmittance.h"
+#include "render/setting_spec.h"
 #include "srbf/srbf_lights.h"
 
 namespace hairshade {
@@ -16,9 +17,16 @@ namespace hairshade {
 // The scene's "shadows" object.
 struct ShadowOptions {
     bool enabled = false;
-    float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau), >= 0
+    float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau) (ranges: shadow_settings_spec)
     int resolution = 0;                          // density voxels along the hair's longest side; 0: auto
 };
+
+// The scene's shadows keys (shadows.*), one for each member.
+const std::vector<SettingSpec<ShadowOptions>>& shadow_settings_spec();
+
+// Throws InputError naming the first shadows key out of its range ("shadows.resolution must be 0 (auto) or
+// 8 .. 512 (got 4)").
+void validate(const ShadowOptions& o);
 
 class SelfShadowing {
 public:
