@@ -18,6 +18,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "input_error_of.h"
 #include "image/env_map.h"
 #include "constants.h"
 #include "image/image.h"
@@ -29,14 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string input_error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+using test::input_error_of;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -13,6 +13,7 @@
 #include <random>
 #include <unistd.h>
 
+#include "input_error_of.h"
 #include "../gpu/golden.h"
 #include "image/image.h"
 #include "input_error.h"
@@ -22,14 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string input_error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+using test::input_error_of;
 
 // Values spread over [lo, hi] so that compression cannot shrink the file much.
 Image noise_image(int w, int h, int c, float lo, float hi, unsigned seed = 7) {

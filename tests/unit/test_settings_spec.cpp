@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 
+#include "input_error_of.h"
 #include "glsl_mirror.h"
 #include "input_error.h"
 #include "render/camera.h"
@@ -17,21 +18,14 @@
 namespace hairshade {
 namespace {
 
+using test::input_error_of;
+
 using json = nlohmann::json;
 
 // The smallest scene there is: one strand of one segment under one studio light.
 json tiny_scene() {
     return {{"hair", {{"procedural", {{"style", "sheet"}, {"strands", 1}, {"segments", 1}}}}},
             {"lights", {{"preset", "studio"}, {"count", 1}}}};
-}
-
-std::string message_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no error";
 }
 
 float as_float(const json& j) { return j.get<float>(); }
@@ -153,17 +147,17 @@ void expect_out_of_range_refused(const std::string& section, const std::vector<S
         if (std::holds_alternative<glm::vec3 S::*>(s.field) || std::holds_alternative<OptionalVec3Field<S>>(s.field))
             for (const json& v : outside_values(s)) bad.push_back({v, 0.5, 0.5});
         for (const json& v : bad) {
-            const std::string m = message_of([&] { build_scene(scene_with(section, {{s.key, v}}), "."); });
+            const std::string m = input_error_of([&] { build_scene(scene_with(section, {{s.key, v}}), "."); });
             EXPECT_NE(m.find(key + " must"), std::string::npos) << v << ": " << m;
         }
         // every range refuses NaN, which JSON cannot hold: validate() is the check
         S v{};
         if (auto m = std::get_if<float S::*>(&s.field)) {
             v.*(*m) = std::numeric_limits<float>::quiet_NaN();
-            EXPECT_NE(message_of([&] { validate(v); }).find(key + " must"), std::string::npos);
+            EXPECT_NE(input_error_of([&] { validate(v); }).find(key + " must"), std::string::npos);
         }
         // a value of another type names the key and quotes the value
-        const std::string m = message_of([&] { build_scene(scene_with(section, {{s.key, "abc"}}), "."); });
+        const std::string m = input_error_of([&] { build_scene(scene_with(section, {{s.key, "abc"}}), "."); });
         EXPECT_NE(m.find(key), std::string::npos) << m;
         EXPECT_NE(m.find("abc"), std::string::npos) << m;
     }
@@ -178,7 +172,7 @@ TEST(SettingsSpec, ValuesOutOfRangeAreRefusedNamingTheirKey) {
 // The ranges as they were before the tables (scene files depend on them): both ends of each accepted.
 TEST(SettingsSpec, RangesAreThoseScenesHaveAlwaysHad) {
     auto accepted = [](const std::string& section, const json& obj) {
-        return message_of([&] { build_scene(scene_with(section, obj), "."); }) == "no error";
+        return input_error_of([&] { build_scene(scene_with(section, obj), "."); }).empty();
     };
     for (const char* key : {"width", "height"}) {
         EXPECT_TRUE(accepted("render", {{key, 1}}));
@@ -223,7 +217,7 @@ TEST(SettingsSpec, RangesAreThoseScenesHaveAlwaysHad) {
 
 TEST(SettingsSpec, MessagesSayTheRangeAndTheValue) {
     auto message = [](const std::string& section, const json& obj) {
-        return message_of([&] { build_scene(scene_with(section, obj), "."); });
+        return input_error_of([&] { build_scene(scene_with(section, obj), "."); });
     };
     EXPECT_EQ(message("render", {{"samples", 0}}), "render.samples must be 1 .. 32 (got 0)");
     EXPECT_EQ(message("render", {{"width_scale", 0}}), "render.width_scale must be in (0, 100] (got 0)");
@@ -246,21 +240,21 @@ TEST(SettingsSpec, ValidateChecksWhatTheRendererCannotDraw) {
     RenderSettings s;
     EXPECT_NO_THROW(validate(s));
     s.view = RenderView::Transmittance;
-    EXPECT_NE(message_of([&] { validate(s); }).find("needs shadows.enabled"), std::string::npos);
+    EXPECT_NE(input_error_of([&] { validate(s); }).find("needs shadows.enabled"), std::string::npos);
     s.shadows = true;
     EXPECT_NO_THROW(validate(s));
     s = RenderSettings{};
     s.method = ShadingMethod::Reference, s.path = ShadingPath::Forward, s.depth_prepass = false;
-    EXPECT_NE(message_of([&] { validate(s); }).find("needs the depth pre-pass"), std::string::npos);
+    EXPECT_NE(input_error_of([&] { validate(s); }).find("needs the depth pre-pass"), std::string::npos);
     s.path = ShadingPath::Deferred; // the deferred path's visibility pass is its pre-pass
     EXPECT_NO_THROW(validate(s));
     s = RenderSettings{};
     s.quadrature_intervals = 9; // checked once, here, for the scene, the editor and (later) the renderer
-    EXPECT_EQ(message_of([&] { validate(s); }), "render.quadrature_intervals must be 2 .. 8 (got 9)");
+    EXPECT_EQ(input_error_of([&] { validate(s); }), "render.quadrature_intervals must be 2 .. 8 (got 9)");
     // the scene parser runs the same checks
     json j = tiny_scene();
     j["render"] = {{"view", "transmittance"}};
-    EXPECT_NE(message_of([&] { build_scene(j, "."); }).find("render.view \"transmittance\" needs shadows.enabled"),
+    EXPECT_NE(input_error_of([&] { build_scene(j, "."); }).find("render.view \"transmittance\" needs shadows.enabled"),
               std::string::npos);
 }
 
@@ -272,7 +266,7 @@ TEST(SettingsSpec, ToneCurvesAreTheShadersAndNamed) {
         EXPECT_EQ(parse_tone_curve_name(tone_curve_name(c)), c);
         EXPECT_EQ(parse_tone_curve(tone_curve_name(c)), int(c)) << "the renderer's parse agrees";
     }
-    EXPECT_NE(message_of([] { parse_tone_curve_name("filmic"); }).find("filmic"), std::string::npos);
+    EXPECT_NE(input_error_of([] { parse_tone_curve_name("filmic"); }).find("filmic"), std::string::npos);
     EXPECT_EQ(RenderSettings{}.tone_curve, ToneCurve::Aces);
 }
 
@@ -294,10 +288,10 @@ TEST(SettingsSpec, SliderRangesLieInsideTheValidRanges) {
 TEST(SettingsSpec, KnownKeysAreTheTables) {
     json j = tiny_scene();
     for (const char* section : {"render", "camera", "shadows"}) {
-        const std::string m = message_of([&] { apply_override(j, std::string(section) + ".nosuch=1"); });
+        const std::string m = input_error_of([&] { apply_override(j, std::string(section) + ".nosuch=1"); });
         EXPECT_NE(m.find("known under " + std::string(section)), std::string::npos) << m;
     }
-    const std::string m = message_of([&] { apply_override(j, "render.nosuch=1"); });
+    const std::string m = input_error_of([&] { apply_override(j, "render.nosuch=1"); });
     for (const SettingSpec<RenderSettings>& s : render_settings_spec())
         EXPECT_NE(m.find(s.key), std::string::npos) << s.key << " is not listed in: " << m;
     EXPECT_EQ(setting_keys(render_settings_spec()).size(), render_settings_spec().size()) << "a key twice";
