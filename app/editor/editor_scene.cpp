@@ -172,7 +172,7 @@ void Editor::set_shadows(bool on) {
 }
 
 void Editor::set_shadow_extinction(float sigma) {
-    if (!(sigma >= 0.0f && sigma <= 100.0f)) throw InputError("shadow extinction must be within 0 .. 100");
+    check_setting(shadow_settings_spec(), "extinction", "shadows", sigma);
     if (sigma == shadows_.extinction) return;
     shadows_.extinction = sigma;
     if (shadows_.enabled) restart_shadows();

@@ -54,9 +54,9 @@ Appearance preset_from_json(const nlohmann::json& j, const Appearance& base, con
         }
     }
     if (j.contains("exposure")) {
-        if (!j["exposure"].is_number() || !(std::abs(j["exposure"].get<double>()) <= 30.0))
-            throw InputError(where + ".exposure must be a number within -30 .. 30 stops");
+        if (!j["exposure"].is_number()) throw InputError(where + ".exposure must be a number of stops");
         a.exposure = j["exposure"].get<float>();
+        check_setting(render_settings_spec(), "exposure", where, a.exposure);
     }
     return a;
 }
