@@ -16,6 +16,11 @@ add_library(hairshade_engine STATIC
   image/image.cpp
   image/env_map.cpp
   gpu/gl_program.cpp
+  gpu/gl_buffers.cpp
+  gpu/gl_textures.cpp
+  gpu/gl_framebuffers.cpp
+  gpu/gl_readback.cpp
+  gpu/pass_timer.cpp
   hair/strands.cpp
   hair/procedural.cpp
   hair/density_volume.cpp

@@ -1,28 +1,22 @@
 // A GL texture holding an RGB image for ImGui to draw (the viewport's last frame), replaced when the image changes.
 #pragma once
-#include <cstdint>
-
+#include "gpu/gl_objects.h"
 #include "image/image.h"
 
 namespace hairshade {
 
 class ImageTexture {
 public:
-    ImageTexture() = default;
-    ~ImageTexture();
-    ImageTexture(const ImageTexture&) = delete;
-    ImageTexture& operator=(const ImageTexture&) = delete;
-
     // Display-encoded RGB in [0, 1], row 0 at the top (HairRenderer::read_display); needs a current context.
     void upload(const Image& display);
     // For ImGui::Image / ImDrawList::AddImage: (ImTextureID)(intptr_t)id(); uv (0, 0) is the image's top left.
-    unsigned id() const { return texture_; }
+    unsigned id() const { return texture_.get(); }
     int width() const { return width_; }
     int height() const { return height_; }
-    bool empty() const { return texture_ == 0; }
+    bool empty() const { return !texture_; }
 
 private:
-    unsigned texture_ = 0;
+    GlTexture texture_;
     int width_ = 0, height_ = 0;
 };
 
