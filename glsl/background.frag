@@ -1,9 +1,10 @@
 // The environment map behind the hair: each pixel's view ray looked up in the latitude-longitude map.
+#include "hs_bindings.glsl"
 #include "hs_display.glsl"
 
 in vec2 v_uv;
 layout(location = 0) out vec4 o_radiance;
-uniform sampler2D u_environment;     // linear RGB, latitude-longitude
+layout(binding = HS_UNIT_ENVIRONMENT) uniform sampler2D u_environment; // linear RGB, latitude-longitude
 uniform mat4 u_inverse_view_projection;
 uniform vec3 u_camera_forward;
 uniform int u_orthographic;

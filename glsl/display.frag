@@ -1,9 +1,10 @@
 // Display pass: the resolved linear image to 8-bit sRGB through exposure and the tone curve.
+#include "hs_bindings.glsl"
 #include "hs_display.glsl"
 
 in vec2 v_uv;
 layout(location = 0) out vec4 o_display;
-uniform sampler2D u_linear;
+layout(binding = HS_UNIT_LINEAR) uniform sampler2D u_linear;
 uniform float u_exposure; // stops
 uniform int u_tone_curve; // HS_TONEMAP_*
 

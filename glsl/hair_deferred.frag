@@ -2,16 +2,17 @@
 // MSAA samples are shaded, at most u_max_shades distinct ones (consecutive samples of one strand share a
 // shade; samples past the limit take the mean of the shaded ones), and the pixel gets the samples' mean;
 // samples with no hair see the environment when u_background is 1.
+#include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
 
 layout(location = 0) out vec4 o_radiance;
-uniform sampler2DMS u_visibility_tangent;  // xyz tangent, w strand (-1: no hair)
-uniform sampler2DMS u_visibility_position; // xyz world position
+layout(binding = HS_UNIT_VISIBILITY_TANGENT) uniform sampler2DMS u_visibility_tangent;   // xyz tangent, w strand (-1: no hair)
+layout(binding = HS_UNIT_VISIBILITY_POSITION) uniform sampler2DMS u_visibility_position; // xyz world position
 uniform int u_samples;
 uniform int u_max_shades;                  // 1 .. u_samples
 uniform int u_background;                  // add the environment behind uncovered samples
-uniform sampler2D u_environment;
+layout(binding = HS_UNIT_ENVIRONMENT) uniform sampler2D u_environment;
 uniform mat4 u_inverse_view_projection;
 uniform vec2 u_viewport;
 

@@ -2,6 +2,7 @@
 // for (HS_REFERENCE defined: the exact model over a slice of environment directions; else xu).
 #ifndef HAIR_RADIANCE_GLSL
 #define HAIR_RADIANCE_GLSL
+#include "hs_bindings.glsl"
 #include "hair_buffers.glsl"
 #include "hs_tables_gl.glsl"
 #include "hs_shading.glsl"
@@ -26,7 +27,7 @@ struct HsGpuDirection {
     vec4 direction; // unit, world
     vec4 radiance;  // RGB radiance x solid angle
 };
-layout(std430, binding = 4) readonly buffer HsDirections { HsGpuDirection hs_directions[]; };
+layout(std430, binding = HS_BINDING_DIRECTIONS) readonly buffer HsDirections { HsGpuDirection hs_directions[]; };
 uniform int u_direction_first;
 uniform int u_direction_count;
 
@@ -54,7 +55,7 @@ struct HsGpuLight {
     vec4 xi_lambda; // unit direction (world), bandwidth lambda
     vec4 radiance;  // RGB amplitude L_j
 };
-layout(std430, binding = 3) readonly buffer HsLights { HsGpuLight hs_lights[]; };
+layout(std430, binding = HS_BINDING_LIGHTS) readonly buffer HsLights { HsGpuLight hs_lights[]; };
 uniform int u_light_first; // this pass's slice of the lights (the renderer keeps it within llvmpipe's loop limit)
 uniform int u_light_count;
 uniform int u_quadrature_intervals; // m of seed §3.2
@@ -62,7 +63,7 @@ uniform int u_quadrature_intervals; // m of seed §3.2
 // The effective transmittance of every light at the grid's voxel centres (engine/hair/transmittance.h):
 // a 3D texture of four lights a texel (RGBA), light j in z block j / 4; GL_LINEAR, clamped to the edge
 // in x and y and by hand within its block in z, so no block bleeds into the next.
-uniform sampler3D u_transmittance;
+layout(binding = HS_UNIT_TRANSMITTANCE) uniform sampler3D u_transmittance;
 uniform vec3 u_grid_origin;
 uniform vec3 u_grid_dims;
 uniform float u_grid_voxel;

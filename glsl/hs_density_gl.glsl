@@ -2,11 +2,12 @@
 #ifndef HS_DENSITY_GL_GLSL
 #define HS_DENSITY_GL_GLSL
 #include "hs_transmittance.glsl"
+#include "hs_bindings.glsl"
 
 // GL_TEXTURE_3D, GL_R32F (or GL_R16F), levels 0 .. DensityVolume::levels.size() - 1 uploaded as they are,
 // GL_TEXTURE_MAX_LEVEL = levels.size() - 1, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR magnification,
 // GL_CLAMP_TO_BORDER on s, t, r with border colour 0 (GL's default).
-uniform sampler3D hs_density;
+layout(binding = HS_UNIT_DENSITY) uniform sampler3D hs_density;
 
 float hs_density_lod(vec3 uvw, float level) { return textureLod(hs_density, uvw, level).r; }
 

@@ -1,6 +1,8 @@
 // Picking: the front strand ids of four MSAA samples a pixel (from u_first_sample) out of the visibility
 // target, -1 where a sample sees no hair or lies past the last sample (HairRenderer::strands_in_disc).
-uniform sampler2DMS u_visibility_tangent; // xyz tangent, w strand (-1: no hair)
+#include "hs_bindings.glsl"
+
+layout(binding = HS_UNIT_VISIBILITY_TANGENT) uniform sampler2DMS u_visibility_tangent; // xyz tangent, w strand (-1: no hair)
 uniform int u_first_sample;
 uniform int u_samples;
 layout(location = 0) out vec4 o_ids;

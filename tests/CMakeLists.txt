@@ -30,6 +30,7 @@ add_executable(hairshade_tests
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
+  gpu/test_bindings.cpp
   cli/test_eval_cli.cpp
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp

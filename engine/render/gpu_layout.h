@@ -1,6 +1,9 @@
-// std430 layouts of the shaders' storage buffers (glsl/hair_buffers.glsl, hair_xu.frag, hair_reference.frag).
+// std430 layouts of the shaders' storage buffers (glsl/hair_buffers.glsl, hair_radiance.glsl); their binding
+// points are in glsl/hs_bindings.glsl.
 #pragma once
 #include <glm/vec4.hpp>
+
+#include "hs_bindings.glsl"
 
 namespace hairshade::gpu {
 
@@ -21,7 +24,5 @@ struct Direction {
     glm::vec4 radiance;
 };
 static_assert(sizeof(Point) == 32 && sizeof(Strand) == 32 && sizeof(Light) == 32 && sizeof(Direction) == 32);
-
-enum Binding { kPoints = 0, kStrands = 2, kLights = 3, kDirections = 4 };
 
 } // namespace hairshade::gpu

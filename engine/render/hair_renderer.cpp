@@ -222,18 +222,7 @@ struct HairRenderer::Impl {
 
     static GlProgram& lazily(std::unique_ptr<GlProgram>& p, const char* vs, const char* fs,
                              std::vector<std::string> defines = {}) {
-        if (!p) {
-            p = std::make_unique<GlProgram>(vs, fs, defines);
-            p->set("hs_tex_C", 0);
-            p->set("hs_tex_K_TT", 1);
-            p->set("hs_tex_K_TRT", 2);
-            p->set("u_environment", 3);
-            p->set("u_linear", 4);
-            p->set("u_visibility_tangent", 5);
-            p->set("u_visibility_position", 6);
-            p->set("hs_density", 7);
-            p->set("u_transmittance", 8);
-        }
+        if (!p) p = std::make_unique<GlProgram>(vs, fs, defines); // samplers: layout(binding = HS_UNIT_*)
         return *p;
     }
 
@@ -500,22 +489,27 @@ struct HairRenderer::Impl {
 
     void bind_resources() {
         glBindVertexArray(vao.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kPoints, points.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kStrands, strands.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kLights, lights.get());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kDirections, directions.get());
-        const std::pair<GLenum, GLuint> textures[] = {{GL_TEXTURE_2D_ARRAY, tex_C.get()},
-                                                      {GL_TEXTURE_2D, tex_K_TT.get()},
-                                                      {GL_TEXTURE_2D, tex_K_TRT.get()},
-                                                      {GL_TEXTURE_2D, tex_environment.get()},
-                                                      {GL_TEXTURE_2D, linear_tex.get()},
-                                                      {GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
-                                                      {GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()},
-                                                      {GL_TEXTURE_3D, tex_density.get()},
-                                                      {GL_TEXTURE_3D, tex_transmittance.get()}};
-        for (int unit = 0; unit < 9; ++unit) {
-            glActiveTexture(GLenum(GL_TEXTURE0 + unit));
-            glBindTexture(textures[unit].first, textures[unit].second);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_POINTS, points.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_STRANDS, strands.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_LIGHTS, lights.get());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_DIRECTIONS, directions.get());
+        struct Unit {
+            int unit;
+            GLenum target;
+            GLuint texture;
+        };
+        const Unit units[] = {{HS_UNIT_TABLE_C, GL_TEXTURE_2D_ARRAY, tex_C.get()},
+                              {HS_UNIT_TABLE_K_TT, GL_TEXTURE_2D, tex_K_TT.get()},
+                              {HS_UNIT_TABLE_K_TRT, GL_TEXTURE_2D, tex_K_TRT.get()},
+                              {HS_UNIT_ENVIRONMENT, GL_TEXTURE_2D, tex_environment.get()},
+                              {HS_UNIT_LINEAR, GL_TEXTURE_2D, linear_tex.get()},
+                              {HS_UNIT_VISIBILITY_TANGENT, GL_TEXTURE_2D_MULTISAMPLE, vis_tangent.get()},
+                              {HS_UNIT_VISIBILITY_POSITION, GL_TEXTURE_2D_MULTISAMPLE, vis_position.get()},
+                              {HS_UNIT_DENSITY, GL_TEXTURE_3D, tex_density.get()},
+                              {HS_UNIT_TRANSMITTANCE, GL_TEXTURE_3D, tex_transmittance.get()}};
+        for (const Unit& u : units) {
+            glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
+            glBindTexture(u.target, u.texture);
         }
     }
 
@@ -830,7 +824,7 @@ std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radi
     glEnable(GL_SCISSOR_TEST);
     glScissor(x0, gl_y0, w, h);
     glBindVertexArray(m.vao.get());
-    glActiveTexture(GL_TEXTURE5);
+    glActiveTexture(GL_TEXTURE0 + HS_UNIT_VISIBILITY_TANGENT);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, m.vis_tangent.get());
     std::vector<float> rgba(size_t(w) * h * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -1,0 +1,23 @@
+// The binding points of the passes' storage buffers, uniform blocks and samplers: #defines that the shaders
+// (layout(binding = ...)) and the C++ that binds them (engine/render/hair_renderer.cpp) both include.
+#ifndef HS_BINDINGS_GLSL
+#define HS_BINDINGS_GLSL
+
+// storage buffers (std430; layouts mirrored in engine/render/gpu_layout.h)
+#define HS_BINDING_POINTS 0
+#define HS_BINDING_STRANDS 2
+#define HS_BINDING_LIGHTS 3
+#define HS_BINDING_DIRECTIONS 4
+
+// texture units of the samplers
+#define HS_UNIT_TABLE_C 0
+#define HS_UNIT_TABLE_K_TT 1
+#define HS_UNIT_TABLE_K_TRT 2
+#define HS_UNIT_ENVIRONMENT 3
+#define HS_UNIT_LINEAR 4
+#define HS_UNIT_VISIBILITY_TANGENT 5
+#define HS_UNIT_VISIBILITY_POSITION 6
+#define HS_UNIT_DENSITY 7
+#define HS_UNIT_TRANSMITTANCE 8
+
+#endif

@@ -1,0 +1,65 @@
+// The binding points of glsl/hs_bindings.glsl as the linked programs see them.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "gpu/gl_context.h"
+#include "gpu/gl_program.h"
+#include "render/gpu_layout.h"
+
+namespace hairshade {
+namespace {
+
+GLint sampler_unit(const GlProgram& p, const char* name) {
+    GLint loc = glGetUniformLocation(p.id(), name);
+    EXPECT_GE(loc, 0) << name << " is not active in " << p.name();
+    GLint unit = -1;
+    if (loc >= 0) glGetUniformiv(p.id(), loc, &unit);
+    return unit;
+}
+
+GLint storage_binding(const GlProgram& p, const char* block) {
+    GLuint index = glGetProgramResourceIndex(p.id(), GL_SHADER_STORAGE_BLOCK, block);
+    EXPECT_NE(index, GL_INVALID_INDEX) << block << " is not active in " << p.name();
+    const GLenum prop = GL_BUFFER_BINDING;
+    GLint binding = -1;
+    if (index != GL_INVALID_INDEX)
+        glGetProgramResourceiv(p.id(), GL_SHADER_STORAGE_BLOCK, index, 1, &prop, 1, nullptr, &binding);
+    return binding;
+}
+
+TEST(Bindings, ProgramsUseTheSharedBindingPoints) {
+    std::unique_ptr<GlContext> ctx = create_headless_context(Backend::Auto);
+    for (bool reference : {false, true}) {
+        std::vector<std::string> defines;
+        if (reference) defines.push_back("HS_REFERENCE");
+        GlProgram deferred("fullscreen.vert", "hair_deferred.frag", defines);
+        EXPECT_EQ(sampler_unit(deferred, "u_visibility_tangent"), HS_UNIT_VISIBILITY_TANGENT);
+        EXPECT_EQ(sampler_unit(deferred, "u_visibility_position"), HS_UNIT_VISIBILITY_POSITION);
+        EXPECT_EQ(sampler_unit(deferred, "u_environment"), HS_UNIT_ENVIRONMENT);
+        EXPECT_EQ(storage_binding(deferred, "HsStrands"), HS_BINDING_STRANDS);
+        if (reference) {
+            EXPECT_EQ(sampler_unit(deferred, "hs_density"), HS_UNIT_DENSITY);
+            EXPECT_EQ(storage_binding(deferred, "HsDirections"), HS_BINDING_DIRECTIONS);
+        } else {
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_C"), HS_UNIT_TABLE_C);
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_K_TT"), HS_UNIT_TABLE_K_TT);
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_K_TRT"), HS_UNIT_TABLE_K_TRT);
+            EXPECT_EQ(sampler_unit(deferred, "u_transmittance"), HS_UNIT_TRANSMITTANCE);
+            EXPECT_EQ(storage_binding(deferred, "HsLights"), HS_BINDING_LIGHTS);
+        }
+    }
+    GlProgram visibility("hair_ribbon.vert", "hair_visibility.frag");
+    EXPECT_EQ(storage_binding(visibility, "HsPoints"), HS_BINDING_POINTS);
+    GlProgram display("fullscreen.vert", "display.frag");
+    EXPECT_EQ(sampler_unit(display, "u_linear"), HS_UNIT_LINEAR);
+    GlProgram background("fullscreen.vert", "background.frag");
+    EXPECT_EQ(sampler_unit(background, "u_environment"), HS_UNIT_ENVIRONMENT);
+    GlProgram picking("fullscreen.vert", "strand_ids.frag");
+    EXPECT_EQ(sampler_unit(picking, "u_visibility_tangent"), HS_UNIT_VISIBILITY_TANGENT);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+} // namespace
+} // namespace hairshade
