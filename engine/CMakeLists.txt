@@ -30,6 +30,7 @@ add_library(hairshade_engine STATIC
   srbf/fit_cache.cpp
   render/camera.cpp
   render/hair_renderer.cpp
+  render/fibre_block.cpp
   render/cpu_shading.cpp
   render/scene_upload.cpp
   render/choose_lights.cpp

@@ -10,7 +10,8 @@
 #include "hs_srbf.glsl"
 #include "hs_display.glsl"
 
-uniform HsFiber u_fiber;   // the scene's parameters, radians
+// the scene's parameters, radians: one std140 block (gpu::FiberBlock in engine/render/gpu_layout.h)
+layout(std140, binding = HS_BINDING_FIBER) uniform HsFiberBlock { HsFiber u_fiber; };
 uniform vec3 u_lobe_gains; // R, TT, TRT
 uniform int u_shadows;     // 1: self-shadowing (Ren et al. 2010's effective transmittance)
 uniform int u_view;        // 0: the shaded hair; 1: the transmittance alone (light-power weighted mean)

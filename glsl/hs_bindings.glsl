@@ -9,6 +9,9 @@
 #define HS_BINDING_LIGHTS 3
 #define HS_BINDING_DIRECTIONS 4
 
+// uniform blocks (std140; layouts mirrored in engine/render/gpu_layout.h)
+#define HS_BINDING_FIBER 0
+
 // texture units of the samplers
 #define HS_UNIT_TABLE_C 0
 #define HS_UNIT_TABLE_K_TT 1

@@ -16,6 +16,7 @@
 #include "gpu/gl_objects.h"
 #include "gpu/gl_program.h"
 #include "input_error.h"
+#include "render/fibre_block.h"
 #include "render/gpu_layout.h"
 
 namespace hairshade {
@@ -118,7 +119,7 @@ struct HairRenderer::Impl {
     size_t frame_segments = 0; // drawn this frame
     float frame_width_scale = 1.0f;
     GlTexture tex_C, tex_K_TT, tex_K_TRT, tex_environment;
-    sl::HsFiber fiber{};
+    FibreBlock fiber; // the std140 block of glsl/hair_radiance.glsl
 
     // targets: MSAA visibility (deferred) or colour (forward) with depth, the linear image, the display image
     int width = 0, height = 0, samples = 0;
@@ -157,7 +158,6 @@ struct HairRenderer::Impl {
         upload_ssbo(strands, std::vector<gpu::Strand>{});
         upload_ssbo(lights, std::vector<gpu::Light>{});
         upload_ssbo(directions, std::vector<gpu::Direction>{});
-        set_params(FiberParams{});
         clear_shadowing();
     }
 
@@ -232,15 +232,6 @@ struct HairRenderer::Impl {
         if (i) defines.push_back("HS_REFERENCE");
         GlProgram& p = deferred_path ? lazily(deferred[i], "fullscreen.vert", "hair_deferred.frag", defines)
                                      : lazily(forward[i], "hair_ribbon.vert", "hair_forward.frag", defines);
-        p.set("u_fiber.eta", fiber.eta);
-        p.set("u_fiber.alpha_R", fiber.alpha_R);
-        p.set("u_fiber.beta_R", fiber.beta_R);
-        p.set("u_fiber.sigma_a", fiber.sigma_a);
-        p.set("u_fiber.eccentricity", fiber.eccentricity);
-        p.set("u_fiber.w_c", fiber.w_c);
-        p.set("u_fiber.delta_eta", fiber.delta_eta);
-        p.set("u_fiber.k_G", fiber.k_G);
-        p.set("u_fiber.delta_h_M", fiber.delta_h_M);
         return p;
     }
 
@@ -271,11 +262,6 @@ struct HairRenderer::Impl {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    }
-
-    void set_params(const FiberParams& p) {
-        validate(p);
-        fiber = sl::hs_fiber_from(p); // uniforms, set when a program is used
     }
 
     void ensure_targets(int w, int h, int s) {
@@ -493,6 +479,7 @@ struct HairRenderer::Impl {
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_STRANDS, strands.get());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_LIGHTS, lights.get());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_DIRECTIONS, directions.get());
+        glBindBufferBase(GL_UNIFORM_BUFFER, HS_BINDING_FIBER, fiber.buffer());
         struct Unit {
             int unit;
             GLenum target;
@@ -767,7 +754,7 @@ void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& dir
     for (const EnvDirection& d : directions) impl_->direction_power += double(sl::hs_luminance(d.radiance_solid_angle));
 }
 
-void HairRenderer::set_params(const FiberParams& p) { impl_->set_params(p); }
+void HairRenderer::set_params(const FiberParams& p) { impl_->fiber.set(p); }
 size_t HairRenderer::light_count() const { return impl_->light_count; }
 size_t HairRenderer::direction_count() const { return impl_->direction_count; }
 

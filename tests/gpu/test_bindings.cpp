@@ -1,7 +1,10 @@
-// The binding points of glsl/hs_bindings.glsl as the linked programs see them.
+// The binding points of glsl/hs_bindings.glsl as the linked programs see them, and the std140 fibre block's
+// layout against its C++ mirror (gpu::FiberBlock).
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gpu/gl_context.h"
@@ -59,6 +62,37 @@ TEST(Bindings, ProgramsUseTheSharedBindingPoints) {
     GlProgram picking("fullscreen.vert", "strand_ids.frag");
     EXPECT_EQ(sampler_unit(picking, "u_visibility_tangent"), HS_UNIT_VISIBILITY_TANGENT);
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(Bindings, FibreBlockMirrorsTheStd140Layout) {
+    std::unique_ptr<GlContext> ctx = create_headless_context(Backend::Auto);
+    GlProgram p("hair_ribbon.vert", "hair_forward.frag");
+    GLuint block = glGetUniformBlockIndex(p.id(), "HsFiberBlock");
+    ASSERT_NE(block, GL_INVALID_INDEX);
+    GLint size = 0, binding = -1;
+    glGetActiveUniformBlockiv(p.id(), block, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+    glGetActiveUniformBlockiv(p.id(), block, GL_UNIFORM_BLOCK_BINDING, &binding);
+    EXPECT_EQ(size_t(size), sizeof(gpu::FiberBlock));
+    EXPECT_EQ(binding, HS_BINDING_FIBER);
+    const std::pair<const char*, size_t> members[] = {
+        {"u_fiber.eta", offsetof(gpu::FiberBlock, eta)},
+        {"u_fiber.alpha_R", offsetof(gpu::FiberBlock, alpha_R)},
+        {"u_fiber.beta_R", offsetof(gpu::FiberBlock, beta_R)},
+        {"u_fiber.sigma_a", offsetof(gpu::FiberBlock, sigma_a)},
+        {"u_fiber.eccentricity", offsetof(gpu::FiberBlock, eccentricity)},
+        {"u_fiber.w_c", offsetof(gpu::FiberBlock, w_c)},
+        {"u_fiber.delta_eta", offsetof(gpu::FiberBlock, delta_eta)},
+        {"u_fiber.k_G", offsetof(gpu::FiberBlock, k_G)},
+        {"u_fiber.delta_h_M", offsetof(gpu::FiberBlock, delta_h_M)},
+    };
+    for (const auto& [name, offset] : members) {
+        GLuint index = GL_INVALID_INDEX;
+        glGetUniformIndices(p.id(), 1, &name, &index);
+        ASSERT_NE(index, GL_INVALID_INDEX) << name;
+        GLint gl_offset = -1;
+        glGetActiveUniformsiv(p.id(), 1, &index, GL_UNIFORM_OFFSET, &gl_offset);
+        EXPECT_EQ(size_t(gl_offset), offset) << name;
+    }
 }
 
 } // namespace
