@@ -30,7 +30,22 @@ add_library(hairshade_engine STATIC
   srbf/fit_cache.cpp
   render/camera.cpp
   render/hair_renderer.cpp
+  render/frame_checks.cpp
+  render/frame_context.cpp
+  render/frame_targets.cpp
+  render/hair_buffers.cpp
+  render/light_buffers.cpp
   render/fibre_block.cpp
+  render/shading_textures.cpp
+  render/shadow_textures.cpp
+  render/gpu_scene.cpp
+  render/passes/shading_methods.cpp
+  render/passes/visibility_pass.cpp
+  render/passes/deferred_shading_pass.cpp
+  render/passes/background_pass.cpp
+  render/passes/forward_shading_pass.cpp
+  render/passes/display_pass.cpp
+  render/passes/picking_pass.cpp
   render/cpu_shading.cpp
   render/scene_upload.cpp
   render/choose_lights.cpp

@@ -1,5 +1,5 @@
 // The binding points of the passes' storage buffers, uniform blocks and samplers: #defines that the shaders
-// (layout(binding = ...)) and the C++ that binds them (engine/render/hair_renderer.cpp) both include.
+// (layout(binding = ...)) and the C++ that binds them (engine/render/gpu_scene.cpp) both include.
 #ifndef HS_BINDINGS_GLSL
 #define HS_BINDINGS_GLSL
 

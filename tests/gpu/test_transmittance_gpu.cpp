@@ -10,30 +10,10 @@
 #include "gpu/shader_source.h"
 #include "hair/procedural.h"
 #include "hair/transmittance.h"
+#include "render/shadow_textures.h"
 
 namespace hairshade {
 namespace {
-
-// The upload glsl/hs_density_gl.glsl expects: every level as it is, GL_TEXTURE_MAX_LEVEL the last,
-// trilinear mipmapping, border 0.
-GLuint upload_density(const DensityVolume& v) {
-    GLuint tex = gl_create_texture();
-    glBindTexture(GL_TEXTURE_3D, tex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int l = 0; l < v.level_count(); ++l) {
-        glm::ivec3 d = v.level_dims(l);
-        glTexImage3D(GL_TEXTURE_3D, l, GL_R32F, d.x, d.y, d.z, 0, GL_RED, GL_FLOAT, v.levels[size_t(l)].data());
-    }
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, v.level_count() - 1);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTexParameteri(GL_TEXTURE_3D, w, GL_CLAMP_TO_BORDER);
-    const float border[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
-    return tex;
-}
 
 GLuint compile_compute(const std::string& file) {
     ShaderSource src = assemble_shader(file, "#version 430 core\n");
@@ -78,7 +58,7 @@ TEST(TransmittanceGpu, MarchAndSamplerMatchTheMirror) {
         q.push_back(glm::vec4(d, steps));
         q.push_back(glm::vec4(1.2f * u(rng) - 0.1f, 1.2f * u(rng) - 0.1f, 1.2f * u(rng) - 0.1f, 7.0f * u(rng) - 1.0f));
     }
-    GlTexture tex(upload_density(v));
+    GlTexture tex = density_texture(v); // the renderer's upload, as glsl/hs_density_gl.glsl expects it
     GlProgramHandle program(
         compile_compute(std::string(HAIRSHADE_SOURCE_DIR) + "/tests/glsl/check_transmittance.comp"));
     GlBuffer in(gl_create_buffer()), out(gl_create_buffer());

@@ -1,0 +1,26 @@
+// Everything a frame reads that outlives it: hair, lights, fibre block, textures, shadows; bound in one place.
+#pragma once
+#include "render/fibre_block.h"
+#include "render/frame_checks.h"
+#include "render/frame_targets.h"
+#include "render/hair_buffers.h"
+#include "render/light_buffers.h"
+#include "render/shading_textures.h"
+#include "render/shadow_textures.h"
+
+namespace hairshade {
+
+struct GpuScene {
+    HairBuffers hair;
+    LightBuffers lights;
+    FibreBlock fibre;
+    ShadingTextures textures;
+    ShadowTextures shadows;
+
+    FrameInputs inputs() const;
+    // The hair's vertex array, every buffer and texture at its binding of glsl/hs_bindings.glsl, with the
+    // frame targets the later passes sample (the linear image, the visibility target).
+    void bind(const FrameTargets& targets) const;
+};
+
+} // namespace hairshade

@@ -1,0 +1,102 @@
+// HairBuffers: the upload in level-of-detail order, the modifiers in place, the strands a frame draws.
+#include "render/hair_buffers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "gpu/gl_buffers.h"
+#include "render/gpu_layout.h"
+
+namespace hairshade {
+
+HairBuffers::HairBuffers() {
+    upload_ssbo(points_, std::vector<gpu::Point>{});
+    upload_ssbo(strands_, std::vector<gpu::Strand>{});
+}
+
+void HairBuffers::upload(const StrandSet& hair) {
+    std::vector<glm::vec3> tangents = strand_tangents(hair);
+    std::vector<gpu::Point> points(hair.points.size());
+    for (size_t k = 0; k < hair.strand_count(); ++k)
+        for (uint32_t i = hair.strand_start[k]; i < hair.strand_start[k + 1]; ++i) {
+            points[i].position_radius = glm::vec4(hair.points[i], hair.radius[i]);
+            points[i].tangent_strand = glm::vec4(tangents[i], float(k));
+        }
+    // the strands in a fixed random order (Fisher-Yates over a seeded mt19937) for level of detail
+    std::vector<uint32_t> order(hair.strand_count());
+    for (size_t k = 0; k < order.size(); ++k) order[k] = uint32_t(k);
+    std::mt19937 rng(0x1a2b3c4du);
+    for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
+    std::vector<uint32_t> indices; // two triangles a segment over vertices 2p + side
+    indices.reserve(6 * hair.segment_count());
+    segments_before_.assign(1, 0);
+    for (uint32_t k : order) {
+        for (uint32_t i = hair.strand_start[k]; i + 1 < hair.strand_start[k + 1]; ++i)
+            for (uint32_t v : {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1}) indices.push_back(v);
+        segments_before_.push_back(indices.size() / 6);
+    }
+    std::vector<gpu::Strand> strands(hair.strand_count());
+    for (size_t k = 0; k < strands.size(); ++k) {
+        strands[k].modifiers = hair.modifiers[k];
+        strands[k].major_axis = glm::vec4(hair.major_axis[k], 0.0f);
+    }
+    upload_ssbo(points_, points);
+    glBindVertexArray(vao_.get());
+    if (!segments_) segments_ = GlBuffer(gl_create_buffer());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, segments_.get());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data(),
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    upload_ssbo(strands_, strands);
+    std::vector<float> radii = hair.radius;
+    if (!radii.empty()) {
+        std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+        median_radius_ = radii[radii.size() / 2];
+    }
+    bounds_ = bounds_of(hair);
+}
+
+void HairBuffers::set_modifiers(const std::vector<glm::vec4>& modifiers) {
+    size_t strands = strand_count();
+    if (modifiers.size() != strands)
+        throw std::invalid_argument("set_strand_modifiers: " + std::to_string(modifiers.size()) + " modifiers for " +
+                                    std::to_string(strands) + " strands");
+    if (strands == 0) return;
+    // read-modify-write of the modifiers in the strand records, so that the major axes stay as uploaded
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, strands_.get());
+    void* mapped = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(strands * sizeof(gpu::Strand)),
+                                    GL_MAP_READ_BIT | GL_MAP_WRITE_BIT);
+    if (!mapped) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+        throw std::runtime_error("set_strand_modifiers: the strand buffer cannot be mapped");
+    }
+    gpu::Strand* records = static_cast<gpu::Strand*>(mapped);
+    for (size_t k = 0; k < strands; ++k) records[k].modifiers = modifiers[k];
+    glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+}
+
+LevelOfDetail HairBuffers::level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) const {
+    size_t strands = strand_count();
+    float view_height = cam.orthographic ? cam.ortho_height
+                                         : 2.0f * glm::length(bounds_.center() - cam.eye_position()) *
+                                               std::tan(glm::radians(cam.fov_deg) * 0.5f);
+    stats.fibre_width_px = 2.0f * median_radius_ * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
+    float fraction = 1.0f;
+    if (s.lod_min_width_px > 0.0f && strands > 0)
+        fraction =
+            std::clamp(stats.fibre_width_px / s.lod_min_width_px, std::clamp(s.lod_min_fraction, 1e-4f, 1.0f), 1.0f);
+    size_t drawn = std::clamp<size_t>(size_t(std::lround(double(fraction) * double(strands))),
+                                      std::min<size_t>(strands, 1), strands);
+    stats.strands_drawn = drawn;
+    stats.lod_fraction = strands ? float(double(drawn) / double(strands)) : 1.0f;
+    LevelOfDetail lod;
+    lod.segments = strands ? segments_before_[drawn] : 0;
+    lod.width_scale = s.width_scale / stats.lod_fraction;
+    return lod;
+}
+
+} // namespace hairshade

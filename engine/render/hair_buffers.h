@@ -1,0 +1,50 @@
+// The hair on the GPU: the point and strand storage buffers, the ribbon index buffer in level-of-detail
+// order, and the choice of how many strands a frame draws.
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "gpu/gl_objects.h"
+#include "hair/strands.h"
+#include "render/camera.h"
+#include "render/hair_renderer.h"
+#include "render/render_settings.h"
+
+namespace hairshade {
+
+// What a frame draws: the first `segments` segments of the index buffer, ribbons widened by `width_scale`.
+struct LevelOfDetail {
+    size_t segments = 0;
+    float width_scale = 1.0f;
+};
+
+class HairBuffers {
+public:
+    HairBuffers(); // empty buffers, every binding valid before the first upload
+
+    void upload(const StrandSet& hair);
+    // The per-strand modifiers in place (HairRenderer::set_strand_modifiers).
+    void set_modifiers(const std::vector<glm::vec4>& modifiers);
+    size_t strand_count() const { return segments_before_.empty() ? 0 : segments_before_.size() - 1; }
+
+    // All strands, or with settings.lod_min_width_px a subset widened by its inverse fraction when the
+    // median fibre is thinner than that on screen (at the hair's centre); fills the stats' LOD fields.
+    LevelOfDetail level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) const;
+
+    GLuint vertex_array() const { return vao_.get(); } // holds the index buffer
+    GLuint points() const { return points_.get(); }
+    GLuint strands() const { return strands_.get(); }
+
+private:
+    GlVertexArray vao_{gl_create_vertex_array()};
+    GlBuffer points_, segments_, strands_; // segments: the index buffer
+    // the index buffer holds the strands in a fixed random order, so that its first segments_before_[k]
+    // segments are k strands spread over the whole hair
+    std::vector<size_t> segments_before_;
+    float median_radius_ = 0.0f;
+    Bounds bounds_;
+};
+
+} // namespace hairshade

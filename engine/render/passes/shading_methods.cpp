@@ -1,0 +1,61 @@
+// The method uniforms and the slicing of the lights or directions into additive passes.
+#include "render/passes/shading_methods.h"
+
+#include <algorithm>
+
+#include "input_error.h"
+
+namespace hairshade {
+
+void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& scene) {
+    const RenderSettings& s = f.settings;
+    p.set("u_lobe_gains", s.lobe_gains);
+    p.set("u_quadrature_intervals", s.quadrature_intervals);
+    p.set("u_shadows", s.shadows ? 1 : 0);
+    p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
+    double power = s.method == ShadingMethod::Xu ? scene.lights.light_power() : scene.lights.direction_power();
+    p.set("u_inverse_power", power > 0.0 ? float(1.0 / power) : 0.0f);
+    scene.shadows.set_uniforms(p);
+}
+
+void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades,
+                        const std::function<void(int)>& draw) {
+    const RenderSettings& s = f.settings;
+    bool xu = s.method == ShadingMethod::Xu;
+    int total = int(xu ? scene.lights.light_count() : scene.lights.direction_count());
+    int budget =
+        s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
+    int chunk = xu ? budget : std::min(std::max(1, s.reference_chunk), budget);
+    int slices = std::max(1, (total + chunk - 1) / chunk);
+    if (f.warming) slices = std::min(slices, 2);
+    if (slices > 1 && s.path == ShadingPath::Forward && !s.depth_prepass)
+        throw InputError("this many lights or directions take " + std::to_string(slices) +
+                         " additive shading passes, which need the depth pre-pass on the forward path");
+    if (timers_.size() < size_t(slices)) timers_.resize(size_t(slices));
+    for (int slice = 0; slice < slices; ++slice) {
+        int first = slice * chunk, count = std::max(0, std::min(chunk, total - first));
+        p.set(xu ? "u_light_first" : "u_direction_first", first);
+        p.set(xu ? "u_light_count" : "u_direction_count", count);
+        if (slice == 1) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE);
+        }
+        timers_[size_t(slice)].begin(f.timed);
+        draw(slice);
+        timers_[size_t(slice)].end();
+        if (f.progress && !xu && !f.warming) {
+            glFinish();
+            f.progress(std::min((slice + 1) * chunk, total), total);
+        }
+    }
+    glDisable(GL_BLEND);
+    f.stats.shading_passes = slices;
+}
+
+double ShadingSlices::take_ms() {
+    double ms = 0.0;
+    for (PassTimer& t : timers_) ms += t.take_ms();
+    return ms;
+}
+
+} // namespace hairshade

@@ -1,0 +1,42 @@
+// What the shading passes share across the methods (xu, reference): a program variant a method, the
+// method's uniforms, and the additive slices of its SRBF lights or environment directions.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gpu/lazy_program.h"
+#include "gpu/pass_timer.h"
+#include "render/frame_context.h"
+#include "render/gpu_scene.h"
+
+namespace hairshade {
+
+// One program of a pass's shaders for each method: the reference's built with HS_REFERENCE.
+class MethodPrograms {
+public:
+    MethodPrograms(const std::string& vertex_file, const std::string& fragment_file)
+        : xu_(vertex_file, fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
+    GlProgram& get(ShadingMethod m) { return m == ShadingMethod::Reference ? reference_.get() : xu_.get(); }
+
+private:
+    LazyProgram xu_, reference_;
+};
+
+// The uniforms of glsl/hair_radiance.glsl besides the view's and the slice's: lobe gains, m, shadows,
+// view, the transmittance view's normalisation and the shadow textures' placement.
+void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& scene);
+
+class ShadingSlices {
+public:
+    // Runs the slices of the frame's method with draw(slice), each within the loop budget
+    // (loop_budget_items) for `shades` shades an invocation; slices after the first add to the target.
+    // Times each slice, reports the reference's progress, sets stats.shading_passes.
+    void run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades, const std::function<void(int)>& draw);
+    double take_ms(); // the slices' GPU time
+
+private:
+    std::vector<PassTimer> timers_;
+};
+
+} // namespace hairshade

@@ -1,0 +1,26 @@
+// VisibilityPass: clear to "no hair" (strand -1), then the ribbons with depth test.
+#include "render/passes/visibility_pass.h"
+
+namespace hairshade {
+
+void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) {
+    glBindFramebuffer(GL_FRAMEBUFFER, targets.visibility_fbo.get());
+    const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, no_hair);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    f.stats.background_wall_ms = f.wall_mark();
+
+    timer.begin(f.timed);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    GlProgram& vis = program_.get();
+    vis.use();
+    f.set_view_uniforms(vis);
+    f.draw_ribbons();
+    timer.end();
+    f.stats.prepass_wall_ms = f.wall_mark();
+}
+
+} // namespace hairshade

@@ -1,0 +1,30 @@
+// ShadingTextures: the tables as glsl/hs_tables_gl.glsl samples them, the environment as hs_equirect_uv does.
+#include "render/shading_textures.h"
+
+#include <stdexcept>
+
+#include "approx/xu_tables.h"
+#include "glsl_mirror.h"
+#include "gpu/gl_textures.h"
+
+namespace hairshade {
+
+ShadingTextures::ShadingTextures() {
+    const XuTables& t = xu_tables();
+    table_C = texture_2d_array(GL_R32F, sl::HS_CK_SIGMA_SIZE, sl::HS_CK_PHI_SIZE, sl::HS_CK_ORDERS,
+                               {GL_RED, GL_FLOAT, t.ck.data()});
+    table_K_TT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_tt.data()});
+    table_K_TRT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_trt.data()});
+    set_environment(Image(2, 1, 3));
+}
+
+void ShadingTextures::set_environment(const Image& img) {
+    if (img.channels != 3 || img.width < 1 || img.height < 1)
+        throw std::invalid_argument("environment image must be RGB");
+    // row 0 (the zenith) first: texture t = 0 is the top, as hs_equirect_uv expects
+    Sampling s;
+    s.wrap_s = GL_REPEAT;
+    environment = texture_2d(GL_RGB32F, img.width, img.height, {GL_RGB, GL_FLOAT, img.pixels.data()}, s);
+}
+
+} // namespace hairshade

@@ -1,0 +1,16 @@
+// The textures the shading samples: Xu's tables (C, K_TT, K_TRT) and the environment map.
+#pragma once
+#include "gpu/gl_objects.h"
+#include "image/image.h"
+
+namespace hairshade {
+
+struct ShadingTextures {
+    ShadingTextures(); // uploads the tables; the environment black until set
+    // Linear RGB latitude-longitude, row 0 (the zenith) first. Throws std::invalid_argument unless RGB.
+    void set_environment(const Image& equirect);
+
+    GlTexture table_C, table_K_TT, table_K_TRT, environment;
+};
+
+} // namespace hairshade
