@@ -12,6 +12,7 @@
 #include "editor/script.h"
 #include "editor/script_runner.h"
 #include "glfw_context.h"
+#include "gpu/gl_driver.h"
 #include "input_error.h"
 #include "scene/scene.h"
 
@@ -32,13 +33,6 @@ void parse_size(const std::string& s, int& w, int& h) {
     if (std::sscanf(s.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 64 || h < 48 || w > 8192 ||
         h > 8192)
         throw InputError("--size " + s + ": expected WIDTHxHEIGHT, 64x48 .. 8192x8192");
-}
-
-// Mesa's CPU rasterisers: a frame of the default scene takes seconds at full size.
-bool software_gl(const std::string& renderer) {
-    for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software"})
-        if (renderer.find(name) != std::string::npos) return true;
-    return false;
 }
 
 std::string directory_of(const std::string& path) {

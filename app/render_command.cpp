@@ -10,6 +10,7 @@
 
 #include "glfw_context.h"
 #include "gpu/gl_context.h"
+#include "gpu/gl_driver.h"
 #include "image/image.h"
 #include "input_error.h"
 #include "render/hair_renderer.h"
@@ -170,7 +171,9 @@ int run_render(const RenderOptions& o) {
             "frame: GPU %.1f ms (background %.1f, depth pre-pass %.1f, shading %.1f, resolve %.1f), wall %.1f ms\n",
             st.gpu_ms, st.background_ms, st.prepass_ms, st.shading_ms, st.resolve_ms, st.wall_ms);
     else
-        std::printf("frame: wall %.1f ms (this driver has no timer queries)\n", st.wall_ms);
+        std::printf("frame: wall %.1f ms (no GPU time: %s)\n", st.wall_ms,
+                    software_gl(gl.renderer) ? "a software rasteriser's timer queries do not measure it"
+                                             : "this driver has no timer queries");
     std::printf("lights: %s\n", scene.lights_description.c_str());
     if (scene.shadows.enabled) {
         const DensityVolume& v = shadowing.volume();

@@ -20,6 +20,7 @@ add_library(hairshade_engine STATIC
   gpu/gl_textures.cpp
   gpu/gl_framebuffers.cpp
   gpu/gl_readback.cpp
+  gpu/gl_driver.cpp
   gpu/pass_timer.cpp
   hair/strands.cpp
   hair/procedural.cpp

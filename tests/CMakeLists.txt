@@ -31,6 +31,7 @@ add_executable(hairshade_tests
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
   gpu/test_bindings.cpp
+  gpu/test_frame_timing.cpp
   cli/test_eval_cli.cpp
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp

@@ -238,7 +238,7 @@ std::string Editor::status_line() const {
     char latency[48] = "edit -> frame: -";
     if (f.latency_ms >= 0.0) std::snprintf(latency, sizeof latency, "edit -> frame %.0f ms", f.latency_ms);
     std::snprintf(line, sizeof line, "frame %.0f ms (%s) | %s | %d lights | %s strands | %s segments | %dx%d%s | %s%s",
-                  f.frame_ms(), f.stats.gpu_timed ? "GPU timer" : "wall", latency, light_count(),
+                  f.frame_ms(), f.stats.gpu_timed ? "GPU time" : "wall time", latency, light_count(),
                   thousands(scene_.hair.strand_count()).c_str(), thousands(scene_.hair.segment_count()).c_str(),
                   f.width, f.height, f.preview ? " preview" : "", method_name(settings_.method),
                   shadows_in_use() ? " | shadows" : "");

@@ -6,7 +6,7 @@ namespace hairshade {
 
 class PassTimer {
 public:
-    // enabled: the frame is timed; a disabled timer issues no query and reads 0.
+    // enabled: the frame is timed (real_gpu_timers()); a disabled timer issues no query and reads 0.
     void begin(bool enabled);
     void end();
     // The pass's GPU time, waiting for it; 0 when it was not begun (enabled) since the last take_ms.

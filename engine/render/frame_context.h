@@ -18,7 +18,7 @@ struct FrameContext {
     glm::mat4 view_projection;
     FrameStats& stats;
     const ProgressFn& progress;
-    bool timed = false;       // GPU timer queries
+    bool timed = false;       // GPU timer queries (real_gpu_timers)
     bool warming = false;     // the warm-up frame: one segment, one pixel, at most two slices
     size_t segments = 0;      // index-buffer segments drawn (level of detail)
     float width_scale = 1.0f; // ribbon half-width / radius (level of detail widens the strands it keeps)

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "glsl_mirror.h"
+#include "gpu/gl_driver.h"
 #include "input_error.h"
 #include "render/frame_context.h"
 #include "render/gpu_scene.h"
@@ -60,11 +61,7 @@ int parse_tone_curve(const std::string& name) {
 struct HairRenderer::Impl {
     GpuScene scene;
     FrameTargets targets;
-    bool timed = [] { // the driver has GL_TIME_ELAPSED queries
-        GLint bits = 0;
-        glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &bits);
-        return bits > 0;
-    }();
+    bool timed = real_gpu_timers(); // GL_TIME_ELAPSED queries that measure GPU time
     bool last_frame_deferred = false;
 
     VisibilityPass visibility;

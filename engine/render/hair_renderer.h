@@ -16,7 +16,9 @@
 namespace hairshade {
 
 struct FrameStats {
-    bool gpu_timed = false;   // false: the driver has no timer queries, the pass times are 0
+    // false: no GPU time (the driver has no timer queries, or they measure no GPU time, as on llvmpipe and
+    // other software rasterisers: gpu/gl_driver.h), the pass times are 0; report wall_ms instead
+    bool gpu_timed = false;
     double background_ms = 0; // GPU times per pass
     double prepass_ms = 0;    // rasterisation: depth only
     double shading_ms = 0;    // rasterisation again + the fragment shading

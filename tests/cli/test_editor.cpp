@@ -121,6 +121,9 @@ TEST(Editor, EditsChangeTheHairUndoRestoresItExactly) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("report after edits: frame"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("500 strands"), std::string::npos) << r.out;
+    // the status line names its clock: GPU time only where the timer queries are real (never llvmpipe's)
+    const bool gpu_timed = r.out.find("gpu_timed=1") != std::string::npos;
+    EXPECT_NE(r.out.find(gpu_timed ? " ms (GPU time) |" : " ms (wall time) |"), std::string::npos) << r.out;
     Image base = load(dir / "base.png"), sigma = load(dir / "sigma.png"), undone = load(dir / "undone.png");
     Image redone = load(dir / "redone.png"), no_tt = load(dir / "no_tt.png"), tt_again = load(dir / "tt_again.png");
     ASSERT_EQ(base.width, 128);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "gpu/gl_driver.h"
 #include "image/image.h"
 
 namespace hairshade {
@@ -76,6 +77,28 @@ TEST(RenderCli, WritesATinyLinearExr) {
         if (std::abs(v * 255.0f - std::round(v * 255.0f)) > 1e-3f) ++off_8bit_grid;
     }
     EXPECT_GT(off_8bit_grid, img.pixels.size() / 2) << "the EXR looks 8-bit quantised, not linear float";
+}
+
+// The summary's frame line: GPU time per pass where the driver's timer queries are real, else the wall
+// time and why (llvmpipe's queries once gave "GPU 977725.7 ms" for a 43 s render).
+TEST(RenderCli, SummaryNamesWallTimeWhereTheGpuTimeIsNotReal) {
+    const fs::path dir = fresh_dir("timing");
+    const fs::path file = dir / "x.exr";
+    CliRun r = run_render("--out " + file.string(), dir);
+    expect_rendered(r, file);
+    const std::string first_line = r.out.substr(0, r.out.find('\n')); // "... 4x MSAA; egl-device, llvmpipe (...)"
+    const size_t renderer_at = first_line.find(", ", first_line.rfind("; "));
+    ASSERT_NE(renderer_at, std::string::npos) << first_line;
+    const std::string renderer = first_line.substr(renderer_at + 2);
+    if (software_gl(renderer)) {
+        EXPECT_NE(r.out.find("frame: wall "), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("no GPU time: a software rasteriser's timer queries do not measure it"), std::string::npos)
+            << r.out;
+        EXPECT_EQ(r.out.find("frame: GPU"), std::string::npos) << "a GPU time from " << renderer << ":\n" << r.out;
+    } else {
+        EXPECT_TRUE(r.out.find("frame: GPU ") != std::string::npos || r.out.find("frame: wall ") != std::string::npos)
+            << r.out;
+    }
 }
 
 struct BadCase {
