@@ -5,10 +5,10 @@
 
 namespace hairshade {
 
-Image read_framebuffer_rgb(GLuint framebuffer, int width, int height, GLenum type) {
+std::vector<float> read_framebuffer_rgb(GLuint framebuffer, int width, int height, GLenum type) {
     if (type != GL_FLOAT && type != GL_UNSIGNED_BYTE)
         throw std::invalid_argument("read_framebuffer_rgb: type must be GL_FLOAT or GL_UNSIGNED_BYTE");
-    Image out(width, height, 3);
+    std::vector<float> out(size_t(width) * height * 3);
     std::vector<float> rgba(type == GL_FLOAT ? size_t(width) * height * 4 : 0);
     std::vector<unsigned char> bytes(type == GL_UNSIGNED_BYTE ? size_t(width) * height * 4 : 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
@@ -21,7 +21,7 @@ Image read_framebuffer_rgb(GLuint framebuffer, int width, int height, GLenum typ
         for (int x = 0; x < width; ++x)
             for (int c = 0; c < 3; ++c) {
                 size_t i = (size_t(height - 1 - y) * width + x) * 4 + c;
-                out.at(x, y, c) = type == GL_FLOAT ? rgba[i] : float(bytes[i]) / 255.0f;
+                out[(size_t(y) * width + x) * 3 + c] = type == GL_FLOAT ? rgba[i] : float(bytes[i]) / 255.0f;
             }
     return out;
 }

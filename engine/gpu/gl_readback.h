@@ -1,16 +1,16 @@
-// Reading pixels back: a framebuffer's colour as an Image, top row first, and raw RGBA rectangles.
+// Reading pixels back: a framebuffer's colour as RGB rows top row first, and raw RGBA rectangles.
 #pragma once
 #include <vector>
 
 #include "gpu/gl_objects.h"
-#include "image/image.h"
 
 namespace hairshade {
 
 // The RGB of `framebuffer`'s read buffer (0: the default framebuffer's, as glReadBuffer chose), width x height
-// from the bottom-left corner, as an Image with row 0 at the top (GL's rows go up from the bottom).
-// type GL_FLOAT: the values as they are; GL_UNSIGNED_BYTE: each byte / 255.
-Image read_framebuffer_rgb(GLuint framebuffer, int width, int height, GLenum type);
+// from the bottom-left corner, as width * height * 3 floats, x fastest, row 0 at the top (GL's rows go up
+// from the bottom): the pixels of a 3-channel image/image.h Image. type GL_FLOAT: the values as they are;
+// GL_UNSIGNED_BYTE: each byte / 255.
+std::vector<float> read_framebuffer_rgb(GLuint framebuffer, int width, int height, GLenum type);
 
 // RGBA floats of the bound read framebuffer's rectangle (x, y from the bottom-left), in GL's order: the
 // bottom row first.

@@ -42,7 +42,9 @@ void FrameTargets::ensure(int w, int h, int s) {
 
 Image FrameTargets::read(GLuint fbo, GLenum type) const {
     if (!fbo) throw std::logic_error("no frame rendered yet");
-    return read_framebuffer_rgb(fbo, width, height, type);
+    Image out(width, height, 3);
+    out.pixels = read_framebuffer_rgb(fbo, width, height, type);
+    return out;
 }
 
 } // namespace hairshade
