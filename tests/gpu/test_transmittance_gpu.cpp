@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "gpu/gl_buffers.h"
 #include "gpu/gl_context.h"
 #include "gpu/gl_objects.h"
 #include "gpu/shader_source.h"
@@ -61,12 +62,10 @@ TEST(TransmittanceGpu, MarchAndSamplerMatchTheMirror) {
     GlTexture tex = density_texture(v); // the renderer's upload, as glsl/hs_density_gl.glsl expects it
     GlProgramHandle program(
         compile_compute(std::string(HAIRSHADE_SOURCE_DIR) + "/tests/glsl/check_transmittance.comp"));
-    GlBuffer in(gl_create_buffer()), out(gl_create_buffer());
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, in.get());
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(q.size() * sizeof(glm::vec4)), q.data(), GL_STATIC_DRAW);
+    GlBuffer in, out;
+    upload_ssbo(in, q);
+    upload_buffer(out, GL_SHADER_STORAGE_BUFFER, nullptr, n * sizeof(glm::vec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.get());
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, out.get());
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(n * sizeof(glm::vec4)), nullptr, GL_STATIC_READ);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.get());
     glUseProgram(program.get());
     glActiveTexture(GL_TEXTURE0);
