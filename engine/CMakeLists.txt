@@ -55,6 +55,12 @@ add_library(hairshade_gpu STATIC
   gpu/egl_context.cpp
   gpu/osmesa_context.cpp
   gpu/gl_program.cpp
+  gpu/gl_buffers.cpp
+  gpu/gl_textures.cpp
+  gpu/gl_framebuffers.cpp
+  gpu/gl_readback.cpp
+  gpu/gl_driver.cpp
+  gpu/pass_timer.cpp
 )
 target_link_libraries(hairshade_gpu PUBLIC hairshade_base hairshade_glad OpenGL::EGL PkgConfig::OSMESA
   ${CMAKE_DL_LIBS})
@@ -70,6 +76,22 @@ add_library(hairshade_render STATIC
   render/setting_spec.cpp
   render/render_settings.cpp
   render/shadow_options.cpp
+  render/frame_checks.cpp
+  render/frame_context.cpp
+  render/frame_targets.cpp
+  render/hair_buffers.cpp
+  render/light_buffers.cpp
+  render/fibre_block.cpp
+  render/shading_textures.cpp
+  render/shadow_textures.cpp
+  render/gpu_scene.cpp
+  render/passes/shading_methods.cpp
+  render/passes/visibility_pass.cpp
+  render/passes/deferred_shading_pass.cpp
+  render/passes/background_pass.cpp
+  render/passes/forward_shading_pass.cpp
+  render/passes/display_pass.cpp
+  render/passes/picking_pass.cpp
 )
 target_link_libraries(hairshade_render PUBLIC hairshade_gpu hairshade_fit)
 

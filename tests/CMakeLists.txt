@@ -55,6 +55,8 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_gpu_matches_mirror.cpp
   gpu/test_golden.cpp
   gpu/test_backends_agree.cpp
+  gpu/test_bindings.cpp
+  gpu/test_frame_timing.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli
