@@ -60,18 +60,6 @@ void check_destination(const std::string& flag, const std::string& path, const s
     if (fs::is_directory(path, ec)) throw InputError(flag + " " + path + " is a folder");
 }
 
-// "\rfit-env: optimise  40%" on stderr, a new line for each stage; at most one line per stage and 5%.
-std::function<void(const std::string&, double)> stderr_progress() {
-    return [stage_now = std::string(), step_now = -1](const std::string& stage, double fraction) mutable {
-        const int step = int(20.0 * fraction);
-        if (stage == stage_now && step == step_now) return;
-        if (stage != stage_now && !stage_now.empty()) std::fprintf(stderr, "\n");
-        stage_now = stage, step_now = step;
-        std::fprintf(stderr, "\rfit-env: %-10s %3d%%", stage.c_str(), 5 * step);
-        std::fflush(stderr);
-    };
-}
-
 nlohmann::json fit_record(const FitEnvOptions& o, const EnvironmentMap& map, const SrbfFitOptions& fo,
                           const SrbfFitResult& r) {
     return {{"lights", fo.lights},
@@ -104,9 +92,8 @@ int run_fit_env(const FitEnvOptions& o) {
     SrbfFitOptions fo;
     fo.lights = o.lights;
     fo.seed = o.seed;
-    if (!o.quiet) fo.progress = stderr_progress();
+    if (!o.quiet) fo.progress = stderr_progress("fit-env");
     const SrbfFitResult fit = fit_srbf_lights(map, fo);
-    if (!o.quiet) std::fprintf(stderr, "\n");
 
     if (!o.preview.empty()) {
         auto radiance = [&](const glm::vec3& w) { return srbf_radiance(fit.lights, w); };

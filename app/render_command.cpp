@@ -138,20 +138,7 @@ int run_render(const RenderOptions& o) {
     std::string ext = lower_extension(o.out);
     if (ext != ".png" && ext != ".exr") throw InputError("--out " + o.out + ": the output must be .png or .exr");
     nlohmann::json j = scene_with_options(o);
-    FitProgressFn fit_progress;
-    if (!o.quiet)
-        fit_progress = [last = std::string()](const std::string& stage, double fraction) mutable {
-            if (stage.rfind("choose: ", 0) == 0) {
-                std::fprintf(stderr, "\r%-60s\r%s\n", "", stage.c_str() + 8);
-                return;
-            }
-            // a line a stage and every 10%, not every callback
-            std::string now = stage + std::to_string(int(10.0 * fraction));
-            if (now == last) return;
-            last = now;
-            std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%", stage.c_str(), int(100.0 * fraction));
-            if (stage == "measure" && fraction >= 1.0) std::fprintf(stderr, "\n");
-        };
+    ProgressFn fit_progress = o.quiet ? ProgressFn() : stderr_progress("fitting SRBF lights");
     // the context first: choosing the number of lights (lights.count "auto") renders
     std::unique_ptr<GlContext> context = make_context(o.backend, 64, 64);
     Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress,
@@ -162,24 +149,12 @@ int run_render(const RenderOptions& o) {
     upload_scene(renderer, scene);
     SelfShadowing shadowing;
     if (scene.shadows.enabled) {
-        std::string last; // a line a stage and every 10%, not every callback
-        shadowing.update(scene.hair, scene.lights, scene.shadows, [&](const std::string& stage, float f) {
-            std::string now = stage + std::to_string(int(10.0f * f));
-            if (o.quiet || now == last) return;
-            last = now;
-            std::fprintf(stderr, "\rself-shadowing: %-14s %3d%%%s", stage.c_str(), int(100.0f * f),
-                         f >= 1.0f ? "\n" : "");
-        });
+        shadowing.update(scene.hair, scene.lights, scene.shadows,
+                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"));
         renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
     }
 
-    ProgressFn progress;
-    if (!o.quiet && rs.method == ShadingMethod::Reference)
-        progress = [](int done, int total) {
-            std::fprintf(stderr, "\rreference: %d / %d directions (%d%%)", done, total, int(100.0 * done / total));
-            if (done == total) std::fprintf(stderr, "\n");
-        };
-    FrameStats st = renderer.render(scene.camera, rs, progress);
+    FrameStats st = renderer.render(scene.camera, rs, o.quiet ? ProgressFn() : stderr_progress("reference"));
     write_image(o.out, ext == ".png" ? renderer.read_display() : renderer.read_linear());
 
     const GlInfo& gl = context->info();

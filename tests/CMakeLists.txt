@@ -42,6 +42,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_hair_file.cpp
   unit/test_hairstyles.cpp
   unit/test_layering.cpp
+  unit/test_progress.cpp
 )
 
 hairshade_test_binary(hairshade_gpu_tests gpu

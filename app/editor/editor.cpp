@@ -43,14 +43,8 @@ DebugView parse_debug_view(const std::string& name) {
 Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale)
     : json_(std::move(scene_json)), base_dir_(std::move(base_dir)) {
     set_viewport_scale(viewport_scale);
-    FitProgressFn fit_progress = [last = std::string()](const std::string& stage, double f) mutable {
-        std::string now = stage + std::to_string(int(10.0 * f));
-        if (now == last) return;
-        last = now;
-        std::fprintf(stderr, "\rfitting SRBF lights: %-11s %3d%%%s", stage.c_str(), int(100.0 * f),
-                     f >= 1.0 && stage == "measure" ? "\n" : "");
-    };
-    scene_ = build_scene(json_, base_dir_, fit_progress, light_count_by_rendering()); // on the GL thread
+    // on the GL thread: lights.count "auto" renders
+    scene_ = build_scene(json_, base_dir_, stderr_progress("fitting SRBF lights"), light_count_by_rendering());
     for (const std::string& w : scene_.warnings) note("warning: " + w);
     settings_ = scene_.render;
     shadows_ = scene_.shadows;

@@ -31,12 +31,11 @@ enum class DebugView { Shaded, LobeR, LobeTT, LobeTRT, Transmittance, Error };
 const char* debug_view_name(DebugView v);            // "shaded", "R", "TT", "TRT", "transmittance", "error"
 DebugView parse_debug_view(const std::string& name); // InputError for anything else
 
-// Thrown by a RenderProgress to stop a long render (the reference); the editor keeps its last image.
+// Thrown by a ProgressFn to stop a long render (the reference); the editor keeps its last image.
 struct RenderCancelled : std::runtime_error {
     RenderCancelled() : std::runtime_error("render cancelled") {}
 };
 // Called during a long render with what runs and its fraction done; may throw RenderCancelled.
-using RenderProgress = std::function<void(const std::string& what, double fraction)>;
 
 // Where the viewport is in the window, in window pixels (y down).
 struct ViewportRect {
@@ -138,13 +137,13 @@ public:
     void save_preset(const std::string& path);
     void load_preset(const std::string& path);
     // Renders the current view offscreen at width x height (no panel) to .png (display) or .exr (linear).
-    void screenshot(const std::string& path, int width, int height, const RenderProgress& progress);
+    void screenshot(const std::string& path, int width, int height, const ProgressFn& progress);
 
     // ---- the frame
     bool needs_render() const { return dirty_; }
     // Renders the viewport when needed (throws RenderCancelled through from `progress`; InputError for a
     // frame the settings do not allow, e.g. a GL limit).
-    void render_viewport(const RenderProgress& progress);
+    void render_viewport(const ProgressFn& progress);
     const ImageTexture& viewport_image() const { return texture_; }
     // The loop swapped the frame that render_viewport made: closes the latency measurement.
     void frame_shown(std::chrono::steady_clock::time_point when);
@@ -184,7 +183,7 @@ private:
         Image display, linear;
         FrameStats stats;
     };
-    Rendered render_view(const RenderSettings& s, const RenderProgress& progress, bool for_viewport);
+    Rendered render_view(const RenderSettings& s, const ProgressFn& progress, bool for_viewport);
     std::vector<uint32_t> strands_under(glm::vec2 window_px, float radius_window_px);
 
     nlohmann::json json_;

@@ -54,15 +54,12 @@ void Editor::ensure_reference_directions() {
     reference_count_ = settings_.reference_directions;
 }
 
-Editor::Rendered Editor::render_view(const RenderSettings& s, const RenderProgress& progress, bool for_viewport) {
+Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& progress, bool for_viewport) {
     apply_appearance_to_renderer();
     bool error_view_now = view_ == DebugView::Error && !(for_viewport && preview_);
     if (s.method == ShadingMethod::Reference || error_view_now) ensure_reference_directions();
     ProgressFn reference_progress;
-    if (progress)
-        reference_progress = [&](int done, int total) {
-            progress("reference", total > 0 ? double(done) / double(total) : 1.0);
-        };
+    if (progress) reference_progress = [&](const std::string&, double fraction) { progress("reference", fraction); };
     Rendered out;
     if (!error_view_now) {
         out.stats = renderer_.render(camera_, s, reference_progress);
@@ -97,7 +94,7 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const RenderProgre
     return out;
 }
 
-void Editor::render_viewport(const RenderProgress& progress) {
+void Editor::render_viewport(const ProgressFn& progress) {
     if (!dirty_) return;
     resolve_framing();
     std::optional<std::chrono::steady_clock::time_point> edit = edit_pending_;
@@ -135,7 +132,7 @@ void Editor::frame_shown(std::chrono::steady_clock::time_point when) {
     edit_in_frame_.reset();
 }
 
-void Editor::screenshot(const std::string& path, int width, int height, const RenderProgress& progress) {
+void Editor::screenshot(const std::string& path, int width, int height, const ProgressFn& progress) {
     std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr") throw InputError("screenshot " + path + ": the file must be .png or .exr");
     if (width < 1 || height < 1 || width > 16384 || height > 16384)

@@ -64,12 +64,7 @@ void Editor::start_lights(const nlohmann::json& j) {
     if (lights_need_gl(j)) {
         // lights.count "auto" renders to choose N: on this (the GL) thread, progress on stderr
         note("choosing the number of lights (lights.count \"auto\") renders: this takes a while");
-        Scene l = build_lights_part(
-            j, base_dir_,
-            [](const std::string& stage, double) {
-                if (stage.rfind("choose: ", 0) == 0) std::fprintf(stderr, "%s\n", stage.c_str() + 8);
-            },
-            light_count_by_rendering());
+        Scene l = build_lights_part(j, base_dir_, stderr_progress("fitting SRBF lights"), light_count_by_rendering());
         apply_lights(std::move(l), lights_rotation_in(j));
         json_["lights"] = j["lights"];
         return;

@@ -41,7 +41,7 @@ private:
     ViewportInput input_;
     LoopRequests requests_;
     std::vector<PanelCommand> commands_;
-    RenderProgress progress_;
+    ProgressFn progress_;
     bool cancel_requested_ = false;
     bool in_progress_frame_ = false;
     int script_error_ = 0;

@@ -103,7 +103,7 @@ void Panel::edit(const std::function<void(Appearance&)>& change) {
 }
 
 void Panel::draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
-                 const RenderProgress& progress) {
+                 const ProgressFn& progress) {
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(kWidth, std::max(50.0f, window_height - status_height)));
     ImGui::Begin("hairshade", nullptr,
@@ -348,7 +348,7 @@ void Panel::paint_section() {
     }
 }
 
-void Panel::files_section(std::vector<PanelCommand>& commands, const RenderProgress& progress) {
+void Panel::files_section(std::vector<PanelCommand>& commands, const ProgressFn& progress) {
     ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (!ImGui::CollapsingHeader("Presets and screenshots")) return;
     ImGui::TextUnformatted("preset (.json)");

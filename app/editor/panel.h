@@ -20,7 +20,7 @@ public:
     // Draws the panel at the window's left (height: the window's less the status line). Cheap edits go to
     // the editor at once; file and render work goes to `commands`.
     void draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
-              const RenderProgress& progress);
+              const ProgressFn& progress);
 
 private:
     void fibre_section();
@@ -29,7 +29,7 @@ private:
     void lights_section(std::vector<PanelCommand>& commands);
     void hair_section(std::vector<PanelCommand>& commands);
     void paint_section();
-    void files_section(std::vector<PanelCommand>& commands, const RenderProgress& progress);
+    void files_section(std::vector<PanelCommand>& commands, const ProgressFn& progress);
     void messages_section();
     void edit(const std::function<void(Appearance&)>& change); // a live appearance edit, errors to messages
     void guarded(const std::function<void()>& action);         // an action whose errors go to messages

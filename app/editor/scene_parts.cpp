@@ -35,7 +35,7 @@ bool lights_need_gl(const nlohmann::json& scene) {
            scene["lights"]["count"].is_string();
 }
 
-Scene build_lights_part(const nlohmann::json& scene, const std::string& base_dir, const FitProgressFn& progress,
+Scene build_lights_part(const nlohmann::json& scene, const std::string& base_dir, const ProgressFn& progress,
                         const LightCountStep& choose_light_count) {
     nlohmann::json j = only_parts(scene, {"lights", "params"}); // params: choosing N renders with them
     j["hair"] = kStandInHair;

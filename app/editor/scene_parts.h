@@ -15,7 +15,7 @@ Scene build_view_part(const nlohmann::json& scene, const std::string& base_dir);
 Scene build_hair_part(const nlohmann::json& scene, const std::string& base_dir);
 // lights (and the environment map they were fitted to): CPU only, safe off the GL thread, unless
 // lights.count is "auto" (choosing N renders: GL thread only; see lights_need_gl).
-Scene build_lights_part(const nlohmann::json& scene, const std::string& base_dir, const FitProgressFn& progress = {},
+Scene build_lights_part(const nlohmann::json& scene, const std::string& base_dir, const ProgressFn& progress = {},
                         const LightCountStep& choose_light_count = {});
 bool lights_need_gl(const nlohmann::json& scene);
 

@@ -20,7 +20,7 @@ bool ScriptRunner::finished(const Editor& editor) const {
            !editor.busy() && !editor.needs_render();
 }
 
-void ScriptRunner::step(Editor& editor, LoopRequests& loop, const RenderProgress& progress) {
+void ScriptRunner::step(Editor& editor, LoopRequests& loop, const ProgressFn& progress) {
     if (wait_frames_ > 0) {
         --wait_frames_;
         return;
@@ -39,7 +39,7 @@ void ScriptRunner::step(Editor& editor, LoopRequests& loop, const RenderProgress
     }
 }
 
-void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop, const RenderProgress& progress) {
+void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop, const ProgressFn& progress) {
     const nlohmann::json& s = a.spec;
     const nlohmann::json& v = s[a.name];
     const std::string& n = a.name;

@@ -21,14 +21,14 @@ public:
 
     // Once a frame, before the viewport renders: runs the next action when the editor is idle (no job,
     // no frame to render, no frames left to wait). Throws InputError naming the action when it fails.
-    void step(Editor& editor, LoopRequests& loop, const RenderProgress& progress);
+    void step(Editor& editor, LoopRequests& loop, const ProgressFn& progress);
     // Every action done and its frame shown.
     bool finished(const Editor& editor) const;
     size_t done() const { return next_; }
     size_t total() const { return script_.actions.size(); }
 
 private:
-    void run(const ScriptAction& a, Editor& editor, LoopRequests& loop, const RenderProgress& progress);
+    void run(const ScriptAction& a, Editor& editor, LoopRequests& loop, const ProgressFn& progress);
     Script script_;
     size_t next_ = 0;
     long wait_frames_ = 0;

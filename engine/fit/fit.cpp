@@ -40,7 +40,7 @@ constexpr double kDeadEnergy = 1e-5;   // a light with less than this fraction o
 constexpr int kConvolutionWidth = 256; // map resolution of the diffuse and glossy measures
 constexpr int kMeasureNormals = 256;
 
-using Progress = std::function<void(const std::string&, double)>;
+using Progress = ProgressFn;
 
 void report(const Progress& progress, const char* stage, double fraction) {
     if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "image/env_map.h"
+#include "progress.h"
 #include "srbf/srbf_lights.h"
 
 namespace hairshade {
@@ -17,7 +18,7 @@ struct SrbfFitOptions {
     int max_iterations = 100; // Levenberg-Marquardt iterations in all (0: the initialisation only)
     // Called with a stage name ("downsample", "initialise", "amplitudes", "optimise", "measure") and the
     // fraction of that stage done, 0 .. 1. Optional.
-    std::function<void(const std::string& stage, double fraction)> progress;
+    ProgressFn progress;
 };
 
 // The glossy kernel of the error measures: a normalised Gaussian SRBF of this bandwidth about the normal.

@@ -80,7 +80,7 @@ float transmittance_along(const DensityVolume& v, glm::vec3 x, glm::vec3 directi
 }
 
 TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vector<SrbfLight>& lights,
-                                          const TransmittanceOptions& options, const TransmittanceProgress& progress) {
+                                          const TransmittanceOptions& options, const ProgressFn& progress) {
     check_volume(v);
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadow.extinction must be a number >= 0");
@@ -111,7 +111,7 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
     std::vector<uint32_t> todo = voxels_to_march(v, out.dims, f);
     out.marched_voxels = todo.size();
     if (lights.empty() || todo.empty()) {
-        if (progress) progress(1.0f);
+        if (progress) progress("transmittance", 1.0);
         return out;
     }
 
@@ -146,7 +146,7 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
                         sl::hs_transmittance(grid, centre, xi[j], cone[j], options.extinction, options.max_steps);
                 }
             size_t finished = done.fetch_add(1) + 1;
-            if (report && progress) progress(float(double(finished) / double(chunks)));
+            if (report && progress) progress("transmittance", double(finished) / double(chunks));
         }
     };
     unsigned threads =
@@ -156,7 +156,7 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
     work(true);
     for (auto& t : pool) t.join();
-    if (progress) progress(1.0f);
+    if (progress) progress("transmittance", 1.0);
     return out;
 }
 

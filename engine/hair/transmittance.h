@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "hair/density_volume.h"
+#include "progress.h"
 #include "srbf/srbf_lights.h"
 
 namespace hairshade {
@@ -52,17 +53,14 @@ struct TransmittanceOptions {
     int max_steps = kShadowMaxSteps;             // per march, 1 .. 1024
 };
 
-// Called on the calling thread with the fraction done, 0 .. 1 (the last call is 1).
-using TransmittanceProgress = std::function<void(float fraction)>;
-
 // For every grid voxel occupied by hair or next to an occupied one, and each light j:
 // T~ = exp(-sigma tau~), tau~ the optical depth towards xi_j averaged over the light's lobe by the cone
 // march of glsl/hs_transmittance.glsl (half-angle srbf_cone_half_angle(lambda_j)); other voxels 1.
 // Threads share the voxels; each value depends only on its voxel and light, so the result is the same
-// for any thread count. Throws InputError for bad options or lights.
+// for any thread count. `progress` (stage "transmittance"), on the calling thread, ends with 1. Throws
+// InputError for bad options or lights.
 TransmittanceGrid effective_transmittance(const DensityVolume& volume, const std::vector<SrbfLight>& lights,
-                                          const TransmittanceOptions& options = {},
-                                          const TransmittanceProgress& progress = {});
+                                          const TransmittanceOptions& options = {}, const ProgressFn& progress = {});
 
 // exp(-extinction tau) from world_point along the unit direction, tau by the same march (cone_half_angle
 // 0: a thin ray, the per-direction transmittance of the brute-force reference).

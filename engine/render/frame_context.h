@@ -6,6 +6,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "gpu/gl_program.h"
+#include "progress.h"
 #include "render/camera.h"
 #include "render/hair_renderer.h"
 #include "render/render_settings.h"

@@ -21,43 +21,6 @@
 
 namespace hairshade {
 
-ShadingMethod parse_method(const std::string& name) {
-    if (name == "xu") return ShadingMethod::Xu;
-    if (name == "reference") return ShadingMethod::Reference;
-    throw InputError("unknown shading method '" + name + "' (known: xu, reference)");
-}
-
-const char* method_name(ShadingMethod m) { return m == ShadingMethod::Xu ? "xu" : "reference"; }
-
-RenderView parse_view(const std::string& name) {
-    if (name == "shaded") return RenderView::Shaded;
-    if (name == "transmittance") return RenderView::Transmittance;
-    throw InputError("unknown view '" + name + "' (expected shaded or transmittance)");
-}
-
-const char* view_name(RenderView v) { return v == RenderView::Shaded ? "shaded" : "transmittance"; }
-
-ShadingPath parse_path(const std::string& name) {
-    if (name == "deferred") return ShadingPath::Deferred;
-    if (name == "forward") return ShadingPath::Forward;
-    throw InputError("unknown shading path '" + name + "' (known: deferred, forward)");
-}
-
-const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
-
-int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
-    constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
-    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
-    return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
-}
-
-int parse_tone_curve(const std::string& name) {
-    if (name == "clamp") return sl::HS_TONEMAP_CLAMP;
-    if (name == "reinhard") return sl::HS_TONEMAP_REINHARD;
-    if (name == "aces") return sl::HS_TONEMAP_ACES;
-    throw InputError("unknown tone curve '" + name + "' (known: clamp, reinhard, aces)");
-}
-
 struct HairRenderer::Impl {
     GpuScene scene;
     FrameTargets targets;

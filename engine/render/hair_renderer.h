@@ -6,6 +6,7 @@
 
 #include "hair/strands.h"
 #include "image/image.h"
+#include "progress.h"
 #include "render/camera.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"

@@ -1,16 +1,48 @@
 // The render keys' table (render.*), their validation, and the tone curves' names.
 #include "render/render_settings.h"
 
+#include <algorithm>
+
 #include "glsl_mirror.h"
 #include "input_error.h"
 
 namespace hairshade {
 
-static_assert(ToneCurve::Clamp == sl::HS_TONEMAP_CLAMP && ToneCurve::Reinhard == sl::HS_TONEMAP_REINHARD &&
-                  ToneCurve::Aces == sl::HS_TONEMAP_ACES,
+static_assert(int(ToneCurve::Clamp) == sl::HS_TONEMAP_CLAMP && int(ToneCurve::Reinhard) == sl::HS_TONEMAP_REINHARD &&
+                  int(ToneCurve::Aces) == sl::HS_TONEMAP_ACES,
               "ToneCurve's values are the shader's");
 
-const char* tone_curve_name(ToneCurve::Value c) {
+ShadingMethod parse_method(const std::string& name) {
+    if (name == "xu") return ShadingMethod::Xu;
+    if (name == "reference") return ShadingMethod::Reference;
+    throw InputError("unknown shading method '" + name + "' (known: xu, reference)");
+}
+
+const char* method_name(ShadingMethod m) { return m == ShadingMethod::Xu ? "xu" : "reference"; }
+
+RenderView parse_view(const std::string& name) {
+    if (name == "shaded") return RenderView::Shaded;
+    if (name == "transmittance") return RenderView::Transmittance;
+    throw InputError("unknown view '" + name + "' (expected shaded or transmittance)");
+}
+
+const char* view_name(RenderView v) { return v == RenderView::Shaded ? "shaded" : "transmittance"; }
+
+ShadingPath parse_path(const std::string& name) {
+    if (name == "deferred") return ShadingPath::Deferred;
+    if (name == "forward") return ShadingPath::Forward;
+    throw InputError("unknown shading path '" + name + "' (known: deferred, forward)");
+}
+
+const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "deferred" : "forward"; }
+
+int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
+    constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
+    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
+    return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
+}
+
+const char* tone_curve_name(ToneCurve c) {
     switch (c) {
     case ToneCurve::Clamp:
         return "clamp";
@@ -22,8 +54,8 @@ const char* tone_curve_name(ToneCurve::Value c) {
     return "aces";
 }
 
-ToneCurve::Value parse_tone_curve_name(const std::string& name) {
-    for (ToneCurve::Value c : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces})
+ToneCurve parse_tone_curve(const std::string& name) {
+    for (ToneCurve c : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces})
         if (name == tone_curve_name(c)) return c;
     throw InputError("unknown tone curve '" + name + "' (known: clamp, reinhard, aces)");
 }

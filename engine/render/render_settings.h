@@ -26,14 +26,10 @@ RenderView parse_view(const std::string& name); // "shaded" | "transmittance"
 const char* view_name(RenderView v);
 
 // The display pass's tone curve. Its values are the shader's HS_TONEMAP_* (glsl/hs_display.glsl; checked in
-// render_settings.cpp), so that the renderer hands the setting to its int uniform as it is: an enum in a
-// struct (ToneCurve::Aces, converting to int) rather than an enum class until the renderer converts there.
-struct ToneCurve {
-    enum Value : int { Clamp = 0, Reinhard = 1, Aces = 2 };
-};
-const char* tone_curve_name(ToneCurve::Value c);                 // "clamp" | "reinhard" | "aces"
-ToneCurve::Value parse_tone_curve_name(const std::string& name); // InputError otherwise
-int parse_tone_curve(const std::string& name); // the renderer's (hair_renderer.cpp): the name's HS_TONEMAP_*
+// render_settings.cpp): the display pass hands int(curve) to its uniform.
+enum class ToneCurve { Clamp = 0, Reinhard = 1, Aces = 2 };
+const char* tone_curve_name(ToneCurve c);            // "clamp" | "reinhard" | "aces"
+ToneCurve parse_tone_curve(const std::string& name); // InputError otherwise
 
 struct RenderSettings {
     int width = 256;
@@ -45,7 +41,7 @@ struct RenderSettings {
     int reference_chunk = 384;       // directions per reference pass at most (progress is shown per pass)
     bool background = true;          // the environment behind the hair
     float exposure = 0.0f;           // stops
-    ToneCurve::Value tone_curve = ToneCurve::Aces;
+    ToneCurve tone_curve = ToneCurve::Aces;
     glm::vec3 lobe_gains{1.0f}; // R, TT, TRT
     float width_scale = 1.0f;   // ribbon width / fibre diameter
     ShadingPath path = ShadingPath::Deferred;
@@ -70,9 +66,6 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
 // 0)"), or a combination the renderer cannot draw: the transmittance view without shadows, the reference
 // method on the forward path without the depth pre-pass.
 void validate(const RenderSettings& s);
-
-// Called after each reference pass with (directions done, directions in all).
-using ProgressFn = std::function<void(int, int)>;
 
 // llvmpipe (Mesa's gallivm) ends the loops of a shader invocation after 65,535 iterations of all its
 // loops together (LP_MAX_TGSI_LOOP_ITERATIONS), silently: 128 copies of one SRBF light gave 72 times its

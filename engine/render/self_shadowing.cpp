@@ -40,7 +40,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 } // namespace
 
 bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& lights, const ShadowOptions& options,
-                           const std::function<void(const std::string&, float)>& progress) {
+                           const ProgressFn& progress) {
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadows.extinction must be a number >= 0 (got " + std::to_string(options.extinction) + ")");
     if (options.resolution != 0 && (options.resolution < 8 || options.resolution > 512))
@@ -52,19 +52,17 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
     if (!new_grid) return false;
     if (new_volume) {
         auto t = std::chrono::steady_clock::now();
-        if (progress) progress("density volume", 0.0f);
+        if (progress) progress("density volume", 0.0);
         DensityOptions d;
         d.resolution = options.resolution;
         volume_ = build_density_volume(hair, d);
         density_seconds_ = seconds_since(t);
-        if (progress) progress("density volume", 1.0f);
+        if (progress) progress("density volume", 1.0);
     }
     auto t = std::chrono::steady_clock::now();
     TransmittanceOptions o;
     o.extinction = options.extinction;
-    grid_ = effective_transmittance(volume_, lights, o, [&](float f) {
-        if (progress) progress("transmittance", f);
-    });
+    grid_ = effective_transmittance(volume_, lights, o, progress);
     transmittance_seconds_ = seconds_since(t);
     hair_key_ = hk, light_key_ = lk, resolution_ = options.resolution, extinction_ = options.extinction;
     return true;

@@ -9,6 +9,7 @@
 #include "hair/density_volume.h"
 #include "hair/strands.h"
 #include "hair/transmittance.h"
+#include "progress.h"
 #include "render/setting_spec.h"
 #include "srbf/srbf_lights.h"
 
@@ -35,7 +36,7 @@ public:
     // on the change (the density only when the hair or resolution changed) and returns true. `progress`
     // gets a stage name and its fraction done.
     bool update(const StrandSet& hair, const std::vector<SrbfLight>& lights, const ShadowOptions& options,
-                const std::function<void(const std::string&, float)>& progress = {});
+                const ProgressFn& progress = {});
 
     const DensityVolume& volume() const { return volume_; }
     const TransmittanceGrid& grid() const { return grid_; }

@@ -115,7 +115,7 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
 }
 
 // lights.env: the map, rotated, fitted with N SRBFs (through the cache)   seed §2
-void fit_environment(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress,
+void fit_environment(Scene& s, const json& j, const std::string& base_dir, const ProgressFn& progress,
                      const LightCountStep& choose_light_count) {
     std::string path = resolve(text(j, "env", "", "lights"), base_dir);
     bool repair = boolean(j, "repair", false, "lights");
@@ -139,8 +139,8 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
         LightCountChoice c = choose_light_count(*map, s.params, budget, o, [&](const LightCountTrial& t) {
             char line[160];
             std::snprintf(line, sizeof line,
-                          "choose: N = %d gives a hair error of %.1f%% against the reference (budget %.0f%%)", t.lights,
-                          100.0 * t.image_error, 100.0 * budget);
+                          "%sN = %d gives a hair error of %.1f%% against the reference (budget %.0f%%)", kProgressLine,
+                          t.lights, 100.0 * t.image_error, 100.0 * budget);
             if (progress) progress(line, 1.0);
         });
         o.lights = c.lights;
@@ -163,7 +163,7 @@ void fit_environment(Scene& s, const json& j, const std::string& base_dir, const
     s.environment = map;
 }
 
-void build_lights(Scene& s, const json& j, const std::string& base_dir, const FitProgressFn& progress,
+void build_lights(Scene& s, const json& j, const std::string& base_dir, const ProgressFn& progress,
                   const LightCountStep& choose_light_count) {
     check_keys(j, kLightKeys, "lights");
     int sources =
@@ -293,7 +293,7 @@ void apply_override(json& scene, const std::string& assignment) {
     }
 }
 
-Scene build_scene(const json& j, const std::string& base_dir, const FitProgressFn& fit_progress,
+Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& fit_progress,
                   const LightCountStep& choose_light_count) {
     check_keys(j, kTopKeys, "scene");
     Scene s;

@@ -11,6 +11,7 @@
 #include "hair/procedural.h"
 #include "fit/light_count.h"
 #include "image/env_map.h"
+#include "progress.h"
 #include "render/camera.h"
 #include "srbf/srbf_lights.h"
 #include "render/render_settings.h"
@@ -50,15 +51,12 @@ std::string default_scene_path();
 // InputError for a malformed pair or an unknown key.
 void apply_override(nlohmann::json& scene, const std::string& assignment);
 
-// Called while lights are fitted: a stage and its fraction done; while N is chosen, a whole line that
-// starts with "choose: ".
-using FitProgressFn = std::function<void(const std::string& stage, double fraction)>;
-
 // Builds the scene (generating or reading hair, reading lights or fitting them to the environment map,
 // through the fit cache). `base_dir` resolves relative paths. Building never renders: lights.count "auto"
 // needs `choose_light_count` (render/choose_lights.h's light_count_by_rendering(), with a GL context
 // current), and without it is an InputError that says so.
-Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const FitProgressFn& fit_progress = {},
+// `fit_progress` follows the fit of the lights, and while N is chosen gets a line a trial (kProgressLine).
+Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const ProgressFn& fit_progress = {},
                   const LightCountStep& choose_light_count = {});
 
 } // namespace hairshade

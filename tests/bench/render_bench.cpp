@@ -157,9 +157,7 @@ int main(int argc, char** argv) {
             RenderSettings ref = s;
             ref.method = ShadingMethod::Reference;
             FrameStats xu = run(r, cam, s, o.frames);
-            FrameStats st = r.render(
-                cam, ref, [](int done, int total) { std::fprintf(stderr, "\rreference %d / %d", done, total); });
-            std::fprintf(stderr, "\n");
+            FrameStats st = r.render(cam, ref, stderr_progress("reference"));
             print_row("xu", 1, base.segment_count(), xu);
             print_row("reference", 1, base.segment_count(), st);
             std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms,

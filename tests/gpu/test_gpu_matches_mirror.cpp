@@ -162,9 +162,11 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
     renderer_->set_reference_directions(dirs);
     settings_.method = ShadingMethod::Reference;
     settings_.reference_chunk = 100; // several additive passes
-    int calls = 0;
-    renderer_->render(front_orthographic(), settings_, [&](int, int) { ++calls; });
-    EXPECT_EQ(calls, 4);
+    std::vector<double> fractions;
+    renderer_->render(front_orthographic(), settings_, [&](const std::string&, double f) { fractions.push_back(f); });
+    ASSERT_EQ(fractions.size(), 4u);
+    EXPECT_DOUBLE_EQ(fractions[0], 100.0 / 384.0);
+    EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
     Image gpu = renderer_->read_linear();
     std::vector<glm::vec3> want;
     float peak = 0.0f;
@@ -183,7 +185,7 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
 TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
     std::vector<SrbfLight> lights = studio_lights(5);
     renderer_->set_lights(lights);
-    for (ToneCurve::Value curve : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces}) {
+    for (ToneCurve curve : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces}) {
         settings_.tone_curve = curve;
         settings_.exposure = 0.7f;
         renderer_->render(front_orthographic(), settings_);
@@ -192,10 +194,11 @@ TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
         for (int y = 0; y < kSize; ++y)
             for (int x = 0; x < kSize; ++x) {
                 glm::vec3 v(linear.at(x, y, 0), linear.at(x, y, 1), linear.at(x, y, 2));
-                glm::vec3 e = display_encode_cpu(v, settings_.exposure, curve);
+                glm::vec3 e = display_encode_cpu(v, settings_.exposure, int(curve));
                 for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(display.at(x, y, c) - e[c]));
             }
-        EXPECT_LE(worst, 0.6f / 255.0f) << "tone curve " << curve; // rounding to 8 bits, plus float noise
+        EXPECT_LE(worst, 0.6f / 255.0f) << "tone curve "
+                                        << tone_curve_name(curve); // rounding to 8 bits, plus float noise
     }
 }
 

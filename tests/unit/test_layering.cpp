@@ -73,6 +73,7 @@ std::set<std::string> reachable(const TargetGraph& g, const std::string& t) {
 const std::map<std::string, std::string> kTopLevelHeaders = {
     {"input_error.h", "base"}, // the error type of every layer
     {"constants.h", "base"},   // kPi and its multiples
+    {"progress.h", "base"},    // the progress callback and its printer
     {"glsl_mirror.h", "math"}, // glsl/'s math compiled as C++
     {"lobes.h", "math"},
 };

@@ -262,11 +262,10 @@ TEST(SettingsSpec, ToneCurvesAreTheShadersAndNamed) {
     EXPECT_EQ(int(ToneCurve::Clamp), sl::HS_TONEMAP_CLAMP);
     EXPECT_EQ(int(ToneCurve::Reinhard), sl::HS_TONEMAP_REINHARD);
     EXPECT_EQ(int(ToneCurve::Aces), sl::HS_TONEMAP_ACES);
-    for (ToneCurve::Value c : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces}) {
-        EXPECT_EQ(parse_tone_curve_name(tone_curve_name(c)), c);
-        EXPECT_EQ(parse_tone_curve(tone_curve_name(c)), int(c)) << "the renderer's parse agrees";
+    for (ToneCurve c : {ToneCurve::Clamp, ToneCurve::Reinhard, ToneCurve::Aces}) {
+        EXPECT_EQ(parse_tone_curve(tone_curve_name(c)), c);
     }
-    EXPECT_NE(input_error_of([] { parse_tone_curve_name("filmic"); }).find("filmic"), std::string::npos);
+    EXPECT_NE(input_error_of([] { parse_tone_curve("filmic"); }).find("filmic"), std::string::npos);
     EXPECT_EQ(RenderSettings{}.tone_curve, ToneCurve::Aces);
 }
 

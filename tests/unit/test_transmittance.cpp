@@ -302,13 +302,16 @@ TEST(Transmittance, SameResultForAnyThreadCount) {
     std::vector<SrbfLight> lights = studio_lights(7);
     TransmittanceOptions a, b, c;
     a.threads = 1, b.threads = 3, c.threads = 0;
-    std::vector<float> seen;
-    TransmittanceGrid ga = effective_transmittance(v, lights, a, [&](float f) { seen.push_back(f); });
+    std::vector<double> seen;
+    TransmittanceGrid ga = effective_transmittance(v, lights, a, [&](const std::string& stage, double f) {
+        EXPECT_EQ(stage, "transmittance");
+        seen.push_back(f);
+    });
     TransmittanceGrid gb = effective_transmittance(v, lights, b), gc = effective_transmittance(v, lights, c);
     EXPECT_EQ(ga.values, gb.values);
     EXPECT_EQ(ga.values, gc.values);
     ASSERT_FALSE(seen.empty());
-    EXPECT_EQ(seen.back(), 1.0f);
+    EXPECT_EQ(seen.back(), 1.0);
     for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
     for (float t : ga.values) ASSERT_TRUE(t >= 0.0f && t <= 1.0f) << t;
     EXPECT_EQ(ga.lights, 7);

@@ -13,7 +13,7 @@ void DisplayPass::run(FrameContext& f, const FrameTargets& targets) {
     d.use();
     // the transmittance view shows its values as they are, clamped to [0, 1]
     d.set("u_exposure", s.view == RenderView::Transmittance ? 0.0f : s.exposure);
-    d.set("u_tone_curve", s.view == RenderView::Transmittance ? parse_tone_curve("clamp") : s.tone_curve);
+    d.set("u_tone_curve", int(s.view == RenderView::Transmittance ? ToneCurve::Clamp : s.tone_curve));
     f.draw_fullscreen();
     timer.end();
     glFinish();

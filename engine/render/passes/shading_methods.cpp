@@ -45,7 +45,7 @@ void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, in
         timers_[size_t(slice)].end();
         if (f.progress && !xu && !f.warming) {
             glFinish();
-            f.progress(std::min((slice + 1) * chunk, total), total);
+            f.progress("directions", total > 0 ? double(std::min((slice + 1) * chunk, total)) / double(total) : 1.0);
         }
     }
     glDisable(GL_BLEND);
