@@ -17,7 +17,6 @@ namespace {
 
 using Gauss32 = boost::math::quadrature::gauss<double, 32>;
 
-
 // Integral of f over [a, b] by 32-point Gauss-Legendre.
 template <class F>
 auto gauss32(F f, double a, double b) {

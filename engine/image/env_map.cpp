@@ -16,7 +16,6 @@
 namespace hairshade {
 namespace {
 
-
 std::string dimensions(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 // How messages name a map: its file, or a stand-in for an in-memory map without a source.

@@ -13,7 +13,6 @@ namespace hairshade {
 
 namespace {
 
-
 // Nested quadrature: theta in [-pi/2, pi/2] outside, phi over one period centred on phi_c inside.
 // inner(theta) returns the phi break points and the integrand in phi; the measure cos theta is the
 // caller's.

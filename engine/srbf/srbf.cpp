@@ -30,9 +30,7 @@ double circular_gaussian_integral(double lambda) { return sl::hs_gc_integral(sl:
 
 double circular_gaussian_integral_narrow(double lambda) { return sl::hs_gc_integral_narrow(float(lambda)); }
 
-double sphere_volume(int m) {
-    return 2.0 * std::pow(kPi, 0.5 * (m + 1)) / std::tgamma(0.5 * (m + 1));
-}
+double sphere_volume(int m) { return 2.0 * std::pow(kPi, 0.5 * (m + 1)) / std::tgamma(0.5 * (m + 1)); }
 
 double harmonic_dimension(int m, int l) {
     if (l == 0) return 1.0;
