@@ -45,7 +45,7 @@ std::string directory_of(const std::string& path) {
 void add_edit_options(CLI::App& cmd, EditOptions& o) {
     cmd.add_option("--scene", o.scene, "scene file (JSON; default data/scenes/default.json)");
     cmd.add_option("--script", o.script,
-                   "JSON list of actions to apply in the window, one a frame, then exit (see README, Editor)");
+                   "JSON list of actions to apply in the window, one a frame, then exit (docs/editor.md, Scripts)");
     cmd.add_option(
            "--viewport-scale", o.viewport_scale,
            "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.3 on a software GL such as "
