@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the whole test suite with ctest (about three minutes on 2 cores).
+# Installs, builds and runs the whole test suite with ctest (three to five minutes on 2 cores; a build from scratch about six).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
