@@ -135,9 +135,8 @@ void Editor::frame_shown(std::chrono::steady_clock::time_point when) {
 void Editor::screenshot(const std::string& path, int width, int height, const ProgressFn& progress) {
     std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr") throw InputError("screenshot " + path + ": the file must be .png or .exr");
-    if (width < 1 || height < 1 || width > 16384 || height > 16384)
-        throw InputError("screenshot size must be 1 .. 16384 a side (got " + std::to_string(width) + "x" +
-                         std::to_string(height) + ")");
+    check_setting(render_settings_spec(), "width", "screenshot", width);
+    check_setting(render_settings_spec(), "height", "screenshot", height);
     resolve_framing();
     bool preview = preview_;
     preview_ = false;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "input_error.h"
+#include "io/file_names.h"
 #include "scene/scene.h"
 
 namespace hairshade {
@@ -25,20 +26,24 @@ bool numbers(const json& v, size_t n) {
     return true;
 }
 
-bool whole(const json& v, double lo, double hi) {
+bool whole(const json& v, double lo = -1e300, double hi = 1e300) {
     return is_number(v) && v.get<double>() == std::floor(v.get<double>()) && v.get<double>() >= lo &&
            v.get<double>() <= hi;
 }
 
 bool has_extension(const json& v, std::initializer_list<const char*> extensions) {
     if (!v.is_string()) return false;
-    std::string s = v.get<std::string>();
-    for (char& c : s) c = char(std::tolower((unsigned char)c));
-    for (const char* e : extensions) {
-        std::string ext(e);
-        if (s.size() > ext.size() && s.compare(s.size() - ext.size(), ext.size(), ext) == 0) return true;
-    }
+    const std::string ext = lower_extension(v.get<std::string>());
+    for (const char* e : extensions)
+        if (ext == e) return true;
     return false;
+}
+
+// The range of a render setting (render_settings_spec), which a script's value must keep too.
+const SettingRange& render_range(const char* key) { return find_setting(render_settings_spec(), key)->range; }
+
+bool within_render_range(const json& v, const char* key) {
+    return is_number(v) && render_range(key).contains(v.get<double>());
 }
 
 struct ActionRule {
@@ -92,9 +97,9 @@ const std::map<std::string, ActionRule>& rules() {
         {"exposure",
          {{},
           [](const json& a) {
-              return is_number(a["exposure"]) && std::abs(a["exposure"].get<double>()) <= 30.0
-                         ? ""
-                         : "needs stops within -30 .. 30";
+              return within_render_range(a["exposure"], "exposure")
+                         ? std::string()
+                         : "needs stops within " + render_range("exposure").text("");
           }}},
         {"melanin",
          {{},
@@ -159,11 +164,12 @@ const std::map<std::string, ActionRule>& rules() {
         {"screenshot",
          {{"size"},
           [](const json& a) {
-              if (!has_extension(a["screenshot"], {".png", ".exr"})) return "needs a .png or .exr file";
-              if (a.contains("size") && !(a["size"].is_array() && a["size"].size() == 2 &&
-                                          whole(a["size"][0], 1, 16384) && whole(a["size"][1], 1, 16384)))
-                  return "\"size\" must be [width, height], 1 .. 16384";
-              return "";
+              if (!has_extension(a["screenshot"], {".png", ".exr"})) return std::string("needs a .png or .exr file");
+              if (a.contains("size") &&
+                  !(a["size"].is_array() && a["size"].size() == 2 && whole(a["size"][0]) && whole(a["size"][1]) &&
+                    within_render_range(a["size"][0], "width") && within_render_range(a["size"][1], "height")))
+                  return "\"size\" must be [width, height], " + render_range("width").text("");
+              return std::string();
           }}},
         {"window_screenshot",
          {{},
