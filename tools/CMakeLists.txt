@@ -11,3 +11,7 @@ target_link_libraries(hairshade_make_hair PRIVATE hairshade_engine)
 foreach(tool hairshade_make_studio_map hairshade_make_hair)
   target_compile_definitions(${tool} PRIVATE HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+
+# hairshade_image_diff: relative L1 and RMS of one image against another (scripts/render_speed_report.sh).
+add_executable(hairshade_image_diff image_diff.cpp)
+target_link_libraries(hairshade_image_diff PRIVATE hairshade_engine)

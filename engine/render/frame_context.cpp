@@ -20,6 +20,13 @@ void FrameContext::set_view_uniforms(GlProgram& p) const {
 // warming: one segment only. llvmpipe compiles a shader variant at its first draw, which would
 // otherwise land in the first frame's timings.
 void FrameContext::draw_ribbons() const {
+    if (strip) {
+        size_t n = warming ? std::min<size_t>(indices, 4) : indices;
+        glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+        if (n) glDrawElements(GL_TRIANGLE_STRIP, GLsizei(n), GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+        return;
+    }
     size_t n = warming ? std::min<size_t>(segments, 1) : segments;
     if (n) glDrawElements(GL_TRIANGLES, GLsizei(6 * n), GL_UNSIGNED_INT, nullptr);
 }

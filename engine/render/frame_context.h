@@ -22,6 +22,8 @@ struct FrameContext {
     bool timed = false;       // GPU timer queries (real_gpu_timers)
     bool warming = false;     // the warm-up frame: one segment, one pixel, at most two slices
     size_t segments = 0;      // index-buffer segments drawn (level of detail)
+    size_t indices = 0;
+    bool strip = false;
     float width_scale = 1.0f; // ribbon half-width / radius (level of detail widens the strands it keeps)
 
     // The camera uniforms of glsl/hair_buffers.glsl and the full-screen passes.

@@ -17,7 +17,7 @@ HairBuffers::HairBuffers() {
     upload_ssbo(strands_, std::vector<gpu::Strand>{});
 }
 
-void HairBuffers::upload(const StrandSet& hair) {
+void HairBuffers::upload(const StrandSet& hair, RibbonTopology topology) {
     std::vector<glm::vec3> tangents = strand_tangents(hair);
     std::vector<gpu::Point> points(hair.points.size());
     for (size_t k = 0; k < hair.strand_count(); ++k)
@@ -30,13 +30,23 @@ void HairBuffers::upload(const StrandSet& hair) {
     for (size_t k = 0; k < order.size(); ++k) order[k] = uint32_t(k);
     std::mt19937 rng(0x1a2b3c4du);
     for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
-    std::vector<uint32_t> indices; // two triangles a segment over vertices 2p + side
-    indices.reserve(6 * hair.segment_count());
+    std::vector<uint32_t> indices;
     segments_before_.assign(1, 0);
+    indices_before_.assign(1, 0);
+    bool strip = topology == RibbonTopology::Strips;
+    strip_ = strip;
     for (uint32_t k : order) {
-        for (uint32_t i = hair.strand_start[k]; i + 1 < hair.strand_start[k + 1]; ++i)
-            for (uint32_t v : {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1}) indices.push_back(v);
-        segments_before_.push_back(indices.size() / 6);
+        if (strip) { // one strip a strand, vertices 2p + 1, 2p: the same diagonals as the triangles
+            for (uint32_t i = hair.strand_start[k]; i < hair.strand_start[k + 1]; ++i)
+                for (uint32_t v : {2 * i + 1, 2 * i}) indices.push_back(v);
+            indices.push_back(kRestartIndex);
+        } else { // two triangles a segment over vertices 2p + side
+            for (uint32_t i = hair.strand_start[k]; i + 1 < hair.strand_start[k + 1]; ++i)
+                for (uint32_t v : {2 * i, 2 * i + 2, 2 * i + 3, 2 * i, 2 * i + 3, 2 * i + 1}) indices.push_back(v);
+        }
+        uint32_t points = hair.strand_start[k + 1] - hair.strand_start[k];
+        segments_before_.push_back(segments_before_.back() + (points > 0 ? points - 1 : 0));
+        indices_before_.push_back(indices.size());
     }
     std::vector<gpu::Strand> strands(hair.strand_count());
     for (size_t k = 0; k < strands.size(); ++k) {
@@ -95,6 +105,8 @@ LevelOfDetail HairBuffers::level_of_detail(const Camera& cam, const RenderSettin
     stats.lod_fraction = strands ? float(double(drawn) / double(strands)) : 1.0f;
     LevelOfDetail lod;
     lod.segments = strands ? segments_before_[drawn] : 0;
+    lod.indices = strands ? indices_before_[drawn] : 0;
+    lod.strip = strip_;
     lod.width_scale = s.width_scale / stats.lod_fraction;
     return lod;
 }

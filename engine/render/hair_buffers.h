@@ -17,14 +17,19 @@ namespace hairshade {
 // What a frame draws: the first `segments` segments of the index buffer, ribbons widened by `width_scale`.
 struct LevelOfDetail {
     size_t segments = 0;
+    size_t indices = 0;  // of the index buffer
+    bool strip = false;  // RibbonTopology::Strips (primitive restart between strands)
     float width_scale = 1.0f;
 };
+
+// ends a strand's strip (GL_PRIMITIVE_RESTART_FIXED_INDEX)
+inline constexpr uint32_t kRestartIndex = 0xFFFFFFFFu;
 
 class HairBuffers {
 public:
     HairBuffers(); // empty buffers, every binding valid before the first upload
 
-    void upload(const StrandSet& hair);
+    void upload(const StrandSet& hair, RibbonTopology topology = RibbonTopology::Strips);
     // The per-strand modifiers in place (HairRenderer::set_strand_modifiers).
     void set_modifiers(const std::vector<glm::vec4>& modifiers);
     size_t strand_count() const { return segments_before_.empty() ? 0 : segments_before_.size() - 1; }
@@ -42,7 +47,8 @@ private:
     GlBuffer points_, segments_, strands_; // segments: the index buffer
     // the index buffer holds the strands in a fixed random order, so that its first segments_before_[k]
     // segments are k strands spread over the whole hair
-    std::vector<size_t> segments_before_;
+    std::vector<size_t> segments_before_, indices_before_;
+    bool strip_ = false;
     float median_radius_ = 0.0f;
     Bounds bounds_;
 };

@@ -59,7 +59,7 @@ struct HairRenderer::Impl {
 
         LevelOfDetail lod = scene.hair.level_of_detail(cam, s, stats);
         FrameContext f{s, cam, cam.projection(float(s.width) / float(s.height)) * cam.view(), stats, progress};
-        f.timed = timed, f.warming = warming, f.segments = lod.segments, f.width_scale = lod.width_scale;
+        f.timed = timed, f.warming = warming, f.segments = lod.segments, f.indices = lod.indices, f.strip = lod.strip, f.width_scale = lod.width_scale;
         glViewport(0, 0, s.width, s.height);
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
@@ -94,7 +94,9 @@ struct HairRenderer::Impl {
 HairRenderer::HairRenderer() : impl_(std::make_unique<Impl>()) {}
 HairRenderer::~HairRenderer() = default;
 
-void HairRenderer::set_hair(const StrandSet& hair) { impl_->scene.hair.upload(hair); }
+void HairRenderer::set_hair(const StrandSet& hair, RibbonTopology topology) {
+    impl_->scene.hair.upload(hair, topology);
+}
 void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) { impl_->scene.lights.set_lights(lights); }
 void HairRenderer::set_environment(const Image& equirect) { impl_->scene.textures.set_environment(equirect); }
 void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& directions) {

@@ -36,6 +36,11 @@ struct FrameStats {
     float fibre_width_px = 0.0f; // the median fibre's width on screen at the hair's centre, before LOD
 };
 
+// How the ribbons' index buffer joins a strand's vertex pairs: one triangle strip a strand (primitive
+// restart between strands; the default, measured faster on llvmpipe in scripts/reports/render_speed.md), or
+// two triangles a segment (the earlier form, kept for that comparison).
+enum class RibbonTopology { Strips, Triangles };
+
 class HairRenderer {
 public:
     // Needs a current GL 4.3 context (gpu/gl_context.h). Compiles the programs and uploads Xu's tables.
@@ -44,7 +49,7 @@ public:
     HairRenderer(const HairRenderer&) = delete;
     HairRenderer& operator=(const HairRenderer&) = delete;
 
-    void set_hair(const StrandSet& hair); // points, segments, per-strand data
+    void set_hair(const StrandSet& hair, RibbonTopology topology = RibbonTopology::Strips); // points, segments, per-strand data
     void set_lights(const std::vector<SrbfLight>& lights);
     void set_environment(const Image& equirect); // linear RGB latitude-longitude background
     void set_reference_directions(const std::vector<EnvDirection>& directions);

@@ -21,7 +21,7 @@ struct Options {
     int strands = 10000, segments = 27, lights = 40, width = 640, height = 480, samples = 4, frames = 3, m = 4;
     float radius = 0.02f;
     std::vector<int> layers = {1};
-    bool no_prepass = false, reference = false, compare_prepass = false, quality = false;
+    bool no_prepass = false, reference = false, compare_prepass = false, quality = false, compare_ribbons = false;
     int directions = 6144;
     std::vector<float> gains = {1.0f, 1.0f, 1.0f};
     int max_shades = 4;
@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
                  "the reference");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
     app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
+    app.add_flag("--compare-ribbons", o.compare_ribbons,
+                 "the visibility pass with one triangle strip a strand against two triangles a segment, alternated, "
+                 "and their images' difference");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
     CLI11_PARSE(app, argc, argv);
     try {
@@ -150,6 +153,24 @@ int main(int argc, char** argv) {
                 std::snprintf(label, sizeof label, "max_shades %d, m %d", shades, m);
                 std::printf("%-22s %10.1f %12.4f %12.4f\n", label, t.shading_wall_ms, e.l1, e.rms);
             }
+        }
+        if (o.compare_ribbons) {
+            // alternated, so that a change in the machine's load falls on both
+            RenderSettings q = s;
+            q.background = false;
+            double best[2] = {1e30, 1e30};
+            Image images[2];
+            for (int round = 0; round < std::max(o.frames, 2); ++round)
+                for (int t = 0; t < 2; ++t) {
+                    r.set_hair(base, t == 0 ? RibbonTopology::Strips : RibbonTopology::Triangles);
+                    FrameStats st = run(r, cam, q, 1);
+                    best[t] = std::min(best[t], st.prepass_wall_ms);
+                    if (round == 0) images[t] = r.read_linear();
+                }
+            RelativeDifference e = relative_difference(images[0], images[1]);
+            std::printf("visibility pass: strips %.1f ms, triangles %.1f ms (triangles / strips %.2f); images: "
+                        "relative L1 %.2g, RMS %.2g\n",
+                        best[0], best[1], best[1] / best[0], e.l1, e.rms);
         }
         if (o.reference) {
             r.set_hair(base);
