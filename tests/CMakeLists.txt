@@ -58,6 +58,7 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_backends_agree.cpp
   gpu/test_bindings.cpp
   gpu/test_frame_timing.cpp
+  gpu/test_frame_reuse.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli

@@ -2,10 +2,17 @@
 #include "render/hair_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 #include "glsl_mirror.h"
 #include "gpu/gl_driver.h"
@@ -21,11 +28,91 @@
 
 namespace hairshade {
 
+namespace {
+
+// What the visibility pass reads: the view uniforms and the strands drawn (FrameContext::set_view_uniforms,
+// draw_ribbons), and the hair uploaded.
+struct VisibilityKey {
+    glm::mat4 view_projection{1.0f};
+    glm::vec3 eye{0.0f}, forward{0.0f};
+    bool orthographic = false;
+    float width_scale = 1.0f;
+    size_t segments = 0;
+    uint64_t hair_version = 0;
+    bool operator==(const VisibilityKey& o) const {
+        return view_projection == o.view_projection && eye == o.eye && forward == o.forward &&
+               orthographic == o.orthographic && width_scale == o.width_scale && segments == o.segments &&
+               hair_version == o.hair_version;
+    }
+};
+
+// Settings equal but for what only the display pass reads (exposure, tone curve) and the benchmarks' timing:
+// every render key of render_settings_spec() compared, so that a key added there counts.
+bool same_shading_settings(const RenderSettings& a, const RenderSettings& b) {
+    for (const SettingSpec<RenderSettings>& spec : render_settings_spec()) {
+        std::string key = spec.key;
+        if (key == "exposure" || key == "tone_curve") continue;
+        bool same = std::visit(
+            [&](const auto& field) {
+                using F = std::decay_t<decltype(field)>;
+                if constexpr (std::is_member_object_pointer_v<F>) {
+                    return a.*field == b.*field;
+                } else {
+                    return field.get(a) == field.get(b);
+                }
+            },
+            spec.field);
+        if (!same) return false;
+    }
+    return a.pass_items == b.pass_items && a.shadows == b.shadows;
+}
+
+// A frame's targets and what they hold: the visibility buffer's view, and the scene and settings the linear
+// image was shaded for.
+struct TargetSet {
+    FrameTargets targets;
+    std::optional<VisibilityKey> visibility;
+    std::optional<std::pair<uint64_t, RenderSettings>> shaded; // scene version, settings
+    uint64_t last_used = 0;
+};
+
+template <class T>
+void stable_sort_by(std::vector<T>& items, double (*power)(const T&)) {
+    std::vector<std::pair<double, size_t>> order(items.size());
+    for (size_t i = 0; i < items.size(); ++i) order[i] = {power(items[i]), i};
+    std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<T> sorted;
+    sorted.reserve(items.size());
+    for (const auto& o : order) sorted.push_back(items[o.second]);
+    items = std::move(sorted);
+}
+
+double light_power(const SrbfLight& l) {
+    return double(sl::hs_luminance(l.L)) * double(sl::hs_srbf_integral(l.lambda));
+}
+double direction_power(const EnvDirection& d) { return double(sl::hs_luminance(d.radiance_solid_angle)); }
+
+} // namespace
+
+void sort_by_power(std::vector<SrbfLight>& lights) { stable_sort_by(lights, &light_power); }
+void sort_by_power(std::vector<EnvDirection>& directions) { stable_sort_by(directions, &direction_power); }
+
 struct HairRenderer::Impl {
     GpuScene scene;
-    FrameTargets targets;
+    // Two sets of targets: the editor's preview and full frames (or a screenshot) keep their buffers.
+    std::array<TargetSet, 2> sets;
+    TargetSet* current = &sets[0];
+    uint64_t use_clock = 0;
     bool timed = real_gpu_timers(); // GL_TIME_ELAPSED queries that measure GPU time
     bool last_frame_deferred = false;
+    uint64_t hair_version = 0, scene_version = 0; // bumped by every upload: the hair's; anything the shading reads
+    size_t visibility_runs = 0, shading_runs = 0;
+    // what was uploaded last: an upload of the same values (the editor sets the parameters every frame)
+    // keeps the shaded image
+    std::optional<FiberParams> params;
+    std::vector<SrbfLight> lights;
+    std::vector<glm::vec4> modifiers;
+    std::vector<double> light_power_before, direction_power_before; // prefix sums of the items' power
 
     VisibilityPass visibility;
     DeferredShadingPass deferred_shading;
@@ -34,25 +121,97 @@ struct HairRenderer::Impl {
     DisplayPass display;
     PickingPass picking;
 
-    // The frame, after a warm-up of the same passes when the targets or the method are new.
-    std::tuple<int, int, int, int, int, bool> warmed_key{-1, -1, -1, -1, -1, false};
+    // A progressive frame in flight: copies of what its FrameContext refers to.
+    struct Refinement {
+        Camera camera;
+        RenderSettings settings;
+        FrameStats stats;
+        LevelOfDetail lod;
+        ShadingSlices::Plan plan;
+        RefinementOptions options;
+        int slices = 0;
+        double shading_ms = 0.0;
+    };
+    std::optional<Refinement> refinement;
+    RefinementState refinement_state;
+
+    void end_refinement() {
+        if (refinement && refinement_state.active) current->shaded.reset(); // a partial image
+        refinement.reset();
+        refinement_state.active = false;
+    }
+
+    // The warm-ups done: llvmpipe compiles a shader variant at its first draw.
+    std::set<std::tuple<int, int, int, int, int, bool>> warmed;
     FrameStats render(const Camera& cam, const RenderSettings& s, const ProgressFn& progress) {
+        end_refinement();
         std::tuple<int, int, int, int, int, bool> key{s.width,       s.height,    s.samples,
                                                       int(s.method), int(s.path), s.depth_prepass};
-        if (key != warmed_key) {
+        if (!warmed.count(key)) {
             render_frame(cam, s, progress, true);
-            warmed_key = key;
+            warmed.insert(key);
         }
         return render_frame(cam, s, progress, false);
+    }
+
+    // The target set of this size (the least recently used one remade otherwise); its buffers dropped when remade.
+    TargetSet& targets_for(const RenderSettings& s, int samples) {
+        TargetSet* pick = nullptr;
+        for (TargetSet& t : sets)
+            if (t.targets.width == s.width && t.targets.height == s.height && t.targets.samples == samples) pick = &t;
+        if (!pick) pick = sets[0].last_used <= sets[1].last_used ? &sets[0] : &sets[1];
+        FrameTargets& t = pick->targets;
+        if (t.width != s.width || t.height != s.height || t.samples != samples || !t.msaa_fbo) {
+            pick->visibility.reset();
+            pick->shaded.reset();
+        }
+        t.ensure(s.width, s.height, samples);
+        pick->last_used = ++use_clock;
+        current = pick;
+        return *pick;
+    }
+
+    int clamped_samples(const RenderSettings& s) const {
+        GLint max_samples = 1;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        return std::clamp(s.samples, 1, std::max(1, int(max_samples)));
+    }
+
+    static void reset_state(const RenderSettings& s) {
+        glViewport(0, 0, s.width, s.height);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_SCISSOR_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_TRUE);
+    }
+
+    VisibilityKey visibility_key(const FrameContext& f) const {
+        VisibilityKey k;
+        k.view_projection = f.view_projection;
+        k.eye = f.camera.eye_position(), k.forward = f.camera.forward();
+        k.orthographic = f.camera.orthographic;
+        k.width_scale = f.width_scale, k.segments = f.segments;
+        k.hair_version = hair_version;
+        return k;
+    }
+
+    // The deferred path's visibility pass unless its buffer holds this view (the warm-up frame never keeps one).
+    void ensure_visibility(FrameContext& f, TargetSet& t) {
+        VisibilityKey k = visibility_key(f);
+        if (t.visibility && *t.visibility == k) return;
+        t.visibility.reset();
+        t.shaded.reset();
+        visibility.run(f, t.targets);
+        f.stats.visibility_ran = true;
+        if (!f.warming) t.visibility = k, ++visibility_runs;
     }
 
     FrameStats render_frame(const Camera& cam, const RenderSettings& s, const ProgressFn& progress, bool warming) {
         auto start = std::chrono::steady_clock::now();
         check_settings(s, scene.inputs());
-        GLint max_samples = 1;
-        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-        int samples = std::clamp(s.samples, 1, std::max(1, int(max_samples)));
-        targets.ensure(s.width, s.height, samples);
+        int samples = clamped_samples(s);
+        TargetSet& t = targets_for(s, samples);
         FrameStats stats;
         stats.samples = samples;
         stats.gpu_timed = timed;
@@ -60,25 +219,42 @@ struct HairRenderer::Impl {
         LevelOfDetail lod = scene.hair.level_of_detail(cam, s, stats);
         FrameContext f{s, cam, cam.projection(float(s.width) / float(s.height)) * cam.view(), stats, progress};
         f.timed = timed, f.warming = warming, f.segments = lod.segments, f.width_scale = lod.width_scale;
-        glViewport(0, 0, s.width, s.height);
-        glDisable(GL_BLEND);
-        glDisable(GL_CULL_FACE);
-        glDisable(GL_SCISSOR_TEST);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glDepthMask(GL_TRUE);
-        scene.bind(targets);
+        reset_state(s);
+        scene.bind(t.targets);
         f.last_mark = std::chrono::steady_clock::now();
 
         last_frame_deferred = s.path == ShadingPath::Deferred;
         if (last_frame_deferred) {
-            visibility.run(f, targets);
-            deferred_shading.run(f, targets, scene);
+            // a warm-up with the visibility kept skips it (its program has been compiled by that frame)
+            if (!(warming && t.visibility && *t.visibility == visibility_key(f))) ensure_visibility(f, t);
+            bool shaded = !stats.visibility_ran && t.shaded && t.shaded->first == scene_version &&
+                          same_shading_settings(t.shaded->second, s);
+            if (!shaded) {
+                deferred_shading.run(f, t.targets, scene);
+                stats.shading_ran = true;
+                if (warming) {
+                    t.shaded.reset(); // one pixel
+                } else {
+                    t.shaded = std::make_pair(scene_version, s);
+                    ++shading_runs;
+                }
+            } else {
+                stats.shading_passes = 0;
+            }
         } else {
-            background.run(f, targets);
-            forward_shading.run(f, targets, scene);
+            t.visibility.reset(); // the forward path draws into the depth the visibility target shares
+            t.shaded.reset();
+            background.run(f, t.targets);
+            forward_shading.run(f, t.targets, scene);
+            stats.visibility_ran = stats.shading_ran = true;
+            if (!warming) ++visibility_runs, ++shading_runs;
         }
-        display.run(f, targets);
+        display.run(f, t.targets);
+        finish_stats(stats, start);
+        return stats;
+    }
 
+    void finish_stats(FrameStats& stats, std::chrono::steady_clock::time_point start) {
         stats.background_ms = background.timer.take_ms();
         stats.prepass_ms = visibility.timer.take_ms() + forward_shading.prepass_timer.take_ms();
         stats.shading_ms = deferred_shading.slices.take_ms() + forward_shading.slices.take_ms();
@@ -87,22 +263,169 @@ struct HairRenderer::Impl {
         GLenum err = glGetError();
         if (err != GL_NO_ERROR) throw std::runtime_error("GL error 0x" + std::to_string(err) + " during the frame");
         stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        return stats;
+    }
+
+    // ---- progressive frames
+
+    int begin_refinement(const Camera& cam, const RenderSettings& s, const RefinementOptions& o) {
+        end_refinement();
+        auto start = std::chrono::steady_clock::now();
+        if (s.path != ShadingPath::Deferred) throw InputError("a progressive frame needs the deferred shading path");
+        if (o.items_per_step < 0 || o.bands < 1)
+            throw InputError("a progressive frame needs items_per_step >= 0 and bands >= 1");
+        check_settings(s, scene.inputs());
+        Refinement r;
+        r.camera = cam, r.settings = s, r.options = o;
+        int samples = clamped_samples(s);
+        TargetSet& t = targets_for(s, samples);
+        r.stats.samples = samples;
+        r.stats.gpu_timed = timed;
+        r.lod = scene.hair.level_of_detail(cam, s, r.stats);
+        ProgressFn none;
+        FrameContext f{r.settings, r.camera, cam.projection(float(s.width) / float(s.height)) * cam.view(), r.stats,
+                       none};
+        f.timed = timed, f.segments = r.lod.segments, f.width_scale = r.lod.width_scale;
+        reset_state(s);
+        scene.bind(t.targets);
+        last_frame_deferred = true;
+        ensure_visibility(f, t);
+        int shades = std::clamp(s.max_shades, 1, samples);
+        r.plan = ShadingSlices::plan(f, scene, shades);
+        if (o.items_per_step > 0) r.plan.chunk = std::min(r.plan.chunk, o.items_per_step);
+        r.slices = std::max(1, (r.plan.total + r.plan.chunk - 1) / r.plan.chunk);
+        r.stats.shading_passes = r.slices;
+        r.stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        t.shaded.reset();
+        refinement_state = RefinementState{};
+        refinement_state.active = true;
+        refinement_state.step_count = r.slices * o.bands;
+        refinement_state.item_count = r.plan.total;
+        refinement_state.items_per_step = r.plan.chunk;
+        refinement_state.lights = r.plan.lights;
+        refinement = std::move(r);
+        return refinement_state.step_count;
+    }
+
+    double power_before(int items) const {
+        const std::vector<double>& p = refinement->plan.lights ? light_power_before : direction_power_before;
+        if (p.empty()) return 0.0;
+        return p[size_t(std::clamp(items, 0, int(p.size()) - 1))];
+    }
+
+    bool refine(int steps) {
+        if (!refinement || !refinement_state.active) return false;
+        Refinement& r = *refinement;
+        TargetSet& t = *current;
+        auto start = std::chrono::steady_clock::now();
+        ProgressFn none;
+        FrameContext f{r.settings, r.camera,
+                       r.camera.projection(float(r.settings.width) / float(r.settings.height)) * r.camera.view(),
+                       r.stats, none};
+        f.timed = false, f.segments = r.lod.segments, f.width_scale = r.lod.width_scale;
+        reset_state(r.settings);
+        scene.bind(t.targets);
+        RefinementState& st = refinement_state;
+        int bands = r.options.bands, height = t.targets.height;
+        bool slice_completed = false;
+        for (int i = 0; i < steps && st.steps_done < st.step_count; ++i) {
+            int slice = st.steps_done / bands, band = st.steps_done % bands;
+            int first = slice * r.plan.chunk, count = std::max(0, std::min(r.plan.chunk, r.plan.total - first));
+            int row_begin = height * band / bands, row_end = height * (band + 1) / bands;
+            deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end);
+            ++st.steps_done;
+            if (band == bands - 1) {
+                slice_completed = true;
+                st.items_done = std::min(r.plan.total, first + count);
+            }
+        }
+        double total = power_before(r.plan.total);
+        st.power_shaded = total > 0.0 ? power_before(st.items_done) / total : 1.0;
+        bool done = st.steps_done >= st.step_count;
+        if (slice_completed) {
+            RenderSettings shown = r.settings;
+            if (!done && st.power_shaded > 0.0) shown.exposure += float(std::log2(1.0 / st.power_shaded));
+            FrameContext d{shown, r.camera, f.view_projection, r.stats, none};
+            display.run(d, t.targets);
+        } else {
+            glFinish();
+        }
+        if (done) {
+            st.active = false;
+            st.power_shaded = 1.0;
+            t.shaded = std::make_pair(scene_version, r.settings);
+            ++shading_runs;
+            r.stats.shading_ran = true;
+        }
+        GLenum err = glGetError();
+        if (err != GL_NO_ERROR)
+            throw std::runtime_error("GL error 0x" + std::to_string(err) + " during a refinement step");
+        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        r.stats.wall_ms += ms;
+        r.stats.shading_wall_ms += ms;
+        return slice_completed;
+    }
+
+    void touched_scene() {
+        ++scene_version;
+        end_refinement();
     }
 };
 
 HairRenderer::HairRenderer() : impl_(std::make_unique<Impl>()) {}
 HairRenderer::~HairRenderer() = default;
 
-void HairRenderer::set_hair(const StrandSet& hair) { impl_->scene.hair.upload(hair); }
-void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) { impl_->scene.lights.set_lights(lights); }
-void HairRenderer::set_environment(const Image& equirect) { impl_->scene.textures.set_environment(equirect); }
+namespace {
+
+bool same_lights(const std::vector<SrbfLight>& a, const std::vector<SrbfLight>& b) {
+    return a.size() == b.size() &&
+           std::equal(a.begin(), a.end(), b.begin(), [](const SrbfLight& x, const SrbfLight& y) {
+               return x.xi == y.xi && x.lambda == y.lambda && x.L == y.L;
+           });
+}
+
+bool same_params(const FiberParams& a, const FiberParams& b) {
+    return a.eta == b.eta && a.alpha_R_deg == b.alpha_R_deg && a.beta_R_deg == b.beta_R_deg && a.sigma_a == b.sigma_a &&
+           a.eccentricity == b.eccentricity && a.w_c_deg == b.w_c_deg && a.delta_eta == b.delta_eta && a.k_G == b.k_G &&
+           a.delta_h_M == b.delta_h_M;
+}
+
+template <class T>
+std::vector<double> power_prefix(const std::vector<T>& items, double (*power)(const T&)) {
+    std::vector<double> before(items.size() + 1, 0.0);
+    for (size_t i = 0; i < items.size(); ++i) before[i + 1] = before[i] + power(items[i]);
+    return before;
+}
+
+} // namespace
+
+void HairRenderer::set_hair(const StrandSet& hair) {
+    impl_->scene.hair.upload(hair);
+    ++impl_->hair_version;
+    impl_->touched_scene();
+}
+void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {
+    impl_->scene.lights.set_lights(lights);
+    impl_->light_power_before = power_prefix(lights, &light_power);
+    if (!same_lights(lights, impl_->lights)) impl_->touched_scene();
+    impl_->lights = lights;
+}
+void HairRenderer::set_environment(const Image& equirect) {
+    impl_->scene.textures.set_environment(equirect);
+    impl_->touched_scene();
+}
 void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& directions) {
     impl_->scene.lights.set_directions(directions);
+    impl_->direction_power_before = power_prefix(directions, &direction_power);
+    impl_->touched_scene();
 }
-void HairRenderer::set_params(const FiberParams& p) { impl_->scene.fibre.set(p); }
+void HairRenderer::set_params(const FiberParams& p) {
+    impl_->scene.fibre.set(p);
+    if (!impl_->params || !same_params(*impl_->params, p)) impl_->touched_scene();
+    impl_->params = p;
+}
 
 void HairRenderer::set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction) {
+    impl_->touched_scene();
     if (!volume || !grid) return impl_->scene.shadows.clear();
     impl_->scene.shadows.set(*volume, *grid, extinction);
 }
@@ -113,22 +436,39 @@ size_t HairRenderer::direction_count() const { return impl_->scene.lights.direct
 FrameStats HairRenderer::render(const Camera& camera, const RenderSettings& settings, const ProgressFn& progress) {
     return impl_->render(camera, settings, progress);
 }
+size_t HairRenderer::visibility_runs() const { return impl_->visibility_runs; }
+size_t HairRenderer::shading_runs() const { return impl_->shading_runs; }
 
-Image HairRenderer::read_linear() const { return impl_->targets.read(impl_->targets.linear_fbo.get(), GL_FLOAT); }
+int HairRenderer::begin_refinement(const Camera& camera, const RenderSettings& settings, const RefinementOptions& o) {
+    return impl_->begin_refinement(camera, settings, o);
+}
+bool HairRenderer::refine(int steps) { return impl_->refine(steps); }
+const RefinementState& HairRenderer::refinement() const { return impl_->refinement_state; }
+FrameStats HairRenderer::refinement_stats() const {
+    return impl_->refinement ? impl_->refinement->stats : FrameStats{};
+}
+
+Image HairRenderer::read_linear() const {
+    const FrameTargets& t = impl_->current->targets;
+    return t.read(t.linear_fbo.get(), GL_FLOAT);
+}
 Image HairRenderer::read_display() const {
-    return impl_->targets.read(impl_->targets.display_fbo.get(), GL_UNSIGNED_BYTE);
+    const FrameTargets& t = impl_->current->targets;
+    return t.read(t.display_fbo.get(), GL_UNSIGNED_BYTE);
 }
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);
+    if (modifiers != impl_->modifiers) impl_->touched_scene();
+    impl_->modifiers = modifiers;
 }
 
 std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radius) {
     if (!impl_->last_frame_deferred) return {};
-    return impl_->picking.strands_in_disc(impl_->targets, impl_->scene.hair.vertex_array(), x, y, radius);
+    return impl_->picking.strands_in_disc(impl_->current->targets, impl_->scene.hair.vertex_array(), x, y, radius);
 }
 
-int HairRenderer::frame_width() const { return impl_->targets.width; }
-int HairRenderer::frame_height() const { return impl_->targets.height; }
+int HairRenderer::frame_width() const { return impl_->current->targets.width; }
+int HairRenderer::frame_height() const { return impl_->current->targets.height; }
 
 } // namespace hairshade

@@ -34,7 +34,36 @@ struct FrameStats {
     size_t strands_drawn = 0;    // after level of detail
     float lod_fraction = 1.0f;   // strands drawn / strands; their width is scaled by its inverse
     float fibre_width_px = 0.0f; // the median fibre's width on screen at the hair's centre, before LOD
+    // What this frame recomputed: the visibility pass (false: its buffer was kept, the camera, hair, size,
+    // samples and width unchanged) and the shading (false: only the display pass ran, an exposure or tone
+    // curve edit of the frame before).
+    bool visibility_ran = false;
+    bool shading_ran = false;
 };
+
+// How a progressive frame (HairRenderer::begin_refinement) is cut into steps: each step shades at most
+// `items_per_step` lights (the reference: directions; 0: as many as render() shades a pass) over one of
+// `bands` horizontal bands of the image. A step's work is about items x covered pixels / bands.
+struct RefinementOptions {
+    int items_per_step = 0;
+    int bands = 1;
+};
+
+// Where a progressive frame is.
+struct RefinementState {
+    bool active = false; // begun and not finished
+    int steps_done = 0, step_count = 0;
+    int items_done = 0; // items shaded over the whole image (lights 24 of 40)
+    int item_count = 0;
+    int items_per_step = 0; // lights (directions) a step shades
+    bool lights = true;        // the items are lights (false: the reference's directions)
+    double power_shaded = 0.0; // the fraction of the items' luminance power in the image so far, 0 .. 1
+};
+
+// The order a progressive frame wants: the brightest first (luminance x SRBF integral; for directions their
+// luminance), stable among equals. Sorting changes a one-shot frame only by float summation order.
+void sort_by_power(std::vector<SrbfLight>& lights);
+void sort_by_power(std::vector<EnvDirection>& directions);
 
 class HairRenderer {
 public:
@@ -57,7 +86,30 @@ public:
     size_t light_count() const;
     size_t direction_count() const;
 
+    // A frame. Only what changed is recomputed: the visibility buffer is kept while the camera, hair, size,
+    // samples, width scale and level of detail are unchanged; a frame whose only change is the exposure or
+    // tone curve runs the display pass alone. The frame is the same, bit for bit, as a fresh renderer's.
     FrameStats render(const Camera& camera, const RenderSettings& settings, const ProgressFn& progress = {});
+    // How often the visibility pass ran and the shading ran (a whole frame's, or a progressive frame's first
+    // step), since construction; warm-ups not counted.
+    size_t visibility_runs() const;
+    size_t shading_runs() const;
+
+    // ---- progressive frames (the editor): render()'s frame in steps, each short.
+    // Begins a frame of these settings (deferred path; InputError otherwise): the visibility pass when needed,
+    // nothing shaded. The steps go through the lights (directions) in order, a slice over every band before
+    // the next slice: the image holds the first lights of the list over the whole image early (sort the
+    // lights by power, sort_by_power below, to make the first slices carry most of the light).
+    // Returns the number of steps. Any other frame (render, a screenshot) ends the refinement.
+    int begin_refinement(const Camera& camera, const RenderSettings& settings, const RefinementOptions& o = {});
+    // Shades the next `steps` steps. When a slice is complete over the whole image (or the frame is), the
+    // display pass shows it, its exposure raised by the power not shaded yet (log2(1 / power_shaded)) so
+    // that the partial image is about as bright as the final one; returns true then. The last step makes
+    // the frame read_linear() returns equal to render()'s within float summation order (exactly equal
+    // with one band and the same slices). A step after the last, or without a refinement, does nothing.
+    bool refine(int steps = 1);
+    const RefinementState& refinement() const;
+    FrameStats refinement_stats() const; // the progressive frame's stats (shading and wall time summed)
 
     // The last frame: linear RGB radiance (resolved), and display-encoded RGB in [0, 1]; top row first.
     Image read_linear() const;

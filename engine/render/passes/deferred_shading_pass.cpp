@@ -5,17 +5,44 @@
 
 namespace hairshade {
 
-void DeferredShadingPass::run(FrameContext& f, const FrameTargets& targets, const GpuScene& scene) {
-    const RenderSettings& s = f.settings;
+namespace {
+
+// The deferred shading's program with the frame's uniforms set, drawing into the linear image.
+GlProgram& prepare(MethodPrograms& programs, FrameContext& f, const FrameTargets& targets, const GpuScene& scene) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
     glDisable(GL_DEPTH_TEST);
-    GlProgram& shade = programs_.get(s.method);
+    GlProgram& shade = programs.get(f.settings.method);
     shade.use();
     f.set_view_uniforms(shade);
     set_method_uniforms(shade, f, scene);
-    int shades = std::clamp(s.max_shades, 1, f.stats.samples);
     shade.set("u_samples", f.stats.samples);
-    shade.set("u_max_shades", shades);
+    shade.set("u_max_shades", std::clamp(f.settings.max_shades, 1, f.stats.samples));
+    return shade;
+}
+
+} // namespace
+
+void DeferredShadingPass::run_step(FrameContext& f, const FrameTargets& targets, const GpuScene& scene,
+                                   const ShadingSlices::Plan& plan, int first, int count, bool add, int row_begin,
+                                   int row_end) {
+    const RenderSettings& s = f.settings;
+    GlProgram& shade = prepare(programs_, f, targets, scene);
+    ShadingSlices::set_range(shade, plan, first, count);
+    shade.set("u_background", !add && s.background && s.view == RenderView::Shaded ? 1 : 0);
+    if (add) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+    }
+    glScissor(0, row_begin, targets.width, std::max(0, row_end - row_begin));
+    glEnable(GL_SCISSOR_TEST);
+    f.draw_fullscreen(); // ends with the scissor test off
+    glDisable(GL_BLEND);
+}
+
+void DeferredShadingPass::run(FrameContext& f, const FrameTargets& targets, const GpuScene& scene) {
+    const RenderSettings& s = f.settings;
+    GlProgram& shade = prepare(programs_, f, targets, scene);
+    int shades = std::clamp(s.max_shades, 1, f.stats.samples);
     slices.run(shade, f, scene, shades, [&](int slice) {
         shade.set("u_background", slice == 0 && s.background && s.view == RenderView::Shaded ? 1 : 0);
         f.draw_fullscreen();

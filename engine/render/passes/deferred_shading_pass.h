@@ -11,6 +11,11 @@ namespace hairshade {
 class DeferredShadingPass {
 public:
     void run(FrameContext& f, const FrameTargets& targets, const GpuScene& scene);
+    // One step of a progressive frame (HairRenderer::refine): the items [first, first + count) of `plan`
+    // within the rows [row_begin, row_end) of the image (bottom row 0), written (with the background) when
+    // `add` is false, else added. Steps over a tile's items in order sum to run()'s image.
+    void run_step(FrameContext& f, const FrameTargets& targets, const GpuScene& scene, const ShadingSlices::Plan& plan,
+                  int first, int count, bool add, int row_begin, int row_end);
     ShadingSlices slices; // stats.shading_ms
 
 private:

@@ -21,11 +21,9 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
 void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades,
                         const std::function<void(int)>& draw) {
     const RenderSettings& s = f.settings;
-    bool xu = s.method == ShadingMethod::Xu;
-    int total = int(xu ? scene.lights.light_count() : scene.lights.direction_count());
-    int budget =
-        s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
-    int chunk = xu ? budget : std::min(std::max(1, s.reference_chunk), budget);
+    Plan pl = plan(f, scene, shades);
+    bool xu = pl.lights;
+    int total = pl.total, chunk = pl.chunk;
     int slices = std::max(1, (total + chunk - 1) / chunk);
     if (f.warming) slices = std::min(slices, 2);
     if (slices > 1 && s.path == ShadingPath::Forward && !s.depth_prepass)
@@ -34,8 +32,7 @@ void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, in
     if (timers_.size() < size_t(slices)) timers_.resize(size_t(slices));
     for (int slice = 0; slice < slices; ++slice) {
         int first = slice * chunk, count = std::max(0, std::min(chunk, total - first));
-        p.set(xu ? "u_light_first" : "u_direction_first", first);
-        p.set(xu ? "u_light_count" : "u_direction_count", count);
+        set_range(p, pl, first, count);
         if (slice == 1) {
             glEnable(GL_BLEND);
             glBlendFunc(GL_ONE, GL_ONE);
@@ -50,6 +47,22 @@ void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, in
     }
     glDisable(GL_BLEND);
     f.stats.shading_passes = slices;
+}
+
+ShadingSlices::Plan ShadingSlices::plan(const FrameContext& f, const GpuScene& scene, int shades) {
+    const RenderSettings& s = f.settings;
+    Plan pl;
+    pl.lights = s.method != ShadingMethod::Reference;
+    pl.total = int(pl.lights ? scene.lights.light_count() : scene.lights.direction_count());
+    int budget =
+        s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
+    pl.chunk = pl.lights ? budget : std::min(std::max(1, s.reference_chunk), budget);
+    return pl;
+}
+
+void ShadingSlices::set_range(GlProgram& p, const Plan& plan, int first, int count) {
+    p.set(plan.lights ? "u_light_first" : "u_direction_first", first);
+    p.set(plan.lights ? "u_light_count" : "u_direction_count", count);
 }
 
 double ShadingSlices::take_ms() {

@@ -35,6 +35,17 @@ public:
     void run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades, const std::function<void(int)>& draw);
     double take_ms(); // the slices' GPU time
 
+    // How run() slices the frame's method: its items (the lights, or the reference's directions) and the
+    // items a slice. Progressive frames (HairRenderer::begin_refinement) shade these ranges one at a time.
+    struct Plan {
+        bool lights = true; // the SRBF lights; false: the reference's environment directions
+        int total = 0;      // items
+        int chunk = 1;      // items a slice at most (the loop budget's)
+    };
+    static Plan plan(const FrameContext& f, const GpuScene& scene, int shades);
+    // The uniforms of one slice: items [first, first + count).
+    static void set_range(GlProgram& p, const Plan& plan, int first, int count);
+
 private:
     std::vector<PassTimer> timers_;
 };

@@ -1,0 +1,232 @@
+// The renderer recomputes only what changed (an edit keeps the visibility buffer, an exposure edit runs the
+// display pass alone), bit for bit as a fresh renderer; a progressive frame sums to the one-shot frame.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "gpu/gl_context.h"
+#include "hair/procedural.h"
+#include "image/env_sampling.h"
+#include "render/camera.h"
+#include "render/hair_renderer.h"
+#include "srbf/srbf_lights.h"
+
+namespace hairshade {
+namespace {
+
+struct State {
+    FiberParams params;
+    std::vector<SrbfLight> lights = studio_lights(12);
+    std::vector<glm::vec4> modifiers;
+    RenderSettings settings;
+    Camera camera;
+};
+
+class FrameReuse : public ::testing::Test {
+protected:
+    void SetUp() override {
+        context_ = create_headless_context(Backend::Auto);
+        ProceduralHair spec;
+        spec.strands = 600, spec.segments = 12;
+        hair_ = generate_hair(spec);
+        state_.settings.width = 96, state_.settings.height = 80;
+        state_.settings.pass_items = 3; // four additive slices of the 12 lights
+        state_.camera.yaw_deg = 20.0f;
+        frame_bounds(state_.camera, bounds_of(hair_), 96.0f / 80.0f);
+        state_.modifiers = hair_.modifiers;
+        sort_by_power(state_.lights);
+    }
+
+    void upload(HairRenderer& r, const State& s) const {
+        r.set_params(s.params);
+        r.set_lights(s.lights);
+        r.set_strand_modifiers(s.modifiers);
+    }
+
+    // The frame of `s` from a renderer that never rendered before.
+    std::pair<Image, Image> fresh_frame(const State& s) const {
+        HairRenderer r;
+        r.set_hair(hair_);
+        upload(r, s);
+        r.render(s.camera, s.settings);
+        return {r.read_linear(), r.read_display()};
+    }
+
+    std::unique_ptr<GlContext> context_;
+    StrandSet hair_;
+    State state_;
+};
+
+void expect_same_pixels(const Image& a, const Image& b, const char* what) {
+    ASSERT_EQ(a.width, b.width) << what;
+    ASSERT_EQ(a.height, b.height) << what;
+    size_t differ = 0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) differ += a.pixels[i] != b.pixels[i] ? 1 : 0;
+    EXPECT_EQ(differ, 0u) << what << ": values that differ from the fresh renderer's";
+}
+
+TEST_F(FrameReuse, AnEditShadesAgainWithoutTheVisibilityPassAndEqualsAFreshFrame) {
+    HairRenderer r;
+    r.set_hair(hair_);
+    State s = state_;
+    upload(r, s);
+    FrameStats first = r.render(s.camera, s.settings);
+    EXPECT_TRUE(first.visibility_ran);
+    size_t visibility = r.visibility_runs(), shading = r.shading_runs();
+    EXPECT_EQ(visibility, 1u);
+
+    struct Edit {
+        const char* name;
+        std::function<void(State&)> change;
+        bool shades; // false: the display pass alone
+    };
+    std::vector<Edit> edits = {
+        {"parameter", [](State& x) { x.params.alpha_R_deg = -5.0, x.params.eta = 1.6; }, true},
+        {"lobe gains",
+         [](State& x) {
+             x.settings.lobe_gains = {1.5f, 0.5f, 1.0f};
+         },
+         true},
+        {"light amplitude", [](State& x) { x.lights[0].L *= 1.7f; }, true},
+        {"paint",
+         [](State& x) {
+             x.modifiers[7] = {2.0f, 0.5f, 0.5f, 1.3f};
+         },
+         true},
+        {"exposure", [](State& x) { x.settings.exposure = 1.25f; }, false},
+        {"tone curve", [](State& x) { x.settings.tone_curve = ToneCurve::Reinhard; }, false},
+        {"m", [](State& x) { x.settings.quadrature_intervals = 6; }, true},
+    };
+    for (const Edit& e : edits) {
+        e.change(s);
+        upload(r, s);
+        FrameStats stats = r.render(s.camera, s.settings);
+        EXPECT_FALSE(stats.visibility_ran) << e.name;
+        EXPECT_EQ(r.visibility_runs(), visibility) << e.name;
+        EXPECT_EQ(stats.shading_ran, e.shades) << e.name;
+        EXPECT_EQ(r.shading_runs(), shading + (e.shades ? 1 : 0)) << e.name;
+        shading = r.shading_runs();
+        std::pair<Image, Image> want = fresh_frame(s);
+        expect_same_pixels(r.read_linear(), want.first, e.name);
+        expect_same_pixels(r.read_display(), want.second, e.name);
+    }
+
+    // what the visibility buffer depends on runs it again
+    s.camera.yaw_deg += 5.0f;
+    EXPECT_TRUE(r.render(s.camera, s.settings).visibility_ran);
+    EXPECT_EQ(r.visibility_runs(), visibility + 1);
+    s.settings.width_scale = 1.5f;
+    EXPECT_TRUE(r.render(s.camera, s.settings).visibility_ran);
+    s.settings.samples = 2;
+    EXPECT_TRUE(r.render(s.camera, s.settings).visibility_ran);
+    r.set_hair(hair_);
+    upload(r, s);
+    EXPECT_TRUE(r.render(s.camera, s.settings).visibility_ran);
+    EXPECT_EQ(r.visibility_runs(), visibility + 4);
+    std::pair<Image, Image> want = fresh_frame(s);
+    expect_same_pixels(r.read_linear(), want.first, "after the view changes");
+
+    // a frame of another size in between (the editor's preview, a screenshot) keeps this size's buffer
+    RenderSettings small = s.settings;
+    small.width = 48, small.height = 40;
+    EXPECT_TRUE(r.render(s.camera, small).visibility_ran);
+    EXPECT_FALSE(r.render(s.camera, s.settings).visibility_ran);
+    expect_same_pixels(r.read_linear(), want.first, "after a frame of another size");
+}
+
+// Relative difference per value, beyond float summation order of a few dozen terms.
+void expect_within_summation_order(const Image& got, const Image& want, const char* what) {
+    ASSERT_EQ(got.pixels.size(), want.pixels.size()) << what;
+    float peak = *std::max_element(want.pixels.begin(), want.pixels.end());
+    ASSERT_GT(peak, 0.0f) << what;
+    double worst = 0.0;
+    for (size_t i = 0; i < got.pixels.size(); ++i) {
+        double d = std::abs(double(got.pixels[i]) - double(want.pixels[i]));
+        worst = std::max(worst, d / std::max(std::abs(double(want.pixels[i])), 1e-3 * double(peak)));
+    }
+    std::printf("[ progressive ] %s: worst relative difference %.3g\n", what, worst);
+    EXPECT_LE(worst, 1e-5) << what;
+}
+
+TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
+    HairRenderer r;
+    r.set_hair(hair_);
+    upload(r, state_);
+    r.render(state_.camera, state_.settings);
+    Image one_shot = r.read_linear();
+    size_t visibility = r.visibility_runs();
+
+    // the same slices over one band: the same sums in the same order
+    int steps = r.begin_refinement(state_.camera, state_.settings);
+    EXPECT_EQ(steps, 4);
+    EXPECT_EQ(r.visibility_runs(), visibility); // nothing changed: the buffer is kept
+    while (r.refinement().active) r.refine();
+    expect_same_pixels(r.read_linear(), one_shot, "same slices, one band");
+
+    // two lights a step over three bands: sums in another order
+    RefinementOptions o;
+    o.items_per_step = 2, o.bands = 3;
+    steps = r.begin_refinement(state_.camera, state_.settings, o);
+    EXPECT_EQ(steps, 6 * 3);
+    EXPECT_EQ(r.refinement().item_count, 12);
+    EXPECT_TRUE(r.refinement().lights);
+    double shaded_before = 0.0;
+    int displays = 0;
+    for (int i = 0; i < steps; ++i) {
+        ASSERT_TRUE(r.refinement().active) << i;
+        bool shown = r.refine();
+        displays += shown ? 1 : 0;
+        EXPECT_EQ(shown, i % 3 == 2) << "a slice is shown once over every band";
+        EXPECT_GE(r.refinement().power_shaded, shaded_before);
+        shaded_before = r.refinement().power_shaded;
+        if (i == 2) {
+            EXPECT_EQ(r.refinement().items_done, 2);
+            // the brightest lights first: the first two carry more than two twelfths of the power
+            EXPECT_GT(r.refinement().power_shaded, 2.0 / 12.0);
+        }
+    }
+    EXPECT_EQ(displays, 6);
+    EXPECT_FALSE(r.refinement().active);
+    EXPECT_EQ(r.refinement().items_done, 12);
+    EXPECT_DOUBLE_EQ(r.refinement().power_shaded, 1.0);
+    EXPECT_FALSE(r.refine()); // done: nothing more
+    expect_within_summation_order(r.read_linear(), one_shot, "xu, 2 lights a step, 3 bands");
+    // the finished progressive frame counts as shaded: an exposure edit after it runs the display pass alone
+    RenderSettings brighter = state_.settings;
+    brighter.exposure = 0.5f;
+    EXPECT_FALSE(r.render(state_.camera, brighter).shading_ran);
+
+    // the reference: directions
+    auto radiance = [&](const glm::vec3& w) { return srbf_radiance(state_.lights, w); };
+    std::vector<EnvDirection> dirs = cube_directions(radiance, 384);
+    sort_by_power(dirs);
+    r.set_reference_directions(dirs);
+    RenderSettings ref = state_.settings;
+    ref.method = ShadingMethod::Reference;
+    ref.reference_chunk = 96;
+    ref.pass_items = 0; // the loop budget's, then at most reference_chunk
+    r.render(state_.camera, ref);
+    Image reference = r.read_linear();
+    o.items_per_step = 40, o.bands = 2;
+    steps = r.begin_refinement(state_.camera, ref, o);
+    EXPECT_FALSE(r.refinement().lights);
+    EXPECT_EQ(r.refinement().item_count, 384);
+    EXPECT_EQ(steps, 10 * 2);
+    while (r.refinement().active) r.refine(3);
+    expect_within_summation_order(r.read_linear(), reference, "reference, 40 directions a step, 2 bands");
+
+    // an upload during a refinement ends it
+    r.begin_refinement(state_.camera, state_.settings, o);
+    r.refine();
+    r.set_params(state_.params); // the same values: nothing changed, the refinement goes on
+    EXPECT_TRUE(r.refinement().active);
+    FiberParams other = state_.params;
+    other.eta = 1.7;
+    r.set_params(other);
+    EXPECT_FALSE(r.refinement().active);
+}
+
+} // namespace
+} // namespace hairshade
