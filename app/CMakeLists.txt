@@ -12,6 +12,7 @@ add_executable(hairshade
   editor/brush.cpp
   editor/editor.cpp
   editor/editor_frame.cpp
+  editor/editor_progressive.cpp
   editor/editor_scene.cpp
   editor/editor_window.cpp
   editor/false_colour.cpp

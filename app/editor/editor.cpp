@@ -55,6 +55,7 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
     live_.lobe_gains = scene_.render.lobe_gains;
     live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
     committed_ = live_;
+    sort_by_power(scene_.lights); // the progressive frame's first slices carry most of the light
     fitted_lights_ = scene_.lights;
     if (scene_.environment) {
         rotation_deg_ = fitted_rotation_ = scene_.environment->rotation_deg;

@@ -3,6 +3,7 @@
 // the loop (editor_loop.cpp) feeds it input and shows what it renders; the panel and scripts call its actions.
 #pragma once
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -45,9 +46,22 @@ struct ViewportRect {
 struct FrameReport {
     FrameStats stats;
     int width = 0, height = 0; // the frame's pixels
-    bool preview = false;      // rendered at the reduced preview scale (a camera or slider drag)
-    double latency_ms = -1.0;  // from the earliest edit the frame shows to its swap; < 0: none measured yet
+    bool preview = false;      // the coarse first frame only (a camera or slider drag shows no more)
+    // What the user waits for, from the edit to the swap (< 0: none measured yet): the first frame an edit
+    // shows (the coarse preview), and the refined frame (from the earliest edit not refined before it).
+    double first_frame_ms = -1.0;
+    double refined_ms = -1.0;
+    double ui_frame_max_ms = 0.0; // the longest UI frame (loop iteration) of the last refinement
+    int refine_frames = 0;        // the UI frames (panel drawn, input taken) it took
     double frame_ms() const { return stats.gpu_timed ? stats.gpu_ms : stats.wall_ms; }
+};
+
+// Where the viewport's progressive frame is (the status line's `lights 24/40`).
+struct RefinementLine {
+    bool refining = false;
+    std::string what; // "lights", "directions", "error view: xu lights", "error view: reference directions"
+    int done = 0, total = 0;
+    bool coarse = false; // a coarse stage (the error view's first)
 };
 
 class Editor {
@@ -140,12 +154,26 @@ public:
     void screenshot(const std::string& path, int width, int height, const ProgressFn& progress);
 
     // ---- the frame
-    bool needs_render() const { return dirty_; }
-    // Renders the viewport when needed (throws RenderCancelled through from `progress`; InputError for a
-    // frame the settings do not allow, e.g. a GL limit).
+    // An edit shows a coarse first frame at once (fewer shades and lights, the brightest first), then the
+    // frame refines a short step at a time (a slice of the lights over a band of the image) over the next
+    // calls of render_viewport; the error view and the reference too. True while either is to come.
+    bool needs_render() const { return dirty_ || !stages_.empty(); }
+    bool refining() const { return !stages_.empty(); }
+    // Renders the viewport's next step (one UI frame's worth: about kStepBudgetMs of rendering) when needed
+    // (InputError for a frame the settings do not allow, e.g. a GL limit; the forward path renders whole
+    // frames, throwing RenderCancelled through from `progress`).
     void render_viewport(const ProgressFn& progress);
+    // Esc: stops the refinement. The reference and the error view go back to xu's shaded view (as a
+    // cancelled render); xu keeps its partial frame. False when nothing was refining.
+    bool cancel_refinement();
+    RefinementLine refinement_line() const;
+    void ui_frame_took(double ms); // the loop's iteration time, for the report's ui_frame_max_ms
+    // Tests and measurements: these steps (not the measured cost's) for the frames after the preview, and
+    // exactly `steps_per_frame` steps a UI frame (0: as many as kStepBudgetMs allows).
+    void force_refinement(const std::optional<RefinementOptions>& options, int steps_per_frame);
+    static constexpr double kStepBudgetMs = 30.0;
     const ImageTexture& viewport_image() const { return texture_; }
-    // The loop swapped the frame that render_viewport made: closes the latency measurement.
+    // The loop swapped the frame that render_viewport made: closes the latency measurements.
     void frame_shown(std::chrono::steady_clock::time_point when);
     const FrameReport& last_frame() const { return report_; }
     std::string status_line() const;
@@ -184,7 +212,44 @@ private:
         FrameStats stats;
     };
     Rendered render_view(const RenderSettings& s, const ProgressFn& progress, bool for_viewport);
+    void render_whole_frame(const ProgressFn& progress); // the forward path: one-shot frames
     std::vector<uint32_t> strands_under(glm::vec2 window_px, float radius_window_px);
+
+    // ---- progressive frames (editor_progressive.cpp)
+    // One refinement of the renderer: the coarse first frame, the frame itself, or the error view's xu and
+    // reference images (coarse, then at full size).
+    enum class StageKind { Preview, Frame, ErrorXu, ErrorReference };
+    struct Stage {
+        StageKind kind = StageKind::Frame;
+        RenderSettings settings;
+        bool coarse = false;
+        int max_steps = -1; // the preview: its first step only
+        RefinementOptions options;
+    };
+    static Stage stage_of(StageKind kind, const RenderSettings& s, bool coarse, int max_steps = -1);
+    void plan_stages();    // after an edit: the stages of the viewport's next frame
+    bool run_stage_step(); // one step of the first stage; true when the caller should swap now
+    void begin_stage(Stage& st);
+    void finish_stage();
+    void show_display(bool preview, int width, int height);
+    int viewport_pixels_w(float scale) const;
+    int viewport_pixels_h(float scale) const;
+    // ms a step of `items` over `pixels` pixels takes, by method and shades (measured as the steps run)
+    double step_cost_ms(const RenderSettings& s, int items, double pixels) const;
+    void learn_step_cost(const RenderSettings& s, int items, double pixels, double ms);
+    RefinementOptions options_for(const RenderSettings& s, int total_items);
+    std::deque<Stage> stages_;
+    bool stage_begun_ = false;
+    int stage_steps_ = 0;
+    Image error_xu_; // the error view's xu image, waiting for its reference
+    std::vector<std::pair<std::pair<int, int>, double>> cost_per_item_pixel_; // (method, shades) -> ms
+    int preview_divisor_ = 1; // the first frame: the viewport's pixels / at least this, each way (grows when slow)
+    std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
+    bool first_frame_pending_ = false, refined_pending_ = false;
+    double ui_frame_max_ms_ = 0.0;
+    int refine_ui_frames_ = 0;
+    std::optional<RefinementOptions> forced_options_;
+    int steps_per_frame_ = 0;
 
     nlohmann::json json_;
     std::string base_dir_;
@@ -231,7 +296,6 @@ private:
     bool dirty_ = true;
     bool frame_pending_ = false;
     bool auto_framed_ = false; // framed and not moved since: a viewport of another shape frames again
-    bool frame_stale_ = false; // the renderer's targets hold another size's frame (a screenshot)
     std::optional<std::chrono::steady_clock::time_point> edit_pending_, edit_in_frame_;
     FrameReport report_;
     std::vector<std::string> messages_;

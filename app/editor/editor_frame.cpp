@@ -49,7 +49,9 @@ RenderSettings Editor::frame_settings(int width, int height) const {
 
 void Editor::ensure_reference_directions() {
     if (reference_version_ == light_version_ && reference_count_ == settings_.reference_directions) return;
-    renderer_.set_reference_directions(reference_directions(scene_, settings_.reference_directions));
+    std::vector<EnvDirection> directions = reference_directions(scene_, settings_.reference_directions);
+    sort_by_power(directions); // the progressive frame's first slices carry most of the light
+    renderer_.set_reference_directions(directions);
     reference_version_ = light_version_;
     reference_count_ = settings_.reference_directions;
 }
@@ -95,19 +97,43 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& 
 }
 
 void Editor::render_viewport(const ProgressFn& progress) {
-    if (!dirty_) return;
+    if (!dirty_ && stages_.empty()) return;
+    if (settings_.path != ShadingPath::Deferred) return render_whole_frame(progress); // no progressive frames
+    auto start = std::chrono::steady_clock::now();
+    try {
+        if (dirty_) {
+            dirty_ = false;
+            plan_stages();
+        }
+        // steps until the budget of a UI frame is spent; an edit's first frame is shown at once
+        for (int steps = 1; !stages_.empty(); ++steps) {
+            if (run_stage_step()) break;
+            if (steps_per_frame_ > 0 && steps >= steps_per_frame_) break;
+            if (steps_per_frame_ == 0 &&
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
+                    kStepBudgetMs)
+                break;
+        }
+    } catch (...) {
+        stages_.clear(); // the loop decides what to change; no retry of the same frame
+        stage_begun_ = false;
+        throw;
+    }
+}
+
+void Editor::render_whole_frame(const ProgressFn& progress) {
+    stages_.clear();
     resolve_framing();
     std::optional<std::chrono::steady_clock::time_point> edit = edit_pending_;
     edit_pending_.reset();
+    if (edit && !unrefined_edit_) unrefined_edit_ = edit;
     float scale = viewport_scale_ * (preview_ ? 0.5f : 1.0f);
-    int w = std::max(1, int(std::lround(float(viewport_.width) * scale)));
-    int h = std::max(1, int(std::lround(float(viewport_.height) * scale)));
+    int w = viewport_pixels_w(scale), h = viewport_pixels_h(scale);
     Rendered r;
     try {
         r = render_view(frame_settings(w, h), progress, true);
     } catch (...) {
         dirty_ = false; // the loop decides what to change; no retry of the same frame
-        frame_stale_ = true;
         throw;
     }
     texture_.upload(r.display);
@@ -115,8 +141,9 @@ void Editor::render_viewport(const ProgressFn& progress) {
     report_.width = w, report_.height = h;
     report_.preview = preview_;
     edit_in_frame_ = edit;
+    first_frame_pending_ = bool(edit);
+    refined_pending_ = !preview_;
     dirty_ = false;
-    frame_stale_ = false;
 }
 
 void Editor::set_error_full_scale(float s) {
@@ -127,9 +154,22 @@ void Editor::set_error_full_scale(float s) {
 }
 
 void Editor::frame_shown(std::chrono::steady_clock::time_point when) {
-    if (!edit_in_frame_) return;
-    report_.latency_ms = std::chrono::duration<double, std::milli>(when - *edit_in_frame_).count();
-    edit_in_frame_.reset();
+    auto ms = [&](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(when - t).count();
+    };
+    if (first_frame_pending_ && edit_in_frame_) {
+        report_.first_frame_ms = ms(*edit_in_frame_);
+        report_.refined_ms = -1.0; // until this edit's refined frame
+        edit_in_frame_.reset();
+    }
+    first_frame_pending_ = false;
+    if (refined_pending_ && unrefined_edit_) {
+        report_.refined_ms = ms(*unrefined_edit_);
+        report_.ui_frame_max_ms = ui_frame_max_ms_;
+        report_.refine_frames = refine_ui_frames_;
+        unrefined_edit_.reset();
+    }
+    refined_pending_ = false;
 }
 
 void Editor::screenshot(const std::string& path, int width, int height, const ProgressFn& progress) {
@@ -140,18 +180,37 @@ void Editor::screenshot(const std::string& path, int width, int height, const Pr
     resolve_framing();
     bool preview = preview_;
     preview_ = false;
+    // a frame with the reference in it takes long: say how long first, then show its progress
+    RenderSettings settings = frame_settings(width, height);
+    bool cached = error_reference_version_ == image_version_ && error_reference_.width == width &&
+                  error_reference_.height == height;
+    bool with_reference = settings.method == ShadingMethod::Reference || (view_ == DebugView::Error && !cached);
+    ProgressFn shown = progress;
+    if (with_reference) {
+        RenderSettings reference = settings;
+        reference.method = ShadingMethod::Reference;
+        double pixels = double(width) * double(height);
+        double ms = step_cost_ms(reference, settings_.reference_directions, pixels);
+        if (view_ == DebugView::Error) ms += step_cost_ms(settings, light_count(), pixels);
+        char what[160];
+        std::snprintf(what, sizeof what, "screenshot %dx%d with the reference (%d directions): about %.0f s", width,
+                      height, settings_.reference_directions, ms / 1000.0);
+        note(std::string(what) + " (Esc cancels)");
+        std::string label = what;
+        if (progress) shown = [progress, label](const std::string&, double f) { progress(label, f); };
+    }
     Rendered r;
     try {
-        r = render_view(frame_settings(width, height), progress, false);
+        r = render_view(settings, shown, false);
     } catch (...) {
         preview_ = preview;
-        dirty_ = true, frame_stale_ = true;
+        stage_begun_ = false;
         throw;
     }
     preview_ = preview;
+    stage_begun_ = false; // the one-shot frame ended the renderer's refinement: its stage begins again
     // the renderer's targets hold this frame now: unless it is the viewport's own, that one is rendered
     // again (before picking reads its strand ids)
-    if (width != report_.width || height != report_.height || report_.preview) dirty_ = true, frame_stale_ = true;
     write_image(path, ext == ".png" || view_ == DebugView::Error ? r.display : r.linear);
     note("screenshot " + path + " (" + std::to_string(width) + "x" + std::to_string(height) + ")");
 }
@@ -159,10 +218,12 @@ void Editor::screenshot(const std::string& path, int width, int height, const Pr
 // ---- painting
 
 std::vector<uint32_t> Editor::strands_under(glm::vec2 window_px, float radius_window_px) {
-    if (frame_stale_) {
-        dirty_ = true;
-        render_viewport({});
-    }
+    // the visibility buffer of the viewport's frame at full size (kept while the view is unchanged): begun
+    // as a progressive frame, which ends the one in flight (its stage begins again)
+    resolve_framing();
+    renderer_.begin_refinement(camera_,
+                               frame_settings(viewport_pixels_w(viewport_scale_), viewport_pixels_h(viewport_scale_)));
+    stage_begun_ = false;
     int fw = renderer_.frame_width(), fh = renderer_.frame_height();
     if (fw < 1 || fh < 1) return {};
     float sx = float(fw) / float(viewport_.width), sy = float(fh) / float(viewport_.height);
@@ -222,12 +283,21 @@ size_t Editor::paint_stroke(const std::vector<glm::vec2>& window_points, const B
 // ---- status
 
 std::string Editor::status_line() const {
-    char line[512];
+    char line[640];
     const FrameReport& f = report_;
-    char latency[48] = "edit -> frame: -";
-    if (f.latency_ms >= 0.0) std::snprintf(latency, sizeof latency, "edit -> frame %.0f ms", f.latency_ms);
-    std::snprintf(line, sizeof line, "frame %.0f ms (%s) | %s | %d lights | %s strands | %s segments | %dx%d%s | %s%s",
-                  f.frame_ms(), f.stats.gpu_timed ? "GPU time" : "wall time", latency, light_count(),
+    char first[32] = "-", refined[32] = "-", refining[96] = "";
+    if (f.first_frame_ms >= 0.0) std::snprintf(first, sizeof first, "%.0f ms", f.first_frame_ms);
+    if (f.refined_ms >= 0.0) std::snprintf(refined, sizeof refined, "%.0f ms", f.refined_ms);
+    RefinementLine r = refinement_line();
+    if (r.refining) {
+        std::snprintf(refined, sizeof refined, "...");
+        std::snprintf(refining, sizeof refining, " | %s%s %d/%d", r.what.c_str(), r.coarse ? " (coarse)" : "", r.done,
+                      r.total);
+    }
+    std::snprintf(line, sizeof line,
+                  "frame %.0f ms (%s) | edit -> first frame %s, refined %s%s | %d lights | %s strands | %s segments | "
+                  "%dx%d%s | %s%s",
+                  f.frame_ms(), f.stats.gpu_timed ? "GPU time" : "wall time", first, refined, refining, light_count(),
                   thousands(scene_.hair.strand_count()).c_str(), thousands(scene_.hair.segment_count()).c_str(),
                   f.width, f.height, f.preview ? " preview" : "", method_name(settings_.method),
                   shadows_in_use() ? " | shadows" : "");

@@ -91,6 +91,7 @@ void Editor::start_lights(const nlohmann::json& j) {
 void Editor::apply_lights(Scene&& l, float fitted_rotation) {
     for (const std::string& w : l.warnings) note("warning: " + w);
     fitted_lights_ = l.lights;
+    sort_by_power(fitted_lights_); // the progressive frame's first slices carry most of the light
     fitted_rotation_ = fitted_rotation;
     unrotated_map_ = l.environment;
     scene_.lights_description = l.lights_description;

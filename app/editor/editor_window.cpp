@@ -78,7 +78,7 @@ void EditorWindow::show_progress(const std::string& what, double fraction) {
     imgui_.begin_frame();
     draw_viewport_image();
     ImGui::SetNextWindowPos(ImVec2(float(w) * 0.5f, float(h) * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(360.0f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(520.0f, 0.0f));
     ImGui::Begin("Rendering", nullptr,
                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
     ImGui::Text("%s: %.0f%% done", what.c_str(), 100.0 * fraction);
@@ -145,6 +145,7 @@ void EditorWindow::draw_ui() {
 
 int EditorWindow::run() {
     while (!glfwWindowShouldClose(window_)) {
+        auto iteration_start = std::chrono::steady_clock::now();
         // nothing to draw but the UI: sleep until an event (or, while a job runs on its thread, a short while
         // for its progress bar), so that the UI thread leaves the cores to the job
         bool work_now =
@@ -190,7 +191,10 @@ int EditorWindow::run() {
         }
         glfwSwapBuffers(window_);
         glFinish();
-        editor_.frame_shown(std::chrono::steady_clock::now());
+        auto shown = std::chrono::steady_clock::now();
+        // the UI frame's time without the wait for events (a refinement never waits)
+        if (work_now) editor_.ui_frame_took(std::chrono::duration<double, std::milli>(shown - iteration_start).count());
+        editor_.frame_shown(shown);
         if (script_ && script_->finished(editor_)) return 0;
     }
     return 0;

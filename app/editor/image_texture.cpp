@@ -24,6 +24,10 @@ void ImageTexture::upload(const Image& display) {
         update_texture_2d(texture_, display.width, display.height, pixels);
     else
         texture_ = texture_2d(GL_RGBA8, display.width, display.height, pixels);
+    // magnified (a viewport scale below 1, the coarse first frame) without hard pixel edges
+    glBindTexture(GL_TEXTURE_2D, texture_.get());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, GLuint(previous));
     width_ = display.width, height_ = display.height;
 }

@@ -188,6 +188,26 @@ const std::map<std::string, ActionRule>& rules() {
                          : "needs 0.05 .. 1";
           }}},
         {"report", {{}, [](const json& a) { return a["report"].is_string() ? "" : "needs a label"; }}},
+        {"refinement",
+         {{},
+          [](const json& a) {
+              const json& v = a["refinement"];
+              if (v == "auto") return std::string();
+              if (!v.is_object())
+                  return std::string("needs \"auto\" or {\"items_per_step\", \"bands\", \"steps_per_frame\"}");
+              for (const auto& item : v.items()) {
+                  const std::string& k = item.key();
+                  if (k != "items_per_step" && k != "bands" && k != "steps_per_frame")
+                      return "unknown option '" + k + "' (known: items_per_step, bands, steps_per_frame)";
+              }
+              if (v.contains("items_per_step") && !whole(v["items_per_step"], 0, 1 << 20))
+                  return std::string("\"items_per_step\" must be 0 (the loop budget's) .. 1048576");
+              if (v.contains("bands") && !whole(v["bands"], 1, 16384))
+                  return std::string("\"bands\" must be 1 .. 16384");
+              if (v.contains("steps_per_frame") && !whole(v["steps_per_frame"], 0, 100000))
+                  return std::string("\"steps_per_frame\" must be 0 (by the time budget) .. 100000");
+              return std::string();
+          }}},
     };
     return r;
 }

@@ -26,7 +26,10 @@ namespace hairshade {
 //   {"screenshot": "out.png"|"out.exr", "size": [w, h]}   offscreen, without the panel (size: the viewport's)
 //   {"window_screenshot": "out.png"}          the whole window, panel included (the default framebuffer)
 //   {"wait": frames}   {"wait_ms": ms} (the window keeps taking input meanwhile)   {"panel": true|false}   {"viewport_scale": 0.05 .. 1}   {"report": "label"}
-//       (report prints the status line: frame time, latency, lights, strands, segments)
+//       (report prints the status line and, for the last edit, first_frame_ms (edit -> its coarse first
+//       frame on screen), refined_ms (edit -> the refined frame), ui_frame_max_ms while it refined)
+//   {"refinement": {"items_per_step": 1, "bands": 4, "steps_per_frame": 1}} | "auto"
+//       the progressive frame's steps (tests, measurements); "auto": by the measured cost and time budget
 // Relative paths are relative to the script's folder.
 struct ScriptAction {
     size_t number = 0;            // 1-based position in the file

@@ -129,15 +129,26 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         loop.show_panel = v.get<bool>();
     } else if (n == "viewport_scale") {
         editor.set_viewport_scale(v.get<float>());
+    } else if (n == "refinement") {
+        if (v == "auto") {
+            editor.force_refinement(std::nullopt, 0);
+        } else {
+            RefinementOptions o;
+            o.items_per_step = v.value("items_per_step", 0);
+            o.bands = v.value("bands", 1);
+            editor.force_refinement(o, v.value("steps_per_frame", 0));
+        }
     } else if (n == "report") {
         const FrameReport& f = editor.last_frame();
         std::printf("report %s: %s\n", v.get<std::string>().c_str(), editor.status_line().c_str());
         const Camera& c = editor.camera();
-        std::printf(
-            "report %s: frame_ms=%.1f gpu_timed=%d wall_ms=%.1f latency_ms=%.1f width=%d height=%d yaw_deg=%.2f "
-            "pitch_deg=%.2f distance=%.3f undo=%zu redo=%zu\n",
-            v.get<std::string>().c_str(), f.frame_ms(), f.stats.gpu_timed ? 1 : 0, f.stats.wall_ms, f.latency_ms,
-            f.width, f.height, c.yaw_deg, c.pitch_deg, c.distance, editor.undo_count(), editor.redo_count());
+        std::printf("report %s: frame_ms=%.1f gpu_timed=%d wall_ms=%.1f first_frame_ms=%.1f refined_ms=%.1f "
+                    "ui_frame_max_ms=%.1f shading_passes=%d visibility_ran=%d width=%d height=%d yaw_deg=%.2f "
+                    "pitch_deg=%.2f distance=%.3f undo=%zu redo=%zu\n",
+                    v.get<std::string>().c_str(), f.frame_ms(), f.stats.gpu_timed ? 1 : 0, f.stats.wall_ms,
+                    f.first_frame_ms, f.refined_ms, f.ui_frame_max_ms, f.stats.shading_passes,
+                    f.stats.visibility_ran ? 1 : 0, f.width, f.height, c.yaw_deg, c.pitch_deg, c.distance,
+                    editor.undo_count(), editor.redo_count());
         std::fflush(stdout);
     } else {
         throw InputError("unknown action");

@@ -103,6 +103,8 @@ void ViewportInput::handle(Editor& editor, bool& panel_visible, const std::vecto
             editor.paint_mode = !editor.paint_mode;
         else if (k.key == GLFW_KEY_TAB)
             panel_visible = !panel_visible;
+        else if (k.key == GLFW_KEY_ESCAPE)
+            editor.cancel_refinement(); // at once: the refinement runs a short step a UI frame
     }
 }
 

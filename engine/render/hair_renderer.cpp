@@ -134,8 +134,10 @@ struct HairRenderer::Impl {
     };
     std::optional<Refinement> refinement;
     RefinementState refinement_state;
+    int pending_bands = 0; // set_refinement_bands, from the next slice
 
     void end_refinement() {
+        pending_bands = 0;
         if (refinement && refinement_state.active) current->shaded.reset(); // a partial image
         refinement.reset();
         refinement_state.active = false;
@@ -265,6 +267,29 @@ struct HairRenderer::Impl {
         stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
 
+    // The target set holding a frame of this size, if any (nothing made).
+    const TargetSet* find_targets(const RenderSettings& s, int samples) const {
+        for (const TargetSet& t : sets)
+            if (t.targets.width == s.width && t.targets.height == s.height && t.targets.samples == samples &&
+                t.targets.msaa_fbo)
+                return &t;
+        return nullptr;
+    }
+
+    bool only_display(const Camera& cam, const RenderSettings& s) const {
+        if (s.path != ShadingPath::Deferred) return false;
+        const TargetSet* t = find_targets(s, clamped_samples(s));
+        if (!t || !t->visibility || !t->shaded || t->shaded->first != scene_version ||
+            !same_shading_settings(t->shaded->second, s))
+            return false;
+        FrameStats stats;
+        LevelOfDetail lod = scene.hair.level_of_detail(cam, s, stats);
+        ProgressFn none;
+        FrameContext f{s, cam, cam.projection(float(s.width) / float(s.height)) * cam.view(), stats, none};
+        f.segments = lod.segments, f.width_scale = lod.width_scale;
+        return *t->visibility == visibility_key(f);
+    }
+
     // ---- progressive frames
 
     int begin_refinement(const Camera& cam, const RenderSettings& s, const RefinementOptions& o) {
@@ -276,6 +301,7 @@ struct HairRenderer::Impl {
         check_settings(s, scene.inputs());
         Refinement r;
         r.camera = cam, r.settings = s, r.options = o;
+        r.options.bands = std::min(o.bands, std::max(1, (s.height + kBandRows - 1) / kBandRows));
         int samples = clamped_samples(s);
         TargetSet& t = targets_for(s, samples);
         r.stats.samples = samples;
@@ -288,6 +314,18 @@ struct HairRenderer::Impl {
         reset_state(s);
         scene.bind(t.targets);
         last_frame_deferred = true;
+        bool shaded = t.visibility && *t.visibility == visibility_key(f) && t.shaded &&
+                      t.shaded->first == scene_version && same_shading_settings(t.shaded->second, s);
+        if (shaded) { // an exposure or tone curve edit: the display pass alone, nothing to refine
+            display.run(f, t.targets);
+            t.shaded = std::make_pair(scene_version, s);
+            r.stats.wall_ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            refinement_state = RefinementState{};
+            refinement_state.power_shaded = 1.0;
+            refinement = std::move(r);
+            return 0;
+        }
         ensure_visibility(f, t);
         int shades = std::clamp(s.max_shades, 1, samples);
         r.plan = ShadingSlices::plan(f, scene, shades);
@@ -298,12 +336,21 @@ struct HairRenderer::Impl {
         t.shaded.reset();
         refinement_state = RefinementState{};
         refinement_state.active = true;
-        refinement_state.step_count = r.slices * o.bands;
+        refinement_state.step_count = r.slices * r.options.bands;
         refinement_state.item_count = r.plan.total;
         refinement_state.items_per_step = r.plan.chunk;
+        refinement_state.bands = r.options.bands;
         refinement_state.lights = r.plan.lights;
         refinement = std::move(r);
         return refinement_state.step_count;
+    }
+
+    // Bands start at multiples of kBandRows (software rasterisers shade blocks of 4 x 4 pixels: a band
+    // that cut through them would shade some pixels twice, masked); the last ends at the image's top.
+    static constexpr int kBandRows = 4;
+    static int band_row(int band, int bands, int height) {
+        int units = (height + kBandRows - 1) / kBandRows;
+        return std::min(height, kBandRows * int(int64_t(units) * band / bands));
     }
 
     double power_before(int items) const {
@@ -328,9 +375,17 @@ struct HairRenderer::Impl {
         int bands = r.options.bands, height = t.targets.height;
         bool slice_completed = false;
         for (int i = 0; i < steps && st.steps_done < st.step_count; ++i) {
+            if (pending_bands > 0 && st.steps_done % bands == 0) { // at a slice's start
+                int slices_done = st.steps_done / bands;
+                r.options.bands = bands = std::min(pending_bands, std::max(1, (height + kBandRows - 1) / kBandRows));
+                st.steps_done = slices_done * bands;
+                st.step_count = r.slices * bands;
+                st.bands = bands;
+                pending_bands = 0;
+            }
             int slice = st.steps_done / bands, band = st.steps_done % bands;
             int first = slice * r.plan.chunk, count = std::max(0, std::min(r.plan.chunk, r.plan.total - first));
-            int row_begin = height * band / bands, row_end = height * (band + 1) / bands;
+            int row_begin = band_row(band, bands, height), row_end = band_row(band + 1, bands, height);
             deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end);
             ++st.steps_done;
             if (band == bands - 1) {
@@ -443,6 +498,12 @@ int HairRenderer::begin_refinement(const Camera& camera, const RenderSettings& s
     return impl_->begin_refinement(camera, settings, o);
 }
 bool HairRenderer::refine(int steps) { return impl_->refine(steps); }
+bool HairRenderer::only_display(const Camera& camera, const RenderSettings& settings) const {
+    return impl_->only_display(camera, settings);
+}
+void HairRenderer::set_refinement_bands(int bands) {
+    if (impl_->refinement && impl_->refinement_state.active && bands >= 1) impl_->pending_bands = bands;
+}
 const RefinementState& HairRenderer::refinement() const { return impl_->refinement_state; }
 FrameStats HairRenderer::refinement_stats() const {
     return impl_->refinement ? impl_->refinement->stats : FrameStats{};

@@ -55,7 +55,8 @@ struct RefinementState {
     int steps_done = 0, step_count = 0;
     int items_done = 0; // items shaded over the whole image (lights 24 of 40)
     int item_count = 0;
-    int items_per_step = 0; // lights (directions) a step shades
+    int items_per_step = 0;    // lights (directions) a step shades
+    int bands = 1;             // the steps of a slice
     bool lights = true;        // the items are lights (false: the reference's directions)
     double power_shaded = 0.0; // the fraction of the items' luminance power in the image so far, 0 .. 1
 };
@@ -108,6 +109,12 @@ public:
     // the frame read_linear() returns equal to render()'s within float summation order (exactly equal
     // with one band and the same slices). A step after the last, or without a refinement, does nothing.
     bool refine(int steps = 1);
+    // True when a frame of these settings would run the display pass alone (render() and begin_refinement
+    // then show the image shaded before, at the new exposure or tone curve; begin_refinement returns 0).
+    bool only_display(const Camera& camera, const RenderSettings& settings) const;
+    // Another number of bands from the next slice on (the steps' cost as measured); the steps done and
+    // their count follow. Ignored without a refinement.
+    void set_refinement_bands(int bands);
     const RefinementState& refinement() const;
     FrameStats refinement_stats() const; // the progressive frame's stats (shading and wall time summed)
 

@@ -265,6 +265,66 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
     EXPECT_GT(differing(xu, reference, 40, 30, 88, 66), 100u);
 }
 
+// A figure `key=value` of a report line labelled `label` (NaN when absent).
+double report_figure(const std::string& out, const std::string& label, const std::string& key) {
+    size_t line = out.find("report " + label + ": frame_ms=");
+    if (line == std::string::npos) return std::nan("");
+    size_t end = out.find('\n', line);
+    size_t at = out.find(" " + key + "=", line);
+    if (at == std::string::npos || at > end) return std::nan("");
+    return std::atof(out.c_str() + at + key.size() + 2);
+}
+
+// An edit shows a first frame, then refines a step a UI frame (the panel drawn between steps) to the frame
+// the offscreen one-shot renders; report gives both latencies; an exposure edit needs no refinement.
+TEST(Editor, AnEditRefinesProgressivelyWithThePanelDrawnBetweenSteps) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("progressive");
+    constexpr int kPanel = 390, kWidth = 520, kHeight = 320, kAboveStatus = kHeight - 26;
+    CliRun r = run_script(dir, R"([
+      {"refinement": {"items_per_step": 1, "bands": 4, "steps_per_frame": 1}},
+      {"set": "eta=1.7"},
+      {"report": "eta"},
+      {"window_screenshot": "window.png"},
+      {"viewport_scale": 0.5},
+      {"screenshot": "one_shot.png"},
+      {"exposure": 0.5},
+      {"report": "exposure"},
+      {"refinement": "auto"},
+      {"set": "beta_R_deg=12"},
+      {"report": "auto"}
+    ])",
+                          std::to_string(kWidth) + "x" + std::to_string(kHeight));
+    ASSERT_EQ(r.code, 0) << r.err;
+    double first = report_figure(r.out, "eta", "first_frame_ms"), refined = report_figure(r.out, "eta", "refined_ms");
+    std::printf("[ editor   ] eta edit: first frame %.0f ms, refined %.0f ms, %g UI frames\n", first, refined,
+                report_figure(r.out, "eta", "refine_frames"));
+    EXPECT_GE(first, 0.0) << r.out;
+    EXPECT_GE(refined, first) << r.out;
+    // three lights one at a time over four bands: twelve steps, one a UI frame, each drawing the panel
+    EXPECT_GE(report_figure(r.out, "eta", "refine_frames"), 12.0) << r.out;
+    EXPECT_EQ(report_figure(r.out, "eta", "visibility_ran"), 0.0) << "a parameter edit ran the visibility pass";
+    EXPECT_NE(r.out.find("edit -> first frame"), std::string::npos) << r.out;
+    // the refined window frame is the one-shot frame, up to float summation order (one 8-bit step): the
+    // screenshot at the viewport's size renders afresh, the viewport having gone to half its scale
+    Image window = load(dir / "window.png"), one_shot = load(dir / "one_shot.png");
+    ASSERT_EQ(one_shot.width, kWidth - kPanel);
+    ASSERT_EQ(window.width, kWidth);
+    size_t beyond_one_step = 0, hair = 0;
+    for (int y = 0; y < kAboveStatus; ++y)
+        for (int x = 0; x < kWidth - kPanel; ++x)
+            for (int c = 0; c < 3; ++c) {
+                beyond_one_step += std::abs(window.at(kPanel + x, y, c) - one_shot.at(x, y, c)) > 1.5f / 255.0f;
+                hair += std::abs(one_shot.at(x, y, c) - one_shot.at(2, 2, c)) > 0.02f;
+            }
+    EXPECT_EQ(beyond_one_step, 0u) << "the refined frame is not the one-shot frame";
+    EXPECT_GT(hair, 1000u);
+    // an exposure edit runs the display pass alone: its first frame is its refined frame
+    EXPECT_EQ(report_figure(r.out, "exposure", "first_frame_ms"), report_figure(r.out, "exposure", "refined_ms"))
+        << r.out;
+    EXPECT_GE(report_figure(r.out, "auto", "refined_ms"), 0.0) << r.out;
+}
+
 // Lights refitted in the background, the map turned, shadows computed in the background, new hair: each
 // waits for its work, then shows in the frame.
 TEST(Editor, LightsShadowsAndHairChange) {

@@ -158,7 +158,20 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     Image one_shot = r.read_linear();
     size_t visibility = r.visibility_runs();
 
+    // nothing changed: the display pass alone, nothing to refine
+    EXPECT_EQ(r.begin_refinement(state_.camera, state_.settings), 0);
+    EXPECT_FALSE(r.refinement().active);
+    expect_same_pixels(r.read_linear(), one_shot, "a refinement of an unchanged frame");
+    // an edit and its undo: the frame must be shaded again
+    FiberParams other = state_.params;
+    other.eta = 1.7;
+    auto edit_and_undo = [&] {
+        r.set_params(other);
+        r.set_params(state_.params);
+    };
+
     // the same slices over one band: the same sums in the same order
+    edit_and_undo();
     int steps = r.begin_refinement(state_.camera, state_.settings);
     EXPECT_EQ(steps, 4);
     EXPECT_EQ(r.visibility_runs(), visibility); // nothing changed: the buffer is kept
@@ -168,6 +181,7 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     // two lights a step over three bands: sums in another order
     RefinementOptions o;
     o.items_per_step = 2, o.bands = 3;
+    edit_and_undo();
     steps = r.begin_refinement(state_.camera, state_.settings, o);
     EXPECT_EQ(steps, 6 * 3);
     EXPECT_EQ(r.refinement().item_count, 12);
@@ -210,6 +224,7 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     r.render(state_.camera, ref);
     Image reference = r.read_linear();
     o.items_per_step = 40, o.bands = 2;
+    edit_and_undo();
     steps = r.begin_refinement(state_.camera, ref, o);
     EXPECT_FALSE(r.refinement().lights);
     EXPECT_EQ(r.refinement().item_count, 384);
@@ -218,12 +233,11 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     expect_within_summation_order(r.read_linear(), reference, "reference, 40 directions a step, 2 bands");
 
     // an upload during a refinement ends it
+    edit_and_undo();
     r.begin_refinement(state_.camera, state_.settings, o);
     r.refine();
     r.set_params(state_.params); // the same values: nothing changed, the refinement goes on
     EXPECT_TRUE(r.refinement().active);
-    FiberParams other = state_.params;
-    other.eta = 1.7;
     r.set_params(other);
     EXPECT_FALSE(r.refinement().active);
 }

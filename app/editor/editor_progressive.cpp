@@ -1,0 +1,282 @@
+// Editor: the viewport's progressive frame: a coarse first frame, then steps of one UI frame each, for the
+// shaded views, the reference and the error view.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "editor.h"
+#include "false_colour.h"
+#include "input_error.h"
+
+namespace hairshade {
+
+namespace {
+
+constexpr double kPreviewBudgetMs = 60.0; // the coarse first frame's shading
+constexpr int kMaxPreviewDivisor = 16;
+constexpr double kPreviewPixels = 16000.0;
+constexpr double kFirstSliceMs = 1500.0; // the first slice over the whole image, at most (when it can)
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Lights, or the reference's directions (the methods other than the reference slice lights).
+bool slices_lights(const RenderSettings& s) { return s.method != ShadingMethod::Reference; }
+
+} // namespace
+
+Editor::Stage Editor::stage_of(StageKind kind, const RenderSettings& s, bool coarse, int max_steps) {
+    Stage st;
+    st.kind = kind, st.settings = s, st.coarse = coarse, st.max_steps = max_steps;
+    return st;
+}
+
+int Editor::viewport_pixels_w(float scale) const {
+    return std::max(1, int(std::lround(float(viewport_.width) * scale)));
+}
+int Editor::viewport_pixels_h(float scale) const {
+    return std::max(1, int(std::lround(float(viewport_.height) * scale)));
+}
+
+double Editor::step_cost_ms(const RenderSettings& s, int items, double pixels) const {
+    int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
+    double per = -1.0, per_one_shade = -1.0;
+    for (const auto& [key, ms] : cost_per_item_pixel_) {
+        if (key.first == int(s.method) && key.second == shades) per = ms;
+        if (key.first == int(s.method) && key.second == 1) per_one_shade = ms;
+    }
+    if (per < 0.0 && per_one_shade >= 0.0) per = per_one_shade * double(shades); // an estimate until measured
+    if (per < 0.0) per = slices_lights(s) ? 2e-3 : 2e-4; // llvmpipe's order of magnitude before any measure
+    return per * double(items) * pixels;
+}
+
+void Editor::learn_step_cost(const RenderSettings& s, int items, double pixels, double ms) {
+    if (items < 1 || pixels < 1.0) return;
+    int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
+    double per = ms / (double(items) * pixels);
+    for (auto& [key, v] : cost_per_item_pixel_)
+        if (key.first == int(s.method) && key.second == shades) {
+            // steady, yet quick to follow an edit of m or the hair; one slow step (a shader compiled at its
+            // first draw, the machine busy for a moment) at most doubles it
+            v = std::min(2.0 * v, 0.5 * v + 0.5 * per);
+            return;
+        }
+    cost_per_item_pixel_.push_back({{int(s.method), shades}, per});
+}
+
+// The one-shot frame's slices of the lights (the reference: directions), so that the refined frame is
+// render()'s bit for bit, unless a slice over the image would take longer than kFirstSliceMs (then fewer
+// items a slice: the same image within float summation order), over bands small enough for the step budget.
+RefinementOptions Editor::options_for(const RenderSettings& s, int total_items) {
+    RefinementOptions o;
+    int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
+    int chunk =
+        s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
+    if (!slices_lights(s)) chunk = std::min(chunk, std::max(1, s.reference_chunk));
+    chunk = std::clamp(chunk, 1, std::max(1, total_items));
+    double slice_ms = step_cost_ms(s, chunk, double(s.width) * double(s.height));
+    o.items_per_step = 0;           // render()'s
+    if (slice_ms > kFirstSliceMs) { // smaller slices: the first refined image comes sooner
+        o.items_per_step = std::max(1, int(double(chunk) * kFirstSliceMs / slice_ms));
+        slice_ms *= double(o.items_per_step) / double(chunk);
+    }
+    o.bands = std::clamp(int(std::ceil(slice_ms / kStepBudgetMs)), 1, std::max(1, s.height / 4));
+    return o;
+}
+
+void Editor::plan_stages() {
+    resolve_framing();
+    std::optional<std::chrono::steady_clock::time_point> edit = edit_pending_;
+    edit_pending_.reset();
+    if (edit && !unrefined_edit_) unrefined_edit_ = edit;
+    edit_in_frame_ = edit;
+    stages_.clear();
+    stage_begun_ = false;
+    ui_frame_max_ms_ = 0.0;
+    refine_ui_frames_ = 0;
+    int w = viewport_pixels_w(viewport_scale_), h = viewport_pixels_h(viewport_scale_);
+    // the first frame: about kPreviewPixels pixels (then fewer where one light takes too long at that size)
+    int divisor = std::max(preview_divisor_, int(std::ceil(std::sqrt(double(w) * double(h) / kPreviewPixels))));
+    int pw = std::max(1, w / divisor), ph = std::max(1, h / divisor);
+    bool error_view_now = view_ == DebugView::Error && !preview_; // a drag previews xu's shaded frame
+    apply_appearance_to_renderer();
+    if (settings_.method == ShadingMethod::Reference || error_view_now) ensure_reference_directions();
+
+    if (error_view_now) {
+        RenderSettings xu = frame_settings(w, h), reference = xu;
+        xu.method = ShadingMethod::Xu, xu.background = false;
+        reference.method = ShadingMethod::Reference, reference.background = false;
+        bool cached =
+            error_reference_version_ == image_version_ && error_reference_.width == w && error_reference_.height == h;
+        if (!cached) {
+            RenderSettings cx = xu, cr = reference;
+            cx.width = cr.width = pw, cx.height = cr.height = ph;
+            stages_.push_back(stage_of(StageKind::ErrorXu, cx, true));
+            stages_.push_back(stage_of(StageKind::ErrorReference, cr, true));
+        }
+        stages_.push_back(stage_of(StageKind::ErrorXu, xu, false));
+        if (!cached) stages_.push_back(stage_of(StageKind::ErrorReference, reference, false));
+        return;
+    }
+    RenderSettings full = frame_settings(w, h), coarse = full;
+    coarse.width = pw, coarse.height = ph, coarse.max_shades = 1;
+    if (!preview_ && renderer_.only_display(camera_, full)) { // exposure, tone curve: the display pass alone
+        stages_.push_back(stage_of(StageKind::Frame, full, false));
+        return;
+    }
+    if (pw < w || ph < h || preview_) stages_.push_back(stage_of(StageKind::Preview, coarse, true, 1));
+    if (!preview_) stages_.push_back(stage_of(StageKind::Frame, full, false));
+}
+
+void Editor::begin_stage(Stage& st) {
+    RenderSettings& s = st.settings;
+    int total = int(slices_lights(s) ? renderer_.light_count() : renderer_.direction_count());
+    if (st.kind == StageKind::Preview) {
+        // as many of the brightest lights as the budget allows, over one band
+        double one = step_cost_ms(s, 1, double(s.width) * double(s.height));
+        int items = std::clamp(int(kPreviewBudgetMs / std::max(one, 1e-6)), 1, std::max(1, total));
+        int divisor = std::max(1, int(std::lround(double(viewport_pixels_w(viewport_scale_)) / double(s.width))));
+        if (one > 2.0 * kPreviewBudgetMs && divisor < kMaxPreviewDivisor) preview_divisor_ = divisor + 1; // next time
+        st.options.items_per_step = items;
+        st.options.bands = 1;
+    } else {
+        st.options = forced_options_ ? *forced_options_ : options_for(s, total);
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    renderer_.begin_refinement(camera_, s, st.options);
+    if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+        std::fprintf(stderr, "begin: stage %d %dx%d, %d items a step, %d bands: %.1f ms\n", int(st.kind), s.width,
+                     s.height, renderer_.refinement().items_per_step, st.options.bands, ms_since(t0));
+    stage_begun_ = true;
+    stage_steps_ = 0;
+}
+
+void Editor::show_display(bool preview, int width, int height) {
+    auto t0 = std::chrono::steady_clock::now();
+    texture_.upload(renderer_.read_display());
+    if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+        std::fprintf(stderr, "shown %dx%d: %.1f ms\n", width, height, ms_since(t0));
+    report_.width = width, report_.height = height;
+    report_.preview = preview;
+}
+
+void Editor::finish_stage() {
+    Stage st = stages_.front();
+    stages_.pop_front();
+    stage_begun_ = false;
+    if (st.kind == StageKind::ErrorXu) {
+        error_xu_ = renderer_.read_linear();
+        report_.stats = renderer_.refinement_stats();
+        if (!stages_.empty() && stages_.front().kind == StageKind::ErrorReference) return;
+        // the reference kept from before
+        ErrorView ev = error_view(error_xu_, error_reference_, error_full_scale_);
+        texture_.upload(ev.colours);
+        report_.width = st.settings.width, report_.height = st.settings.height, report_.preview = false;
+        error_l1_ = ev.hair_l1, error_worst_ = ev.worst;
+    } else if (st.kind == StageKind::ErrorReference) {
+        Image reference = renderer_.read_linear();
+        ErrorView ev = error_view(error_xu_, reference, error_full_scale_);
+        texture_.upload(ev.colours);
+        report_.width = st.settings.width, report_.height = st.settings.height, report_.preview = st.coarse;
+        error_l1_ = ev.hair_l1, error_worst_ = ev.worst;
+        if (!st.coarse) {
+            error_reference_ = std::move(reference);
+            error_reference_version_ = image_version_;
+        }
+        if (st.coarse && edit_in_frame_) first_frame_pending_ = true;
+    } else {
+        report_.stats = renderer_.refinement_stats();
+    }
+    if (stages_.empty() && !report_.preview) refined_pending_ = true;
+}
+
+// One step of the first stage. True when the first frame of an edit is ready: the caller swaps it at once.
+bool Editor::run_stage_step() {
+    Stage& st = stages_.front();
+    if (!stage_begun_) begin_stage(st);
+    const RefinementState& rs = renderer_.refinement();
+    auto t0 = std::chrono::steady_clock::now();
+    int band_rows = std::max(1, st.settings.height / std::max(1, rs.bands));
+    int slice_first = (rs.steps_done / std::max(1, rs.bands)) * rs.items_per_step;
+    int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
+    bool shown = renderer_.refine(1);
+    double step_ms = ms_since(t0);
+    learn_step_cost(st.settings, items, double(band_rows) * double(st.settings.width), step_ms);
+    if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+        std::fprintf(stderr, "step: stage %d %dx%d, %d items x %d rows: %.1f ms%s\n", int(st.kind), st.settings.width,
+                     st.settings.height, items, band_rows, step_ms, shown ? " (shown)" : "");
+    ++stage_steps_;
+    bool last = !rs.active || (st.max_steps > 0 && stage_steps_ >= st.max_steps);
+    if (!last && st.kind != StageKind::Preview && !forced_options_) { // bands for the cost as measured now
+        double slice_ms = step_cost_ms(st.settings, rs.items_per_step, double(st.settings.width) * st.settings.height);
+        int bands = std::clamp(int(std::ceil(slice_ms / kStepBudgetMs)), 1, std::max(1, st.settings.height / 4));
+        if (bands != rs.bands) renderer_.set_refinement_bands(bands);
+    }
+    bool shows = st.kind == StageKind::Preview || st.kind == StageKind::Frame;
+    if (shown && shows) {
+        show_display(st.kind == StageKind::Preview, st.settings.width, st.settings.height);
+        report_.stats = renderer_.refinement_stats();
+        if (st.kind == StageKind::Preview && edit_in_frame_) first_frame_pending_ = true;
+        if (st.kind == StageKind::Frame && !report_.preview) error_l1_ = -1.0;
+    }
+    if (last) {
+        if (st.kind == StageKind::Frame && !shown) show_display(false, st.settings.width, st.settings.height);
+        if (st.kind == StageKind::Frame && edit_in_frame_) first_frame_pending_ = true; // no preview came first
+        finish_stage();
+    }
+    return first_frame_pending_;
+}
+
+bool Editor::cancel_refinement() {
+    if (stages_.empty()) return false;
+    bool slow = view_ == DebugView::Error || settings_.method == ShadingMethod::Reference;
+    stages_.clear();
+    stage_begun_ = false;
+    unrefined_edit_.reset();
+    if (slow) {
+        note("render cancelled: back to xu");
+        if (view_ == DebugView::Error) set_view(DebugView::Shaded);
+        set_method(ShadingMethod::Xu);
+    } else {
+        note("refinement stopped: the frame shows the lights shaded so far");
+    }
+    return true;
+}
+
+RefinementLine Editor::refinement_line() const {
+    RefinementLine l;
+    if (stages_.empty()) return l;
+    const Stage& st = stages_.front();
+    l.refining = true;
+    l.coarse = st.coarse;
+    bool lights = slices_lights(st.settings);
+    const RefinementState& rs = renderer_.refinement();
+    l.total = int(lights ? renderer_.light_count() : renderer_.direction_count());
+    l.done = stage_begun_ ? rs.items_done : 0;
+    std::string items = lights ? "lights" : "directions";
+    if (st.kind == StageKind::ErrorXu)
+        l.what = "error view: xu " + items;
+    else if (st.kind == StageKind::ErrorReference)
+        l.what = "error view: reference " + items;
+    else
+        l.what = items;
+    return l;
+}
+
+void Editor::ui_frame_took(double ms) {
+    if (stages_.empty() && !refined_pending_) return;
+    ui_frame_max_ms_ = std::max(ui_frame_max_ms_, ms);
+    ++refine_ui_frames_;
+}
+
+void Editor::force_refinement(const std::optional<RefinementOptions>& options, int steps_per_frame) {
+    if (options && (options->items_per_step < 0 || options->bands < 1))
+        throw InputError("a refinement needs items_per_step >= 0 and bands >= 1");
+    if (steps_per_frame < 0) throw InputError("steps a frame must not be negative");
+    forced_options_ = options;
+    steps_per_frame_ = steps_per_frame;
+}
+
+} // namespace hairshade
