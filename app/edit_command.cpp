@@ -48,8 +48,9 @@ void add_edit_options(CLI::App& cmd, EditOptions& o) {
                    "JSON list of actions to apply in the window, one a frame, then exit (docs/editor.md, Scripts)");
     cmd.add_option(
            "--viewport-scale", o.viewport_scale,
-           "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.3 on a software GL such as "
-           "llvmpipe, where a frame of the default scene then takes about 1.3 s; 1 on a GPU)")
+           "the hair's resolution as a fraction of the viewport's, 0.05 .. 1 (default: 0.5 on a software GL such as "
+           "llvmpipe, where an edit shows a coarse first frame at once and refines in the next seconds; 1 on a "
+           "GPU)")
         ->check(CLI::Range(0.05f, 1.0f));
     cmd.add_option("--size", o.size, "window size WIDTHxHEIGHT, 64x48 .. 8192x8192 (default " + o.size + ")");
     cmd.add_option("--set", o.overrides,
@@ -79,7 +80,7 @@ int run_edit(const EditOptions& o) {
             "the editor needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set; for images without one "
             "use `hairshade render --scene FILE --out FILE.png` (or run the editor under xvfb-run)");
     std::unique_ptr<GlfwContext> context = create_glfw_context(width, height, true, "hairshade editor");
-    float scale = o.viewport_scale > 0.0f ? o.viewport_scale : software_gl(context->info().renderer) ? 0.3f : 1.0f;
+    float scale = o.viewport_scale > 0.0f ? o.viewport_scale : software_gl(context->info().renderer) ? 0.5f : 1.0f;
     int code = 0;
     {
         Editor editor(j, directory_of(scene_path), scale);

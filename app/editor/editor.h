@@ -162,7 +162,9 @@ public:
     // Renders the viewport's next step (one UI frame's worth: about kStepBudgetMs of rendering) when needed
     // (InputError for a frame the settings do not allow, e.g. a GL limit; the forward path renders whole
     // frames, throwing RenderCancelled through from `progress`).
-    void render_viewport(const ProgressFn& progress);
+    void render_viewport(const ProgressFn& progress, double budget_ms = kStepBudgetMs);
+    // Counts the viewport image's uploads: the loop redraws the window when it changed.
+    uint64_t image_uploads() const { return texture_.uploads(); }
     // Esc: stops the refinement. The reference and the error view go back to xu's shaded view (as a
     // cancelled render); xu keeps its partial frame. False when nothing was refining.
     bool cancel_refinement();
@@ -243,7 +245,6 @@ private:
     int stage_steps_ = 0;
     Image error_xu_; // the error view's xu image, waiting for its reference
     std::vector<std::pair<std::pair<int, int>, double>> cost_per_item_pixel_; // (method, shades) -> ms
-    int preview_divisor_ = 1; // the first frame: the viewport's pixels / at least this, each way (grows when slow)
     std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
     bool first_frame_pending_ = false, refined_pending_ = false;
     double ui_frame_max_ms_ = 0.0;

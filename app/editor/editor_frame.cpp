@@ -96,7 +96,7 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& 
     return out;
 }
 
-void Editor::render_viewport(const ProgressFn& progress) {
+void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
     if (!dirty_ && stages_.empty()) return;
     if (settings_.path != ShadingPath::Deferred) return render_whole_frame(progress); // no progressive frames
     auto start = std::chrono::steady_clock::now();
@@ -111,7 +111,7 @@ void Editor::render_viewport(const ProgressFn& progress) {
             if (steps_per_frame_ > 0 && steps >= steps_per_frame_) break;
             if (steps_per_frame_ == 0 &&
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
-                    kStepBudgetMs)
+                    budget_ms)
                 break;
         }
     } catch (...) {

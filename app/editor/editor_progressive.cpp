@@ -14,7 +14,6 @@ namespace hairshade {
 namespace {
 
 constexpr double kPreviewBudgetMs = 60.0; // the coarse first frame's shading
-constexpr int kMaxPreviewDivisor = 16;
 constexpr double kPreviewPixels = 16000.0;
 constexpr double kFirstSliceMs = 1500.0; // the first slice over the whole image, at most (when it can)
 
@@ -97,8 +96,9 @@ void Editor::plan_stages() {
     ui_frame_max_ms_ = 0.0;
     refine_ui_frames_ = 0;
     int w = viewport_pixels_w(viewport_scale_), h = viewport_pixels_h(viewport_scale_);
-    // the first frame: about kPreviewPixels pixels (then fewer where one light takes too long at that size)
-    int divisor = std::max(preview_divisor_, int(std::ceil(std::sqrt(double(w) * double(h) / kPreviewPixels))));
+    // the first frame: about kPreviewPixels pixels, a fixed size (another size would need its own
+    // visibility pass, which costs more than the shading it saves)
+    int divisor = std::max(1, int(std::ceil(std::sqrt(double(w) * double(h) / kPreviewPixels))));
     int pw = std::max(1, w / divisor), ph = std::max(1, h / divisor);
     bool error_view_now = view_ == DebugView::Error && !preview_; // a drag previews xu's shaded frame
     apply_appearance_to_renderer();
@@ -137,8 +137,6 @@ void Editor::begin_stage(Stage& st) {
         // as many of the brightest lights as the budget allows, over one band
         double one = step_cost_ms(s, 1, double(s.width) * double(s.height));
         int items = std::clamp(int(kPreviewBudgetMs / std::max(one, 1e-6)), 1, std::max(1, total));
-        int divisor = std::max(1, int(std::lround(double(viewport_pixels_w(viewport_scale_)) / double(s.width))));
-        if (one > 2.0 * kPreviewBudgetMs && divisor < kMaxPreviewDivisor) preview_divisor_ = divisor + 1; // next time
         st.options.items_per_step = items;
         st.options.bands = 1;
     } else {

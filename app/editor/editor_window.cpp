@@ -48,9 +48,30 @@ void EditorWindow::run_commands() {
     }
 }
 
-void EditorWindow::render_viewport() {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+} // namespace
+
+bool EditorWindow::input_changed() {
+    double x = 0, y = 0;
+    glfwGetCursorPos(window_, &x, &y);
+    int buttons = 0;
+    for (int b = 0; b < 3; ++b) buttons |= glfwGetMouseButton(window_, b) == GLFW_PRESS ? 1 << b : 0;
+    int w, h;
+    framebuffer_size(w, h);
+    bool changed = keys_.pending() || x != cursor_x_ || y != cursor_y_ || buttons != buttons_ || w != width_ ||
+                   h != height_ || glfwWindowShouldClose(window_);
+    cursor_x_ = x, cursor_y_ = y, buttons_ = buttons, width_ = w, height_ = h;
+    return changed;
+}
+
+void EditorWindow::render_viewport(double budget_ms) {
     try {
-        editor_.render_viewport(progress_);
+        editor_.render_viewport(progress_, budget_ms);
     } catch (const RenderCancelled&) {
         editor_.note("render cancelled: back to xu");
         if (editor_.view() == DebugView::Error) editor_.set_view(DebugView::Shaded);
@@ -166,7 +187,18 @@ int EditorWindow::run() {
             update_viewport_rect(); // the panel may have been hidden
         }
         run_commands();
-        render_viewport();
+        // while the frame refines, the window is redrawn when the input or the image changed, or every
+        // kRedrawMs: a UI frame on a software GL costs about as much as a step, and the steps go on between
+        bool draw = !editor_.refining() || input_changed() || editor_.image_uploads() != drawn_uploads_ ||
+                    std::chrono::steady_clock::now() - last_draw_ >= std::chrono::milliseconds(kRedrawMs);
+        render_viewport(draw ? Editor::kStepBudgetMs / 2 : Editor::kStepBudgetMs);
+        draw = draw || editor_.image_uploads() != drawn_uploads_ || !editor_.refining();
+        if (!draw) {
+            if (work_now) editor_.ui_frame_took(ms_since(iteration_start));
+            continue;
+        }
+        last_draw_ = std::chrono::steady_clock::now();
+        drawn_uploads_ = editor_.image_uploads();
         if (script_error_) {
             std::fprintf(stderr, "hairshade: script %zu/%zu: %s\n", script_->done(), script_->total(),
                          editor_.messages().empty() ? "the frame failed" : editor_.messages().back().c_str());
@@ -193,7 +225,7 @@ int EditorWindow::run() {
         glFinish();
         auto shown = std::chrono::steady_clock::now();
         // the UI frame's time without the wait for events (a refinement never waits)
-        if (work_now) editor_.ui_frame_took(std::chrono::duration<double, std::milli>(shown - iteration_start).count());
+        if (work_now) editor_.ui_frame_took(ms_since(iteration_start));
         editor_.frame_shown(shown);
         if (script_ && script_->finished(editor_)) return 0;
     }

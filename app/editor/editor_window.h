@@ -1,6 +1,8 @@
 // The editor's window loop: events, queued actions and the script, background work, the viewport's render
 // (with a progress overlay and Cancel during long ones), the panel, the status line, window screenshots.
 #pragma once
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -25,7 +27,8 @@ public:
 private:
     void update_viewport_rect();
     void run_commands();
-    void render_viewport();
+    void render_viewport(double budget_ms);
+    bool input_changed(); // the cursor, a mouse button, a key or the window's size since the last call
     void draw_ui();
     void draw_viewport_image();
     void draw_status_line();
@@ -46,6 +49,11 @@ private:
     bool in_progress_frame_ = false;
     int script_error_ = 0;
     static constexpr float kStatusHeight = 26.0f;
+    static constexpr int kRedrawMs = 100;
+    std::chrono::steady_clock::time_point last_draw_{};
+    uint64_t drawn_uploads_ = 0;
+    double cursor_x_ = 0, cursor_y_ = 0;
+    int buttons_ = 0, width_ = 0, height_ = 0;
 };
 
 } // namespace hairshade

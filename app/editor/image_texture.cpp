@@ -30,6 +30,7 @@ void ImageTexture::upload(const Image& display) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, GLuint(previous));
     width_ = display.width, height_ = display.height;
+    ++uploads_;
 }
 
 } // namespace hairshade

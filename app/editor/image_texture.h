@@ -1,5 +1,6 @@
 // A GL texture holding an RGB image for ImGui to draw (the viewport's last frame), replaced when the image changes.
 #pragma once
+#include <cstdint>
 #include "gpu/gl_objects.h"
 #include "image/image.h"
 
@@ -14,9 +15,11 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     bool empty() const { return !texture_; }
+    uint64_t uploads() const { return uploads_; }
 
 private:
     GlTexture texture_;
+    uint64_t uploads_ = 0;
     int width_ = 0, height_ = 0;
 };
 

@@ -45,6 +45,8 @@ KeyPresses::KeyPresses(GLFWwindow* window) {
 
 KeyPresses::~KeyPresses() { pending_presses = nullptr; }
 
+bool KeyPresses::pending() const { return pending_presses && !pending_presses->empty(); }
+
 std::vector<KeyPresses::Press> KeyPresses::take() {
     std::vector<Press> out;
     if (pending_presses) out.swap(*pending_presses);

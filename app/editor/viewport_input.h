@@ -21,6 +21,7 @@ public:
         int mods;
     };
     std::vector<Press> take(); // the presses since the last call
+    bool pending() const;      // presses wait for take()
 };
 
 class ViewportInput {

@@ -301,7 +301,8 @@ TEST(Editor, AnEditRefinesProgressivelyWithThePanelDrawnBetweenSteps) {
                 report_figure(r.out, "eta", "refine_frames"));
     EXPECT_GE(first, 0.0) << r.out;
     EXPECT_GE(refined, first) << r.out;
-    // three lights one at a time over four bands: twelve steps, one a UI frame, each drawing the panel
+    // three lights one at a time over four bands: twelve steps, one a loop iteration (the events polled
+    // between them, the window redrawn on input, on a new image or every 100 ms)
     EXPECT_GE(report_figure(r.out, "eta", "refine_frames"), 12.0) << r.out;
     EXPECT_EQ(report_figure(r.out, "eta", "visibility_ran"), 0.0) << "a parameter edit ran the visibility pass";
     EXPECT_NE(r.out.find("edit -> first frame"), std::string::npos) << r.out;
