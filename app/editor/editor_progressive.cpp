@@ -110,7 +110,7 @@ void Editor::plan_stages() {
         reference.method = ShadingMethod::Reference, reference.background = false;
         bool cached =
             error_reference_version_ == image_version_ && error_reference_.width == w && error_reference_.height == h;
-        if (!cached) {
+        if (!cached && (pw < w || ph < h)) { // a coarse error view first
             RenderSettings cx = xu, cr = reference;
             cx.width = cr.width = pw, cx.height = cr.height = ph;
             stages_.push_back(stage_of(StageKind::ErrorXu, cx, true));

@@ -225,6 +225,7 @@ struct HairRenderer::Impl {
         scene.bind(t.targets);
         f.last_mark = std::chrono::steady_clock::now();
 
+        if (s.time_passes) t.visibility.reset(), t.shaded.reset(); // a benchmark times every pass, every frame
         last_frame_deferred = s.path == ShadingPath::Deferred;
         if (last_frame_deferred) {
             // a warm-up with the visibility kept skips it (its program has been compiled by that frame)

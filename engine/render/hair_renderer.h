@@ -89,7 +89,8 @@ public:
 
     // A frame. Only what changed is recomputed: the visibility buffer is kept while the camera, hair, size,
     // samples, width scale and level of detail are unchanged; a frame whose only change is the exposure or
-    // tone curve runs the display pass alone. The frame is the same, bit for bit, as a fresh renderer's.
+    // tone curve runs the display pass alone. The frame is the same, bit for bit, as a fresh renderer's. With
+    // settings.time_passes (the benchmarks) every pass runs, every frame.
     FrameStats render(const Camera& camera, const RenderSettings& settings, const ProgressFn& progress = {});
     // How often the visibility pass ran and the shading ran (a whole frame's, or a progressive frame's first
     // step), since construction; warm-ups not counted.
