@@ -45,6 +45,8 @@ KeyPresses::KeyPresses(GLFWwindow* window) {
 
 KeyPresses::~KeyPresses() { pending_presses = nullptr; }
 
+bool KeyPresses::pending() const { return pending_presses && !pending_presses->empty(); }
+
 std::vector<KeyPresses::Press> KeyPresses::take() {
     std::vector<Press> out;
     if (pending_presses) out.swap(*pending_presses);
@@ -103,6 +105,8 @@ void ViewportInput::handle(Editor& editor, bool& panel_visible, const std::vecto
             editor.paint_mode = !editor.paint_mode;
         else if (k.key == GLFW_KEY_TAB)
             panel_visible = !panel_visible;
+        else if (k.key == GLFW_KEY_ESCAPE)
+            editor.cancel_refinement(); // at once: the refinement runs a short step a UI frame
     }
 }
 
