@@ -21,6 +21,7 @@ add_library(hairshade_math STATIC
   srbf/srbf_lights.cpp
   approx/xu_tables.cpp
   approx/xu.cpp
+  approx/xu_fit_tables.cpp
   reference/convolution.cpp
 )
 target_link_libraries(hairshade_math PUBLIC hairshade_base nlohmann_json::nlohmann_json Boost::headers

@@ -2,6 +2,9 @@
 // Its types live in an anonymous namespace (one copy per translation unit), so they never cross a
 // .cpp boundary: engine interfaces take FiberParams and return Lobes instead.
 #pragma once
+#include <algorithm>
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 #include "lobes.h"
@@ -11,8 +14,24 @@ namespace hairshade::sl {
 
 // Host side of the table lookups hs_tables.glsl declares for GLSL (defined in approx/xu_tables.cpp).
 float hs_table_C(int k, glm::vec2 uv);
+glm::vec4 hs_table_C4(int group, glm::vec2 uv);
 glm::vec3 hs_table_K_TT(glm::vec2 uv);
 glm::vec3 hs_table_K_TRT(glm::vec2 uv);
+
+// What the per-edit fit tables of glsl/hs_xu_fits.glsl depend on besides the node (sigma_a is the node's).
+struct XuFitKey {
+    float eta, eccentricity, w_c, delta_eta, k_G, delta_h_M;
+    bool operator==(const XuFitKey& o) const {
+        return eta == o.eta && eccentricity == o.eccentricity && w_c == o.w_c && delta_eta == o.delta_eta &&
+               k_G == o.k_G && delta_h_M == o.delta_h_M;
+    }
+};
+// The tables' node values (approx/xu_fit_tables.cpp): TT (amplitude, width) at node (theta j, sigma i);
+// TRT (b1, e2, width_c, phi*) at node (j, i, cos 2 phi_h layer l of cos2_size).
+glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i);
+glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size);
+// The mirror's fit tables: the whole sigma grid (nodes 0 .. kMirrorFitSigmaSize - 1), no table to build.
+constexpr int kMirrorFitSigmaSize = 4096;
 
 namespace {
 using namespace glm;
@@ -24,6 +43,47 @@ using namespace glm;
 #include "hs_xu.glsl"
 #include "hs_shading.glsl"
 #include "hs_display.glsl"
+
+// GL_LINEAR's taps on one axis of `size` texel-centred nodes, clamped to the edge.
+inline void hs_linear_taps(float u, int size, int& i0, int& i1, float& w) {
+    float x = u * float(size) - 0.5f;
+    float fl = std::floor(x);
+    w = x - fl;
+    i0 = std::min(std::max(int(fl), 0), size - 1);
+    i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
+}
+
+inline XuFitKey hs_xu_fit_key(const HsFiber& f) {
+    return XuFitKey{f.eta, f.eccentricity, f.w_c, f.delta_eta, f.k_G, f.delta_h_M};
+}
+
+// Host side of hs_xu_fits.glsl's table lookups: the node values, filtered as GL_LINEAR filters the GPU's.
+HsFitAxes hs_xu_fit_axes(HsFiber f) {
+    return HsFitAxes{0.0f, float(kMirrorFitSigmaSize), f.eccentricity != 1.0f ? float(HS_FIT_COS2_SIZE) : 1.0f};
+}
+
+vec2 hs_table_xu_TT(HsFiber f, vec2 uv) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
+    XuFitKey k = hs_xu_fit_key(f);
+    vec2 a = mix(xu_fit_node_TT(k, x0, y0), xu_fit_node_TT(k, x1, y0), wx);
+    vec2 b = mix(xu_fit_node_TT(k, x0, y1), xu_fit_node_TT(k, x1, y1), wx);
+    return mix(a, b, wy);
+}
+
+vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
+    XuFitKey k = hs_xu_fit_key(f);
+    int n = int(hs_xu_fit_axes(f).cos2_size);
+    vec4 a = mix(xu_fit_node_TRT(k, x0, y0, layer, n), xu_fit_node_TRT(k, x1, y0, layer, n), wx);
+    vec4 b = mix(xu_fit_node_TRT(k, x0, y1, layer, n), xu_fit_node_TRT(k, x1, y1, layer, n), wx);
+    return mix(a, b, wy);
+}
 
 inline float radians_of(double degrees) { return float(degrees * 0.017453292519943295); }
 

@@ -1,6 +1,6 @@
 // Deferred shading pass: one fragment a pixel, whatever the hair's depth. The front strands of the pixel's
-// MSAA samples are shaded, at most u_max_shades distinct ones (consecutive samples of one strand share a
-// shade; samples past the limit take the mean of the shaded ones), and the pixel gets the samples' mean;
+// MSAA samples are shaded, at most u_max_shades distinct ones (every sample of a strand shades once a pixel,
+// consecutive or not, and the others share it; samples past the limit take the mean of the shaded ones), and the pixel gets the samples' mean;
 // samples with no hair see the environment when u_background is 1.
 #include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
@@ -27,12 +27,16 @@ vec3 hs_background(vec2 pixel) {
     return textureLod(u_environment, hs_equirect_uv(direction), 0.0).rgb;
 }
 
+const int HS_MAX_SHADES = 32; // render.samples' limit
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 sum = vec3(0.0);
     int empty = 0, shaded_samples = 0, pending = 0, shades = 0;
     int last_strand = -1;
     vec3 last_radiance = vec3(0.0);
+    int shaded_strand[HS_MAX_SHADES];
+    vec3 shaded_radiance[HS_MAX_SHADES];
     for (int s = 0; s < u_samples; ++s) {
         vec4 ts = texelFetch(u_visibility_tangent, pixel, s);
         int strand = int(ts.w);
@@ -41,14 +45,24 @@ void main() {
             continue;
         }
         if (strand != last_strand) {
-            if (shades == u_max_shades) {
-                ++pending;
-                continue;
+            // a strand already shaded in this pixel (A B A) takes its shade again
+            int found = -1;
+            for (int k = 0; k < shades; ++k)
+                if (shaded_strand[k] == strand) found = k;
+            if (found >= 0) {
+                last_radiance = shaded_radiance[found];
+            } else {
+                if (shades == u_max_shades) {
+                    ++pending;
+                    continue;
+                }
+                vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
+                last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world), world);
+                shaded_strand[shades] = strand;
+                shaded_radiance[shades] = last_radiance;
+                ++shades;
             }
-            vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
-            last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world), world);
             last_strand = strand;
-            ++shades;
         }
         sum += last_radiance;
         ++shaded_samples;

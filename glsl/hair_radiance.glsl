@@ -60,6 +60,9 @@ layout(std430, binding = HS_BINDING_LIGHTS) readonly buffer HsLights { HsGpuLigh
 uniform int u_light_first; // this pass's slice of the lights (the renderer keeps it within llvmpipe's loop limit)
 uniform int u_light_count;
 uniform int u_quadrature_intervals; // m of seed §3.2
+#ifndef HS_XU_M
+#define HS_XU_M u_quadrature_intervals
+#endif
 
 // The effective transmittance of every light at the grid's voxel centres (engine/hair/transmittance.h):
 // a 3D texture of four lights a texel (RGBA), light j in z block j / 4; GL_LINEAR, clamped to the edge
@@ -86,8 +89,7 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
         if (u_view == 1)
             sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
         else
-            sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains,
-                                        u_quadrature_intervals);
+            sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains, HS_XU_M);
     }
     return sum;
 }

@@ -40,6 +40,7 @@ vec2 hs_k_coord(float eta, float theta_d) {
 // engine/approx/xu_tables.cpp in the C++ mirror.
 #ifndef __cplusplus
 float hs_table_C(int k, vec2 uv);
+vec4 hs_table_C4(int group, vec2 uv); // C_{4 group + 1} .. C_{4 group + 4} (0 past k = 6)
 vec3 hs_table_K_TT(vec2 uv);
 vec3 hs_table_K_TRT(vec2 uv);
 #endif

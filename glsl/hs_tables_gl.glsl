@@ -1,4 +1,4 @@
-// GLSL side of the table lookups declared in hs_tables.glsl: GL textures sampled with GL_LINEAR.
+// GLSL side of the table lookups declared in hs_tables.glsl and hs_xu_fits.glsl: GL textures sampled with GL_LINEAR.
 #ifndef HS_TABLES_GL_GLSL
 #define HS_TABLES_GL_GLSL
 #include "hs_tables.glsl"
@@ -8,8 +8,23 @@ layout(binding = HS_UNIT_TABLE_C) uniform sampler2DArray hs_tex_C; // HS_CK_SIGM
 layout(binding = HS_UNIT_TABLE_K_TT) uniform sampler2D hs_tex_K_TT; // HS_K_ETA_SIZE x HS_K_THETA_SIZE, RGB = (K_0, K_2, K_4)
 layout(binding = HS_UNIT_TABLE_K_TRT) uniform sampler2D hs_tex_K_TRT;
 
+layout(binding = HS_UNIT_TABLE_C4) uniform sampler2DArray hs_tex_C4; // the same, k = 1 .. 4 and 5, 6 as RGBA layers
+
 float hs_table_C(int k, vec2 uv) { return texture(hs_tex_C, vec3(uv, float(k))).r; }
+vec4 hs_table_C4(int group, vec2 uv) { return texture(hs_tex_C4, vec3(uv, float(group))); }
 vec3 hs_table_K_TT(vec2 uv) { return texture(hs_tex_K_TT, uv).rgb; }
 vec3 hs_table_K_TRT(vec2 uv) { return texture(hs_tex_K_TRT, uv).rgb; }
+
+#include "hs_xu_fits.glsl"
+
+// The per-edit fit tables (engine/render/fibre_block.cpp uploads them): HS_FIT_THETA_SIZE x sigma_size texels,
+// TT as RG (amplitude, width), TRT as RGBA (b1, e2, width_c, phi*) with one layer per cos 2 phi_h node.
+layout(binding = HS_UNIT_XU_FIT_TT) uniform sampler2D hs_tex_xu_TT;
+layout(binding = HS_UNIT_XU_FIT_TRT) uniform sampler2DArray hs_tex_xu_TRT;
+uniform vec3 u_xu_fit_axes; // sigma_first, sigma_size, cos2_size
+
+HsFitAxes hs_xu_fit_axes(HsFiber f) { return HsFitAxes(u_xu_fit_axes.x, u_xu_fit_axes.y, u_xu_fit_axes.z); }
+vec2 hs_table_xu_TT(HsFiber f, vec2 uv) { return texture(hs_tex_xu_TT, uv).rg; }
+vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) { return texture(hs_tex_xu_TRT, vec3(uv, float(layer))); }
 
 #endif

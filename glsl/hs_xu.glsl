@@ -5,6 +5,7 @@
 #include "hs_gaussian.glsl"
 #include "hs_circular.glsl"
 #include "hs_tables.glsl"
+#include "hs_xu_fits.glsl"
 
 // The light's azimuthal integral of each lobe at one longitudinal sample (seed §3): its concentration
 // kappa' = 2 cos theta_i cos theta_j / lambda_j^2, Phi = phi_o - phi_j and Phi' = phi_o + phi_j.
@@ -28,110 +29,53 @@ float hs_schlick_coefficient(int k, float eta, float cos_td) {
 }
 
 // Inner integral of R: sum_k C_k(theta_d, eta) C_k(lambda', Phi)   seed §3.1
+// (C_1 .. C_6 of the light in two RGBA fetches: hs_table_C4; k = 0 has a zero coefficient)
 vec3 hs_xu_azimuthal_R(HsFiber f, HsAzimuthalSample a) {
     // C_k(lambda', Phi) = table mean x the light's integral (the table stores means)
     float cos_td = cos(a.theta_d);
     vec2 uv = hs_ck_coord(a.kappa, a.phi);
-    float sum = 0.0f;
-    for (int k = 1; k < HS_CK_ORDERS; ++k) sum += hs_schlick_coefficient(k, f.eta, cos_td) * hs_table_C(k, uv);
+    vec4 light_a = hs_table_C4(0, uv); // k = 1 .. 4
+    vec4 light_b = hs_table_C4(1, uv); // k = 5, 6
+    float sum = hs_schlick_coefficient(1, f.eta, cos_td) * light_a.x + hs_schlick_coefficient(2, f.eta, cos_td) * light_a.y +
+                hs_schlick_coefficient(3, f.eta, cos_td) * light_a.z + hs_schlick_coefficient(4, f.eta, cos_td) * light_a.w +
+                hs_schlick_coefficient(5, f.eta, cos_td) * light_b.x + hs_schlick_coefficient(6, f.eta, cos_td) * light_b.y;
     return vec3(sum * hs_gc_integral(a.kappa));
 }
 
-// Taylor coefficients of exp(-s cos gamma_t) = exp(-s sqrt(1 - h^2/eta'^2)) in h: a0 + a2 h^2 + a4 h^4   seed §3.3
-void hs_absorption_taylor(vec3 s, float eta1, HS_OUT(vec3) a0, HS_OUT(vec3) a2, HS_OUT(vec3) a4) {
-    a0 = exp(-s);
-    a2 = a0 * s / (2.0f * eta1 * eta1);
-    a4 = a0 * (s * s + s) / (8.0f * hs_sqr(eta1 * eta1));
-}
-
 // Inner integral of TT: N_TT ~ b g^c(phi; pi, kappa_TT) times the light's circular Gaussian   seed §3.3
+// (the fit evaluated directly; hs_xu_azimuthal takes it from the per-edit table)
 vec3 hs_xu_azimuthal_TT(HsFiber f, HsAzimuthalSample a) {
-    float sin_td = sin(a.theta_d);
-    float eta1 = hs_bravais_eta1(f.eta, sin_td);
-    float eta2 = hs_bravais_eta2(f.eta, sin_td);
-    // b_TT = N_TT(pi), the single root h = 0
-    vec3 peak = hs_root_contribution(1, 0.0f, eta1, eta2, f.sigma_a, f.eta, sin_td);
-    // energy: (1/2) sum_k a_k K^TT_k with the Taylor coefficients of T
-    vec3 a0, a2, a4;
-    hs_absorption_taylor(hs_absorption_path(f.sigma_a, f.eta, sin_td), eta1, a0, a2, a4);
-    vec3 k = hs_table_K_TT(hs_k_coord(f.eta, a.theta_d));
-    vec3 energy = 0.5f * (a0 * k[0] + a2 * k[1] + a4 * k[2]);
-    vec3 result = vec3(0.0f);
-    for (int c = 0; c < 3; ++c) {
-        float amplitude, kappa;
-        hs_gc_fit(peak[c], energy[c], amplitude, kappa);
-        result[c] = amplitude * hs_gc_product_integral(a.kappa, kappa, a.phi - HS_PI);
-    }
-    return result;
+    return hs_xu_tt_apply(hs_xu_tt_fit(f, a.theta_d), a.kappa, a.phi);
 }
 
-// Energy that Marschner's glint rule adds to N_TRT: the glint k_G A(2, h_c) dh on each side, less the
-// caustic neighbourhood it removes (asymptotic in the caustic's curvature). hairshade's extension of
-// Xu's TRT fit, which has no k_G; its error is measured in scripts/reports/.
-vec3 hs_glint_energy_change(HsCaustic c, float eta1, float eta2, float eta, float sin_td, vec3 n0, vec3 energy,
-                            HsFiber f) {
-    vec3 a_c = hs_caustic_attenuation(c, eta1, eta2, eta, sin_td, f);
-    vec3 removed;
-    if (eta1 < 2.0f) {
-        // 2 sides x A_c Gamma(5/4) 8^{1/4} sqrt(w_c / |phi''(h_c)|)
-        removed = a_c * (2.0f * 1.5243713f * sqrt(f.w_c / c.curvature));
-    } else {
-        // N ~ E g(phi; 0, sigma_3) (the single-Gaussian fit) times 1 - (1 - t g_w)^2, integrated:
-        // E [2t (1 + sigma^2/w^2)^{-1/2} - t^2 (1 + 2 sigma^2/w^2)^{-1/2}]
-        for (int ch = 0; ch < 3; ++ch) {
-            float amplitude, kappa3;
-            hs_gc_fit(n0[ch], energy[ch], amplitude, kappa3);
-            float r = 1.0f / (max(kappa3, 1e-8f) * f.w_c * f.w_c); // sigma_3^2 / w_c^2
-            removed[ch] = energy[ch] * (2.0f * c.t * inversesqrt(1.0f + r) - c.t * c.t * inversesqrt(1.0f + 2.0f * r));
-        }
-    }
-    return 2.0f * c.t * f.k_G * a_c * c.dh - min(removed, energy);
-}
+// mean of cos 2 phi_h over the light: 2 C_2 / C_0 - 1 at Phi' = phi_o + phi_j   DESIGN §4.6
+float hs_xu_mean_cos2(HsAzimuthalSample a) { return 2.0f * hs_table_C(2, hs_ck_coord(a.kappa, a.phi_sum)) - 1.0f; }
 
 // Inner integral of TRT: three circular Gaussians when eta' < 2, one when eta' >= 2, the centre width
 // blended across 2 .. 2 + delta_eta keeping its energy   seed §3.4, eccentricity through C_2 (§3.5)
+// (the fit evaluated directly; hs_xu_azimuthal takes it from the per-edit table)
 vec3 hs_xu_azimuthal_TRT(HsFiber f, HsAzimuthalSample a) {
-    float sin_td = sin(a.theta_d);
-    // mean of cos 2 phi_h over the light: 2 C_2 / C_0 - 1 at Phi' = phi_o + phi_j   DESIGN §4.6
-    float mean_cos2 = 2.0f * hs_table_C(2, hs_ck_coord(a.kappa, a.phi_sum)) - 1.0f;
-    float eta = hs_eta_star(f.eta, f.eccentricity, mean_cos2);
-    float eta1 = hs_bravais_eta1(eta, sin_td);
-    float eta2 = hs_bravais_eta2(eta, sin_td);
-    // energy (1/2) sum_k c_k K^TRT_k with the Taylor coefficients of T^2
-    vec3 c0, c2, c4;
-    hs_absorption_taylor(2.0f * hs_absorption_path(f.sigma_a, eta, sin_td), eta1, c0, c2, c4);
-    vec3 k = hs_table_K_TRT(hs_k_coord(eta, a.theta_d));
-    vec3 energy = 0.5f * (c0 * k[0] + c2 * k[1] + c4 * k[2]);
-    vec3 n0 = hs_azimuthal_trt_forward(eta1, eta2, f.sigma_a, eta, sin_td);
-    HsCaustic caustic = hs_caustic(eta1, f);
-    energy = max(energy + hs_glint_energy_change(caustic, eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
-
-    float kappa_w = 1.0f / (f.w_c * f.w_c);
-    if (eta1 < 2.0f) {
-        float phi_star = max(abs(caustic.phi), 1e-3f);
-        float kappa_c = hs_gc_kappa(phi_star);
-        vec3 b2 = hs_sqr(1.0f - hs_gc(0.0f, phi_star, kappa_w)) * n0;
-        vec3 b1 = max((energy - b2 * hs_gc_integral(kappa_c)) / (2.0f * hs_gc_integral(kappa_w)), vec3(0.0f));
-        return b1 * (hs_gc_product_integral(a.kappa, kappa_w, a.phi - phi_star) +
-                     hs_gc_product_integral(a.kappa, kappa_w, a.phi + phi_star))
-             + b2 * hs_gc_product_integral(a.kappa, kappa_c, a.phi);
-    }
-    float blend = smoothstep(2.0f, 2.0f + f.delta_eta, eta1);
-    vec3 result = vec3(0.0f);
-    for (int c = 0; c < 3; ++c) {
-        float amplitude, kappa3;
-        hs_gc_fit(n0[c], energy[c], amplitude, kappa3);
-        float sigma = mix(f.w_c, inversesqrt(max(kappa3, 1e-8f)), blend);
-        float kappa = 1.0f / (sigma * sigma);
-        result[c] = energy[c] / hs_gc_integral(kappa) * hs_gc_product_integral(a.kappa, kappa, a.phi);
-    }
-    return result;
+    float eta = hs_eta_star(f.eta, f.eccentricity, hs_xu_mean_cos2(a));
+    return hs_xu_trt_apply(hs_xu_trt_fit(f, eta, a.theta_d), f.w_c, a.kappa, a.phi);
 }
 
+// The same lobes with the fits interpolated in their per-edit tables (what the renderer and its mirror use).
+vec3 hs_xu_azimuthal_TT_tabulated(HsFiber f, HsAzimuthalSample a) {
+    return hs_xu_tt_apply(hs_xu_tt_tabulated(f, a.theta_d), a.kappa, a.phi);
+}
+
+vec3 hs_xu_azimuthal_TRT_tabulated(HsFiber f, HsAzimuthalSample a) {
+    // circular fibres: eta* = eta whatever cos 2 phi_h, and the table has one layer
+    float mean_cos2 = f.eccentricity != 1.0f ? hs_xu_mean_cos2(a) : 0.0f;
+    return hs_xu_trt_apply(hs_xu_trt_tabulated(f, a.theta_d, mean_cos2), f.w_c, a.kappa, a.phi);
+}
+
+// The tables end at |theta_d| = HS_K_THETA_MAX (89 degrees); the rare samples beyond it fit directly.
 vec3 hs_xu_azimuthal(int p, HsFiber f, HsAzimuthalSample a) {
     if (p == 0) return hs_xu_azimuthal_R(f, a);
-    if (p == 1) return hs_xu_azimuthal_TT(f, a);
-    return hs_xu_azimuthal_TRT(f, a);
+    if (abs(a.theta_d) > HS_K_THETA_MAX) return p == 1 ? hs_xu_azimuthal_TT(f, a) : hs_xu_azimuthal_TRT(f, a);
+    if (p == 1) return hs_xu_azimuthal_TT_tabulated(f, a);
+    return hs_xu_azimuthal_TRT_tabulated(f, a);
 }
 
 // One light and one viewer as every lobe's quadrature sees them (seed §3): the angles, the light's

@@ -171,6 +171,14 @@ glm::vec3 sample_k(const std::vector<glm::vec3>& table, glm::vec2 uv) {
 namespace sl {
 
 float hs_table_C(int k, glm::vec2 uv) { return sample_ck(xu_tables(), k, uv); }
+glm::vec4 hs_table_C4(int group, glm::vec2 uv) {
+    glm::vec4 v(0.0f);
+    for (int c = 0; c < 4; ++c) {
+        int k = 4 * group + c + 1;
+        if (k < HS_CK_ORDERS) v[c] = sample_ck(xu_tables(), k, uv);
+    }
+    return v;
+}
 glm::vec3 hs_table_K_TT(glm::vec2 uv) { return sample_k(xu_tables().k_tt, uv); }
 glm::vec3 hs_table_K_TRT(glm::vec2 uv) { return sample_k(xu_tables().k_trt, uv); }
 

@@ -61,7 +61,7 @@ GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment
     : name_(vertex_file + " + " + fragment_file) {
     std::string preamble = "#version 430 core\n";
     for (const std::string& d : defines) {
-        preamble += "#define " + d + " 1\n";
+        preamble += "#define " + d + (d.find(' ') == std::string::npos ? " 1\n" : "\n"); // "NAME" or "NAME VALUE"
         name_ += " (" + d + ")";
     }
     GLuint vs = compile(GL_VERTEX_SHADER, vertex_file, preamble);

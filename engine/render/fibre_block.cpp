@@ -1,8 +1,14 @@
-// FibreBlock: sl::hs_fiber_from (the mirror's conversion) copied into the std140 record of gpu_layout.h.
+// FibreBlock: sl::hs_fiber_from (the mirror's conversion) copied into the std140 record of gpu_layout.h, and
+// the fit tables of approx/xu_fit_tables.h uploaded as the textures glsl/hs_tables_gl.glsl samples.
 #include "render/fibre_block.h"
 
+#include <algorithm>
+#include <chrono>
+
+#include "approx/xu_fit_tables.h"
 #include "glsl_mirror.h"
 #include "gpu/gl_buffers.h"
+#include "gpu/gl_textures.h"
 #include "render/gpu_layout.h"
 
 namespace hairshade {
@@ -15,6 +21,31 @@ void FibreBlock::set(const FiberParams& p) {
     b.sigma_a = f.sigma_a, b.eccentricity = f.eccentricity;
     b.w_c = f.w_c, b.delta_eta = f.delta_eta, b.k_G = f.k_G, b.delta_h_M = f.delta_h_M;
     upload_ubo(buffer_, b);
+    params_ = p;
+    rebuild_fits();
+}
+
+void FibreBlock::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
+    glm::vec3 lo(1.0f), hi(1.0f);
+    if (!modifiers.empty()) lo = hi = glm::vec3(modifiers[0]);
+    for (const glm::vec4& m : modifiers) {
+        lo = glm::min(lo, glm::vec3(m));
+        hi = glm::max(hi, glm::vec3(m));
+    }
+    glm::ivec2 want = xu_fit_sigma_nodes(params_, lo, hi);
+    scale_min_ = lo, scale_max_ = hi;
+    int first = int(fit_axes_.x), last = first + int(fit_axes_.y) - 1;
+    if (want.x < first || want.x + want.y - 1 > last) rebuild_fits();
+}
+
+void FibreBlock::rebuild_fits() {
+    auto start = std::chrono::steady_clock::now();
+    XuFitTables t = build_xu_fit_tables(params_, scale_min_, scale_max_);
+    fit_tt_ = texture_2d(GL_RG32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, {GL_RG, GL_FLOAT, t.tt.data()});
+    fit_trt_ = texture_2d_array(GL_RGBA32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, t.cos2_size,
+                                {GL_RGBA, GL_FLOAT, t.trt.data()});
+    fit_axes_ = glm::vec3(float(t.sigma_first), float(t.sigma_size), float(t.cos2_size));
+    fit_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 } // namespace hairshade

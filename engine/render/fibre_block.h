@@ -1,5 +1,11 @@
-// The fibre parameters as one std140 uniform block (HsFiberBlock at HS_BINDING_FIBER, glsl/hair_radiance.glsl).
+// The fibre parameters as the shaders read them: one std140 uniform block (HsFiberBlock at HS_BINDING_FIBER,
+// glsl/hair_radiance.glsl) and the per-edit tables of Xu's light-independent fits (glsl/hs_xu_fits.glsl).
 #pragma once
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
 #include "gpu/gl_objects.h"
 #include "scattering/fiber_params.h"
 
@@ -8,12 +14,27 @@ namespace hairshade {
 class FibreBlock {
 public:
     FibreBlock() { set(FiberParams{}); }
-    // Validates (scattering/fiber_params.h) and uploads p in the shader's units (radians, float).
+    // Validates (scattering/fiber_params.h), uploads p in the shader's units (radians, float) and rebuilds
+    // the fit tables for it.
     void set(const FiberParams& p);
+    // The strands' sigma_a scales (modifiers.xyz): rebuilds the fit tables when they no longer cover them.
+    void set_strand_modifiers(const std::vector<glm::vec4>& modifiers);
+
     GLuint buffer() const { return buffer_.get(); }
+    GLuint fit_tt() const { return fit_tt_.get(); }
+    GLuint fit_trt() const { return fit_trt_.get(); }
+    glm::vec3 fit_axes() const { return fit_axes_; } // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
+    double fit_build_ms() const { return fit_build_ms_; } // the last rebuild, CPU and upload
 
 private:
+    void rebuild_fits();
+
     GlBuffer buffer_;
+    GlTexture fit_tt_, fit_trt_;
+    FiberParams params_;
+    glm::vec3 scale_min_{1.0f}, scale_max_{1.0f};
+    glm::vec3 fit_axes_{0.0f};
+    double fit_build_ms_ = 0.0;
 };
 
 } // namespace hairshade

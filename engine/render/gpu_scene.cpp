@@ -34,7 +34,10 @@ void GpuScene::bind(const FrameTargets& targets) const {
                           {HS_UNIT_VISIBILITY_TANGENT, GL_TEXTURE_2D_MULTISAMPLE, targets.vis_tangent.get()},
                           {HS_UNIT_VISIBILITY_POSITION, GL_TEXTURE_2D_MULTISAMPLE, targets.vis_position.get()},
                           {HS_UNIT_DENSITY, GL_TEXTURE_3D, shadows.density.get()},
-                          {HS_UNIT_TRANSMITTANCE, GL_TEXTURE_3D, shadows.transmittance.get()}};
+                          {HS_UNIT_TRANSMITTANCE, GL_TEXTURE_3D, shadows.transmittance.get()},
+                          {HS_UNIT_XU_FIT_TT, GL_TEXTURE_2D, fibre.fit_tt()},
+                          {HS_UNIT_XU_FIT_TRT, GL_TEXTURE_2D_ARRAY, fibre.fit_trt()},
+                          {HS_UNIT_TABLE_C4, GL_TEXTURE_2D_ARRAY, textures.table_C4.get()}};
     for (const Unit& u : units) {
         glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
         glBindTexture(u.target, u.texture);

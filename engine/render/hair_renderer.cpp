@@ -94,7 +94,10 @@ struct HairRenderer::Impl {
 HairRenderer::HairRenderer() : impl_(std::make_unique<Impl>()) {}
 HairRenderer::~HairRenderer() = default;
 
-void HairRenderer::set_hair(const StrandSet& hair) { impl_->scene.hair.upload(hair); }
+void HairRenderer::set_hair(const StrandSet& hair) {
+    impl_->scene.hair.upload(hair);
+    impl_->scene.fibre.set_strand_modifiers(hair.modifiers); // the fit tables' sigma_a range
+}
 void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) { impl_->scene.lights.set_lights(lights); }
 void HairRenderer::set_environment(const Image& equirect) { impl_->scene.textures.set_environment(equirect); }
 void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& directions) {
@@ -121,6 +124,7 @@ Image HairRenderer::read_display() const {
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);
+    impl_->scene.fibre.set_strand_modifiers(modifiers); // the fit tables' sigma_a range
 }
 
 std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radius) {

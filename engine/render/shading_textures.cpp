@@ -2,6 +2,7 @@
 #include "render/shading_textures.h"
 
 #include <stdexcept>
+#include <vector>
 
 #include "approx/xu_tables.h"
 #include "glsl_mirror.h"
@@ -13,6 +14,13 @@ ShadingTextures::ShadingTextures() {
     const XuTables& t = xu_tables();
     table_C = texture_2d_array(GL_R32F, sl::HS_CK_SIGMA_SIZE, sl::HS_CK_PHI_SIZE, sl::HS_CK_ORDERS,
                                {GL_RED, GL_FLOAT, t.ck.data()});
+    // C_1 .. C_4 and C_5, C_6 as two RGBA layers: the R lobe's six lookups in two fetches
+    const int ns = sl::HS_CK_SIGMA_SIZE, np = sl::HS_CK_PHI_SIZE;
+    std::vector<float> packed(size_t(ns) * np * 2 * 4, 0.0f);
+    for (int k = 1; k < sl::HS_CK_ORDERS; ++k)
+        for (size_t texel = 0; texel < size_t(ns) * np; ++texel)
+            packed[(size_t((k - 1) / 4) * ns * np + texel) * 4 + size_t((k - 1) % 4)] = t.ck[size_t(k) * ns * np + texel];
+    table_C4 = texture_2d_array(GL_RGBA32F, ns, np, 2, {GL_RGBA, GL_FLOAT, packed.data()});
     table_K_TT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_tt.data()});
     table_K_TRT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_trt.data()});
     set_environment(Image(2, 1, 3));

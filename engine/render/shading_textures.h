@@ -10,7 +10,7 @@ struct ShadingTextures {
     // Linear RGB latitude-longitude, row 0 (the zenith) first. Throws std::invalid_argument unless RGB.
     void set_environment(const Image& equirect);
 
-    GlTexture table_C, table_K_TT, table_K_TRT, environment;
+    GlTexture table_C, table_C4, table_K_TT, table_K_TRT, environment; // table_C4: C_1..C_6 packed in RGBA layers
 };
 
 } // namespace hairshade

@@ -26,6 +26,7 @@ struct Options {
     std::vector<float> gains = {1.0f, 1.0f, 1.0f};
     int max_shades = 4;
     std::string backend = "auto";
+    std::string out_exr; // the default configuration's linear image, hair only (no background)
 };
 
 FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int frames) {
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
                  "the reference");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
     app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
+    app.add_option("--out-exr", o.out_exr,
+                   "write the first layer count's linear image without background (the hair alone) to this .exr");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
     CLI11_PARSE(app, argc, argv);
     try {
@@ -115,6 +118,7 @@ int main(int argc, char** argv) {
             count.time_passes = false;
             r.render(cam, count);
             Image linear = r.read_linear();
+            if (!o.out_exr.empty() && layers == o.layers.front()) write_image(o.out_exr, linear);
             size_t covered = 0;
             for (int y = 0; y < linear.height; ++y)
                 for (int x = 0; x < linear.width; ++x)

@@ -181,6 +181,51 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
     EXPECT_LT(c.worst, 1e-3);
 }
 
+// A parameter or paint edit rebuilds the fit tables (glsl/hs_xu_fits.glsl): the frame after the edits equals
+// a fresh renderer's frame of the same state, bit for bit.
+TEST_F(GpuMirror, FitTablesFollowParameterAndPaintEdits) {
+    std::vector<SrbfLight> lights = studio_lights(6);
+    renderer_->set_lights(lights);
+    renderer_->render(front_orthographic(), settings_);
+    Image before = renderer_->read_linear();
+    FiberParams p;
+    p.sigma_a = {0.2, 1.4, 3.0};
+    p.eccentricity = 0.9;
+    p.w_c_deg = 15.0;
+    std::vector<glm::vec4> painted = sheet_.hair.modifiers;
+    painted[2] = glm::vec4(3.0f, 0.1f, 2.5f, 1.0f); // widens the sigma_a range
+    renderer_->set_params(p);
+    renderer_->set_strand_modifiers(painted);
+    renderer_->render(front_orthographic(), settings_);
+    Image edited = renderer_->read_linear();
+
+    HairRenderer fresh;
+    StrandSet hair = sheet_.hair;
+    hair.modifiers = painted;
+    fresh.set_hair(hair);
+    fresh.set_lights(lights);
+    fresh.set_params(p);
+    fresh.render(front_orthographic(), settings_);
+    Image want = fresh.read_linear();
+    ASSERT_EQ(edited.pixels.size(), want.pixels.size());
+    size_t differing = 0, changed = 0;
+    for (size_t i = 0; i < want.pixels.size(); ++i) {
+        differing += edited.pixels[i] != want.pixels[i];
+        changed += edited.pixels[i] != before.pixels[i];
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_GT(changed, want.pixels.size() / 10); // the edit did change the image
+    // and the edited strand matches the mirror with its painted scales
+    SampleGeometry g = geometry(2);
+    g.modifiers = painted[2];
+    glm::vec3 cpu = shade_xu_cpu(p, g, lights, settings_.lobe_gains, settings_.quadrature_intervals);
+    for (int ch = 0; ch < 3; ++ch) {
+        if (cpu[ch] > 1e-4f) {
+            EXPECT_NEAR(edited.at(32, 4 + 8 * 2, ch), cpu[ch], 1e-3 * cpu[ch]) << "channel " << ch;
+        }
+    }
+}
+
 // The display pass is the mirror's hs_display_encode of the linear image, to 8-bit rounding.
 TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
     std::vector<SrbfLight> lights = studio_lights(5);

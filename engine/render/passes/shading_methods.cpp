@@ -2,15 +2,25 @@
 #include "render/passes/shading_methods.h"
 
 #include <algorithm>
+#include <string>
 
 #include "input_error.h"
 
 namespace hairshade {
 
+GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals) {
+    if (m == ShadingMethod::Reference) return reference_.get();
+    int i = std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
+    std::unique_ptr<LazyProgram>& xu = xu_[size_t(i)];
+    if (!xu) xu = std::make_unique<LazyProgram>(vertex_, fragment_, std::vector<std::string>{"HS_XU_M " + std::to_string(i)});
+    return xu->get();
+}
+
 void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& scene) {
     const RenderSettings& s = f.settings;
     p.set("u_lobe_gains", s.lobe_gains);
     p.set("u_quadrature_intervals", s.quadrature_intervals);
+    p.set("u_xu_fit_axes", scene.fibre.fit_axes());
     p.set("u_shadows", s.shadows ? 1 : 0);
     p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
     double power = s.method == ShadingMethod::Xu ? scene.lights.light_power() : scene.lights.direction_power();

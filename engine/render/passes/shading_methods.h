@@ -1,10 +1,13 @@
 // What the shading passes share across the methods (xu, reference): a program variant a method, the
 // method's uniforms, and the additive slices of its SRBF lights or environment directions.
 #pragma once
+#include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "approx/xu.h"
 #include "gpu/lazy_program.h"
 #include "gpu/pass_timer.h"
 #include "render/frame_context.h"
@@ -12,15 +15,18 @@
 
 namespace hairshade {
 
-// One program of a pass's shaders for each method: the reference's built with HS_REFERENCE.
+// One program of a pass's shaders for each method: the reference's built with HS_REFERENCE, xu's one for
+// each m (HS_XU_M, so that its loops unroll), each compiled on first use.
 class MethodPrograms {
 public:
     MethodPrograms(const std::string& vertex_file, const std::string& fragment_file)
-        : xu_(vertex_file, fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
-    GlProgram& get(ShadingMethod m) { return m == ShadingMethod::Reference ? reference_.get() : xu_.get(); }
+        : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
+    GlProgram& get(ShadingMethod m, int quadrature_intervals);
 
 private:
-    LazyProgram xu_, reference_;
+    std::string vertex_, fragment_;
+    std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1> xu_;
+    LazyProgram reference_;
 };
 
 // The uniforms of glsl/hair_radiance.glsl besides the view's and the slice's: lobe gains, m, shadows,

@@ -1,0 +1,133 @@
+// Builds the fit tables of glsl/hs_xu_fits.glsl and defines the mirror's node values (memoised per thread).
+#include "approx/xu_fit_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "glsl_mirror.h"
+
+namespace hairshade {
+
+namespace {
+
+sl::HsFiber fibre_of(const sl::XuFitKey& k, const glm::vec3& sigma_a) {
+    sl::HsFiber f{};
+    f.eta = k.eta;
+    f.alpha_R = 0.0f; // the fits do not read the longitudinal parameters
+    f.beta_R = 1.0f;
+    f.sigma_a = sigma_a;
+    f.eccentricity = k.eccentricity;
+    f.w_c = k.w_c;
+    f.delta_eta = k.delta_eta;
+    f.k_G = k.k_G;
+    f.delta_h_M = k.delta_h_M;
+    return f;
+}
+
+// Three sigma_a nodes at once, one a channel (the fits are per channel).
+void tt_nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm::vec2 out[3]) {
+    sl::HsTtFit t = sl::hs_xu_tt_fit(fibre_of(k, sigma), sl::hs_fit_theta_at(j));
+    for (int c = 0; c < 3; ++c) out[c] = glm::vec2(t.amplitude[c], t.width[c]);
+}
+
+void trt_nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, int l, int cos2_size, glm::vec4 out[3]) {
+    float eta = cos2_size > 1 ? sl::hs_eta_star(k.eta, k.eccentricity, sl::hs_fit_cos2_at(l, cos2_size)) : k.eta;
+    sl::HsTrtFit t = sl::hs_xu_trt_fit(fibre_of(k, sigma), eta, sl::hs_fit_theta_at(j));
+    for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
+}
+
+sl::XuFitKey key_of(const FiberParams& p) { return sl::hs_xu_fit_key(sl::hs_fiber_from(p)); }
+
+// The mirror's node values for one key (and cos 2 phi_h node count), computed on first use.
+template <class V>
+struct NodeMemo {
+    bool valid = false;
+    sl::XuFitKey key{};
+    int cos2_size = 0;
+    std::unordered_map<uint64_t, V> values;
+
+    std::unordered_map<uint64_t, V>& for_key(const sl::XuFitKey& k, int n) {
+        if (!valid || !(key == k) || cos2_size != n) {
+            values.clear();
+            key = k;
+            cos2_size = n;
+            valid = true;
+        }
+        return values;
+    }
+};
+
+uint64_t node_id(int j, int i, int l) { return uint64_t(j) + 64u * (uint64_t(i) + 8192u * uint64_t(l)); }
+
+} // namespace
+
+namespace sl {
+
+glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i) {
+    thread_local NodeMemo<glm::vec2> memo;
+    auto& values = memo.for_key(key, 1);
+    auto it = values.find(node_id(j, i, 0));
+    if (it != values.end()) return it->second;
+    glm::vec2 v[3];
+    tt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), v);
+    values.emplace(node_id(j, i, 0), v[0]);
+    return v[0];
+}
+
+glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size) {
+    thread_local NodeMemo<glm::vec4> memo;
+    auto& values = memo.for_key(key, cos2_size);
+    auto it = values.find(node_id(j, i, l));
+    if (it != values.end()) return it->second;
+    glm::vec4 v[3];
+    trt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v);
+    values.emplace(node_id(j, i, l), v[0]);
+    return v[0];
+}
+
+} // namespace sl
+
+glm::ivec2 xu_fit_sigma_nodes(const FiberParams& p, const glm::vec3& scale_min, const glm::vec3& scale_max) {
+    float lo = INFINITY, hi = 0.0f;
+    for (int c = 0; c < 3; ++c) {
+        lo = std::min(lo, float(p.sigma_a[size_t(c)]) * std::max(scale_min[c], 0.0f));
+        hi = std::max(hi, float(p.sigma_a[size_t(c)]) * std::max(scale_max[c], 0.0f));
+    }
+    int first = std::max(0, int(std::floor(sl::hs_fit_sigma_index(lo))));
+    int last = std::max(first + 1, int(std::ceil(sl::hs_fit_sigma_index(hi))));
+    last = std::min(last, sl::kMirrorFitSigmaSize - 1);
+    first = std::min(first, last - 1);
+    return glm::ivec2(first, last - first + 1);
+}
+
+XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min, const glm::vec3& scale_max) {
+    XuFitTables t;
+    glm::ivec2 nodes = xu_fit_sigma_nodes(p, scale_min, scale_max);
+    t.sigma_first = nodes.x;
+    t.sigma_size = nodes.y;
+    t.cos2_size = p.eccentricity != 1.0 ? sl::HS_FIT_COS2_SIZE : 1;
+    sl::XuFitKey key = key_of(p);
+    const int nt = sl::HS_FIT_THETA_SIZE, ns = t.sigma_size;
+    t.tt.resize(size_t(nt) * ns);
+    t.trt.resize(size_t(nt) * ns * t.cos2_size);
+    for (int i = 0; i < ns; i += 3) {
+        int count = std::min(3, ns - i);
+        glm::vec3 sigma;
+        for (int c = 0; c < 3; ++c) sigma[c] = sl::hs_fit_sigma_at(t.sigma_first + i + std::min(c, count - 1));
+        for (int j = 0; j < nt; ++j) {
+            glm::vec2 tt[3];
+            tt_nodes(key, j, sigma, tt);
+            for (int c = 0; c < count; ++c) t.tt[size_t(i + c) * nt + j] = tt[c];
+            for (int l = 0; l < t.cos2_size; ++l) {
+                glm::vec4 trt[3];
+                trt_nodes(key, j, sigma, l, t.cos2_size, trt);
+                for (int c = 0; c < count; ++c) t.trt[(size_t(l) * ns + i + c) * nt + j] = trt[c];
+            }
+        }
+    }
+    return t;
+}
+
+} // namespace hairshade
