@@ -62,6 +62,11 @@ HsFitAxes hs_xu_fit_axes(HsFiber f) {
     return HsFitAxes{0.0f, float(kMirrorFitSigmaSize), f.eccentricity != 1.0f ? float(HS_FIT_COS2_SIZE) : 1.0f};
 }
 
+vec2 hs_xu_fit_split(HsFiber f, int layer) {
+    int n = int(hs_xu_fit_axes(f).cos2_size);
+    return hs_fit_trt_split(n > 1 ? hs_eta_star(f.eta, f.eccentricity, hs_fit_cos2_at(layer, n)) : f.eta);
+}
+
 vec2 hs_table_xu_TT(HsFiber f, vec2 uv) {
     int x0, x1, y0, y1;
     float wx, wy;

@@ -22,8 +22,10 @@ vec3 hs_table_K_TRT(vec2 uv) { return texture(hs_tex_K_TRT, uv).rgb; }
 layout(binding = HS_UNIT_XU_FIT_TT) uniform sampler2D hs_tex_xu_TT;
 layout(binding = HS_UNIT_XU_FIT_TRT) uniform sampler2DArray hs_tex_xu_TRT;
 uniform vec3 u_xu_fit_axes; // sigma_first, sigma_size, cos2_size
+uniform vec2 u_xu_fit_split[HS_FIT_COS2_SIZE]; // hs_fit_trt_split of each layer
 
 HsFitAxes hs_xu_fit_axes(HsFiber f) { return HsFitAxes(u_xu_fit_axes.x, u_xu_fit_axes.y, u_xu_fit_axes.z); }
+vec2 hs_xu_fit_split(HsFiber f, int layer) { return u_xu_fit_split[layer]; }
 vec2 hs_table_xu_TT(HsFiber f, vec2 uv) { return texture(hs_tex_xu_TT, uv).rg; }
 vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) { return texture(hs_tex_xu_TRT, vec3(uv, float(layer))); }
 

@@ -136,9 +136,9 @@ vec3 hs_xu_trt_apply(HsTrtFit t, float w_c, float kappa, float phi) {
 // [sigma_first, sigma_first + sigma_size) covering the scene's sigma_a times the painted scales; node l of
 // the mean of cos 2 phi_h at -1 + 2 l / (cos2_size - 1) (cos2_size 1 for circular fibres, whose eta* is eta).
 // Sizes chosen by the measured interpolation error (tests/unit/test_xu_fit_tables.cpp, docs/rendering.md).
-const int HS_FIT_THETA_SIZE = 32;
+const int HS_FIT_THETA_SIZE = 64;
 const float HS_FIT_SIGMA_OFFSET = 0.01f;
-const float HS_FIT_SIGMA_STEP = 0.125f;
+const float HS_FIT_SIGMA_STEP = 0.0625f;
 const int HS_FIT_COS2_SIZE = 9;
 
 struct HsFitAxes {
@@ -152,15 +152,51 @@ float hs_fit_sigma_at(int i) { return HS_FIT_SIGMA_OFFSET * (exp(float(i) * HS_F
 float hs_fit_theta_at(int j) { return HS_K_THETA_MAX * float(j) / float(HS_FIT_THETA_SIZE - 1); }
 float hs_fit_cos2_at(int l, int size) { return size > 1 ? -1.0f + 2.0f * float(l) / float(size - 1) : 0.0f; }
 
-// Texture coordinates of |theta_d| (x) and sigma_a (y) on a table with texel-centred nodes.
-vec2 hs_fit_coord(HsFitAxes ax, float abs_theta_d, float sigma) {
+// TRT's theta_d axis on a layer of index eta: the fit changes form where eta' reaches 2, at
+// sin^2 theta* = (4 - eta^2) / 3, so no cell straddles theta*: nodes 0 .. n1 - 1 over [0, theta*] (the last
+// just before it) and n1 .. HS_FIT_THETA_SIZE - 1 over [theta*, HS_K_THETA_MAX] (the first just after).
+// split = (theta*, n1), n1 = 0 when eta' stays on one side (one segment). Computed on the CPU, uploaded.
+vec2 hs_fit_trt_split(float eta) {
+    float s2 = (4.0f - eta * eta) / 3.0f;
+    if (s2 <= 0.0f || s2 >= 1.0f) return vec2(0.0f);
+    float theta_star = hs_safe_asin(sqrt(s2));
+    if (theta_star >= HS_K_THETA_MAX - 0.05f) return vec2(0.0f);
+    float n1 = clamp(floor(float(HS_FIT_THETA_SIZE) * theta_star / HS_K_THETA_MAX + 0.5f), 2.0f,
+                     float(HS_FIT_THETA_SIZE - 2));
+    return vec2(theta_star, n1);
+}
+
+float hs_fit_trt_theta_at(int j, vec2 split) {
+    if (split.y < 1.0f) return hs_fit_theta_at(j);
+    int n1 = int(split.y);
+    if (j < n1) return j == n1 - 1 ? split.x - 1e-5f : split.x * float(j) / float(n1 - 1);
+    if (j == n1) return split.x + 1e-5f;
+    return split.x + (HS_K_THETA_MAX - split.x) * float(j - n1) / float(HS_FIT_THETA_SIZE - 1 - n1);
+}
+
+float hs_fit_trt_theta_coord(float abs_theta_d, vec2 split) {
+    if (split.y < 1.0f) return hs_node_coord(abs_theta_d / HS_K_THETA_MAX, HS_FIT_THETA_SIZE);
+    float x = abs_theta_d < split.x
+                  ? (abs_theta_d / split.x) * (split.y - 1.0f)
+                  : split.y + min((abs_theta_d - split.x) / (HS_K_THETA_MAX - split.x), 1.0f) *
+                                  (float(HS_FIT_THETA_SIZE - 1) - split.y);
+    return (0.5f + x) / float(HS_FIT_THETA_SIZE);
+}
+
+// Texture coordinate of sigma_a (y) on a table with texel-centred nodes; TT's of |theta_d| and sigma_a.
+float hs_fit_sigma_coord(HsFitAxes ax, float sigma) {
     float i = clamp(hs_fit_sigma_index(sigma) - ax.sigma_first, 0.0f, ax.sigma_size - 1.0f);
-    return vec2(hs_node_coord(abs_theta_d / HS_K_THETA_MAX, HS_FIT_THETA_SIZE), (0.5f + i) / ax.sigma_size);
+    return (0.5f + i) / ax.sigma_size;
+}
+
+vec2 hs_fit_coord(HsFitAxes ax, float abs_theta_d, float sigma) {
+    return vec2(hs_node_coord(abs_theta_d / HS_K_THETA_MAX, HS_FIT_THETA_SIZE), hs_fit_sigma_coord(ax, sigma));
 }
 
 // The host samples the tables with linear filtering (GL textures in shaders, glsl_mirror.h's nodes in C++):
 // TT (amplitude, width), TRT (b1, e2, width_c, phi*) of one channel, TRT on one cos 2 phi_h layer.
 HsFitAxes hs_xu_fit_axes(HsFiber f);
+vec2 hs_xu_fit_split(HsFiber f, int layer); // hs_fit_trt_split of the layer's eta*
 vec2 hs_table_xu_TT(HsFiber f, vec2 uv);
 vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer);
 
@@ -176,11 +212,15 @@ HsTtFit hs_xu_tt_tabulated(HsFiber f, float theta_d) {
     return t;
 }
 
-vec4 hs_xu_trt_node_lerp(HsFiber f, HsFitAxes ax, vec2 uv, float mean_cos2) {
-    if (ax.cos2_size < 1.5f) return hs_table_xu_TRT(f, uv, 0);
+vec4 hs_xu_trt_layer(HsFiber f, float abs_td, float v, int layer) {
+    return hs_table_xu_TRT(f, vec2(hs_fit_trt_theta_coord(abs_td, hs_xu_fit_split(f, layer)), v), layer);
+}
+
+vec4 hs_xu_trt_node_lerp(HsFiber f, HsFitAxes ax, float abs_td, float v, float mean_cos2) {
+    if (ax.cos2_size < 1.5f) return hs_xu_trt_layer(f, abs_td, v, 0);
     float x = clamp(0.5f * (mean_cos2 + 1.0f), 0.0f, 1.0f) * (ax.cos2_size - 1.0f);
     float l0 = min(floor(x), ax.cos2_size - 2.0f);
-    return mix(hs_table_xu_TRT(f, uv, int(l0)), hs_table_xu_TRT(f, uv, int(l0) + 1), x - l0);
+    return mix(hs_xu_trt_layer(f, abs_td, v, int(l0)), hs_xu_trt_layer(f, abs_td, v, int(l0) + 1), x - l0);
 }
 
 HsTrtFit hs_xu_trt_tabulated(HsFiber f, float theta_d, float mean_cos2) {
@@ -188,7 +228,7 @@ HsTrtFit hs_xu_trt_tabulated(HsFiber f, float theta_d, float mean_cos2) {
     float abs_td = abs(theta_d);
     HsTrtFit t;
     for (int c = 0; c < 3; ++c) {
-        vec4 v = hs_xu_trt_node_lerp(f, ax, hs_fit_coord(ax, abs_td, f.sigma_a[c]), mean_cos2);
+        vec4 v = hs_xu_trt_node_lerp(f, ax, abs_td, hs_fit_sigma_coord(ax, f.sigma_a[c]), mean_cos2);
         t.b1[c] = v.x;
         t.e2[c] = v.y;
         t.width_c[c] = v.z;

@@ -34,7 +34,7 @@ void tt_nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm::vec2 ou
 
 void trt_nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, int l, int cos2_size, glm::vec4 out[3]) {
     float eta = cos2_size > 1 ? sl::hs_eta_star(k.eta, k.eccentricity, sl::hs_fit_cos2_at(l, cos2_size)) : k.eta;
-    sl::HsTrtFit t = sl::hs_xu_trt_fit(fibre_of(k, sigma), eta, sl::hs_fit_theta_at(j));
+    sl::HsTrtFit t = sl::hs_xu_trt_fit(fibre_of(k, sigma), eta, sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta)));
     for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
 }
 
@@ -108,6 +108,8 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
     t.sigma_first = nodes.x;
     t.sigma_size = nodes.y;
     t.cos2_size = p.eccentricity != 1.0 ? sl::HS_FIT_COS2_SIZE : 1;
+    sl::HsFiber f = sl::hs_fiber_from(p);
+    for (int l = 0; l < t.cos2_size; ++l) t.split.push_back(sl::hs_xu_fit_split(f, l));
     sl::XuFitKey key = key_of(p);
     const int nt = sl::HS_FIT_THETA_SIZE, ns = t.sigma_size;
     t.tt.resize(size_t(nt) * ns);

@@ -44,6 +44,7 @@ void FibreBlock::rebuild_fits() {
     fit_tt_ = texture_2d(GL_RG32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, {GL_RG, GL_FLOAT, t.tt.data()});
     fit_trt_ = texture_2d_array(GL_RGBA32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, t.cos2_size,
                                 {GL_RGBA, GL_FLOAT, t.trt.data()});
+    fit_split_ = t.split;
     fit_axes_ = glm::vec3(float(t.sigma_first), float(t.sigma_size), float(t.cos2_size));
     fit_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -3,6 +3,7 @@
 #pragma once
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -24,6 +25,7 @@ public:
     GLuint fit_tt() const { return fit_tt_.get(); }
     GLuint fit_trt() const { return fit_trt_.get(); }
     glm::vec3 fit_axes() const { return fit_axes_; } // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
+    const std::vector<glm::vec2>& fit_split() const { return fit_split_; } // u_xu_fit_split
     double fit_build_ms() const { return fit_build_ms_; } // the last rebuild, CPU and upload
 
 private:
@@ -34,6 +36,7 @@ private:
     FiberParams params_;
     glm::vec3 scale_min_{1.0f}, scale_max_{1.0f};
     glm::vec3 fit_axes_{0.0f};
+    std::vector<glm::vec2> fit_split_;
     double fit_build_ms_ = 0.0;
 };
 

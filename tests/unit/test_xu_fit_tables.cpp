@@ -27,10 +27,13 @@ Worst lobe_errors(const FiberParams& p, int lobe) {
     Worst w;
     double sum = 0.0;
     int layers = p.eccentricity != 1.0 ? sl::HS_FIT_COS2_SIZE : 1;
+    // TRT's nodes in theta_d split where eta' = 2 (circular: one split, eta's)
+    glm::vec2 split = lobe == 2 && layers == 1 ? sl::hs_fit_trt_split(base.eta) : glm::vec2(0.0f);
     for (int j = 0; j + 1 < sl::HS_FIT_THETA_SIZE; ++j) {
-        float theta_d = 0.5f * (sl::hs_fit_theta_at(j) + sl::hs_fit_theta_at(j + 1));
+        float theta_d = 0.5f * (sl::hs_fit_trt_theta_at(j, split) + sl::hs_fit_trt_theta_at(j + 1, split));
+        if (split.y > 0.0f && j == int(split.y) - 1) continue; // the 2e-5 wide cell at the split
         if (theta_d > 1.4835299f) continue; // 85 degrees: beyond it the model is unreliable (DESIGN §4.10)
-        for (int i = 0; i < 60; i += 3) {
+        for (int i = 0; i < 120; i += 5) {
             float sigma = sl::hs_fit_sigma_at(i) + 0.5f * (sl::hs_fit_sigma_at(i + 1) - sl::hs_fit_sigma_at(i));
             for (float kappa : {0.0f, 2.0f, 20.0f, 300.0f})
                 for (int l = 0; l < std::max(1, layers - 1); ++l) {

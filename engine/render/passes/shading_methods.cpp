@@ -21,6 +21,8 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
     p.set("u_lobe_gains", s.lobe_gains);
     p.set("u_quadrature_intervals", s.quadrature_intervals);
     p.set("u_xu_fit_axes", scene.fibre.fit_axes());
+    const std::vector<glm::vec2>& split = scene.fibre.fit_split();
+    for (size_t l = 0; l < split.size(); ++l) p.set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
     p.set("u_shadows", s.shadows ? 1 : 0);
     p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
     double power = s.method == ShadingMethod::Xu ? scene.lights.light_power() : scene.lights.direction_power();
