@@ -1,7 +1,7 @@
 // Deferred shading pass: one fragment a pixel, whatever the hair's depth. The front strands of the pixel's
-// MSAA samples are shaded, at most u_max_shades distinct ones (every sample of a strand shades once a pixel,
-// consecutive or not, and the others share it; samples past the limit take the mean of the shaded ones), and the pixel gets the samples' mean;
-// samples with no hair see the environment when u_background is 1.
+// MSAA samples are shaded, at most u_max_shades distinct ones (each strand once a pixel, its samples
+// consecutive or not (A B A) sharing the shade; samples past the limit take the mean of the shaded ones),
+// and the pixel gets the samples' mean; samples with no hair see the environment when u_background is 1.
 #include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
@@ -31,41 +31,45 @@ const int HS_MAX_SHADES = 32; // render.samples' limit
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec3 sum = vec3(0.0);
-    int empty = 0, shaded_samples = 0, pending = 0, shades = 0;
-    int last_strand = -1;
-    vec3 last_radiance = vec3(0.0);
-    int shaded_strand[HS_MAX_SHADES];
-    vec3 shaded_radiance[HS_MAX_SHADES];
+    // the distinct strands of the samples (the first u_max_shades of them), the first sample of each and
+    // how many samples each covers; then one shade each, in a loop of its own so that the pixels of a SIMD
+    // block shade together however their samples are ordered
+    int strand_of[HS_MAX_SHADES];
+    int first_sample[HS_MAX_SHADES];
+    int covered[HS_MAX_SHADES];
+    int empty = 0, pending = 0, shades = 0;
+    int last_strand = -1, last_shade = -1;
     for (int s = 0; s < u_samples; ++s) {
-        vec4 ts = texelFetch(u_visibility_tangent, pixel, s);
-        int strand = int(ts.w);
+        int strand = int(texelFetch(u_visibility_tangent, pixel, s).w);
         if (strand < 0) {
             ++empty;
             continue;
         }
         if (strand != last_strand) {
-            // a strand already shaded in this pixel (A B A) takes its shade again
-            int found = -1;
-            for (int k = 0; k < shades; ++k)
-                if (shaded_strand[k] == strand) found = k;
-            if (found >= 0) {
-                last_radiance = shaded_radiance[found];
-            } else {
-                if (shades == u_max_shades) {
-                    ++pending;
-                    continue;
-                }
-                vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
-                last_radiance = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, ts.xyz), hs_view_direction(world), world);
-                shaded_strand[shades] = strand;
-                shaded_radiance[shades] = last_radiance;
-                ++shades;
-            }
             last_strand = strand;
+            last_shade = -1;
+            for (int k = 0; k < shades; ++k)
+                if (strand_of[k] == strand) last_shade = k; // A B A: A's shade again
+            if (last_shade < 0 && shades < u_max_shades) {
+                strand_of[shades] = strand;
+                first_sample[shades] = s;
+                covered[shades] = 0;
+                last_shade = shades++;
+            }
         }
-        sum += last_radiance;
-        ++shaded_samples;
+        if (last_shade >= 0) ++covered[last_shade];
+        else ++pending;
+    }
+    vec3 sum = vec3(0.0);
+    int shaded_samples = 0;
+    for (int k = 0; k < shades; ++k) {
+        int s = first_sample[k];
+        vec3 tangent = texelFetch(u_visibility_tangent, pixel, s).xyz;
+        vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
+        int strand = strand_of[k];
+        sum += float(covered[k]) *
+               hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+        shaded_samples += covered[k];
     }
     if (pending > 0) sum += float(pending) / float(shaded_samples) * sum;
     if (empty > 0 && u_background == 1) sum += float(empty) * hs_background(gl_FragCoord.xy);

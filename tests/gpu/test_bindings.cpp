@@ -47,8 +47,10 @@ TEST(Bindings, ProgramsUseTheSharedBindingPoints) {
             EXPECT_EQ(storage_binding(deferred, "HsDirections"), HS_BINDING_DIRECTIONS);
         } else {
             EXPECT_EQ(sampler_unit(deferred, "hs_tex_C"), HS_UNIT_TABLE_C);
-            EXPECT_EQ(sampler_unit(deferred, "hs_tex_K_TT"), HS_UNIT_TABLE_K_TT);
-            EXPECT_EQ(sampler_unit(deferred, "hs_tex_K_TRT"), HS_UNIT_TABLE_K_TRT);
+            // the K tables are read on the CPU only, by the per-edit fit tables the shader samples instead
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_xu_TT"), HS_UNIT_XU_FIT_TT);
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_xu_TRT"), HS_UNIT_XU_FIT_TRT);
+            EXPECT_EQ(sampler_unit(deferred, "hs_tex_C4"), HS_UNIT_TABLE_C4);
             EXPECT_EQ(sampler_unit(deferred, "u_transmittance"), HS_UNIT_TRANSMITTANCE);
             EXPECT_EQ(storage_binding(deferred, "HsLights"), HS_BINDING_LIGHTS);
         }
