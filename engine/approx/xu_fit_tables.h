@@ -14,7 +14,7 @@ namespace hairshade {
 struct XuFitTables {
     int sigma_first = 0; // the first node of the fixed sigma_a grid the table holds
     int sigma_size = 0;
-    int cos2_size = 1; // 1 for circular fibres
+    int cos2_size = 1;            // 1 for circular fibres
     std::vector<glm::vec2> split; // TRT's theta_d split per layer (hs_fit_trt_split), u_xu_fit_split
     // theta_d fastest, then sigma_a, then cos 2 phi_h (TRT): texture layout (TT 2D RG, TRT 2D array RGBA)
     std::vector<glm::vec2> tt;

@@ -26,7 +26,7 @@ public:
     GLuint fit_trt() const { return fit_trt_.get(); }
     glm::vec3 fit_axes() const { return fit_axes_; } // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
     const std::vector<glm::vec2>& fit_split() const { return fit_split_; } // u_xu_fit_split
-    double fit_build_ms() const { return fit_build_ms_; } // the last rebuild, CPU and upload
+    double fit_build_ms() const { return fit_build_ms_; }                  // the last rebuild, CPU and upload
 
 private:
     void rebuild_fits();

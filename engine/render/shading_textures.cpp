@@ -19,7 +19,8 @@ ShadingTextures::ShadingTextures() {
     std::vector<float> packed(size_t(ns) * np * 2 * 4, 0.0f);
     for (int k = 1; k < sl::HS_CK_ORDERS; ++k)
         for (size_t texel = 0; texel < size_t(ns) * np; ++texel)
-            packed[(size_t((k - 1) / 4) * ns * np + texel) * 4 + size_t((k - 1) % 4)] = t.ck[size_t(k) * ns * np + texel];
+            packed[(size_t((k - 1) / 4) * ns * np + texel) * 4 + size_t((k - 1) % 4)] =
+                t.ck[size_t(k) * ns * np + texel];
     table_C4 = texture_2d_array(GL_RGBA32F, ns, np, 2, {GL_RGBA, GL_FLOAT, packed.data()});
     table_K_TT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_tt.data()});
     table_K_TRT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_trt.data()});

@@ -54,7 +54,8 @@ Worst lobe_errors(const FiberParams& p, int lobe) {
                             if (layers > 1) {
                                 float c2 = sl::hs_fit_cos2_at(l, layers) + 1.0f / float(layers - 1); // mid-layer
                                 float eta = sl::hs_eta_star(f.eta, f.eccentricity, c2);
-                                direct = sl::hs_xu_trt_apply(sl::hs_xu_trt_fit(f, eta, a.theta_d), f.w_c, a.kappa, a.phi);
+                                direct =
+                                    sl::hs_xu_trt_apply(sl::hs_xu_trt_fit(f, eta, a.theta_d), f.w_c, a.kappa, a.phi);
                                 tab = sl::hs_xu_trt_apply(sl::hs_xu_trt_tabulated(f, a.theta_d, c2), f.w_c, a.kappa,
                                                           a.phi);
                             } else {
@@ -64,7 +65,8 @@ Worst lobe_errors(const FiberParams& p, int lobe) {
                         }
                         for (int c = 0; c < 3; ++c) scale = std::max(scale, double(direct[c]));
                         errors[k] = 0.0;
-                        for (int c = 0; c < 3; ++c) errors[k] = std::max(errors[k], double(std::abs(tab[c] - direct[c])));
+                        for (int c = 0; c < 3; ++c)
+                            errors[k] = std::max(errors[k], double(std::abs(tab[c] - direct[c])));
                     }
                     if (scale < 1e-6) continue; // a lobe absorbed to nothing
                     for (int k = 0; k < 25; ++k) {

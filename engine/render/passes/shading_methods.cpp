@@ -12,7 +12,9 @@ GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals) {
     if (m == ShadingMethod::Reference) return reference_.get();
     int i = std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
     std::unique_ptr<LazyProgram>& xu = xu_[size_t(i)];
-    if (!xu) xu = std::make_unique<LazyProgram>(vertex_, fragment_, std::vector<std::string>{"HS_XU_M " + std::to_string(i)});
+    if (!xu)
+        xu =
+            std::make_unique<LazyProgram>(vertex_, fragment_, std::vector<std::string>{"HS_XU_M " + std::to_string(i)});
     return xu->get();
 }
 
