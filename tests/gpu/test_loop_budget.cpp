@@ -101,14 +101,16 @@ TEST_F(LoopBudget, ShadowedReferenceDirectionsAddUp) {
     }
 }
 
-// The limit is real where it is meant to be guarded against: on llvmpipe, one pass of 128 lights is cut
-// short. (Skipped on other drivers, which have no such limit.)
+// Before m was compiled into the xu program (HS_XU_M) one pass of 128 lights was cut short on llvmpipe
+// (the quadrature's, the fits' and the Newton loops counted against the limit). With those loops unrolled
+// or tabulated, a light costs one iteration of the light loop, and one pass of 128 lights adds up; the
+// reference's limit is still real (ShadowedReferenceDirectionsAddUp). (Skipped on other drivers.)
 TEST_F(LoopBudget, OnePassOfManyLightsIsCutShortOnLlvmpipe) {
     if (ctx->info().renderer.find("llvmpipe") == std::string::npos)
         GTEST_SKIP() << "not llvmpipe: " << ctx->info().renderer;
     double r = ratio_of_copies(settings, 128, 128);
     std::printf("[ budget   ] 128 lights in one pass on llvmpipe: ratio %.4f\n", r);
-    EXPECT_LT(r, 0.9);
+    EXPECT_NEAR(r, 1.0, 1e-4); // was EXPECT_LT(r, 0.9) with the loops counted
 }
 
 } // namespace
