@@ -457,6 +457,7 @@ std::vector<double> power_prefix(const std::vector<T>& items, double (*power)(co
 
 void HairRenderer::set_hair(const StrandSet& hair, RibbonTopology topology) {
     impl_->scene.hair.upload(hair, topology);
+    impl_->scene.fibre.set_strand_modifiers(hair.modifiers); // the fit tables' sigma_a range
     ++impl_->hair_version;
     impl_->touched_scene();
 }
@@ -522,6 +523,7 @@ Image HairRenderer::read_display() const {
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);
+    impl_->scene.fibre.set_strand_modifiers(modifiers); // the fit tables' sigma_a range
     if (modifiers != impl_->modifiers) impl_->touched_scene();
     impl_->modifiers = modifiers;
 }

@@ -26,6 +26,7 @@ struct Options {
     std::vector<float> gains = {1.0f, 1.0f, 1.0f};
     int max_shades = 4;
     std::string backend = "auto";
+    std::string out_exr; // the default configuration's linear image, hair only (no background)
 };
 
 FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int frames) {
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
     app.add_flag("--compare-ribbons", o.compare_ribbons,
                  "the visibility pass with one triangle strip a strand against two triangles a segment, alternated, "
                  "and their images' difference");
+    app.add_option("--out-exr", o.out_exr,
+                   "write the first layer count's linear image without background (the hair alone) to this .exr");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
     CLI11_PARSE(app, argc, argv);
     try {
@@ -118,6 +121,7 @@ int main(int argc, char** argv) {
             count.time_passes = false;
             r.render(cam, count);
             Image linear = r.read_linear();
+            if (!o.out_exr.empty() && layers == o.layers.front()) write_image(o.out_exr, linear);
             size_t covered = 0;
             for (int y = 0; y < linear.height; ++y)
                 for (int x = 0; x < linear.width; ++x)
