@@ -29,7 +29,7 @@ class HairBuffers {
 public:
     HairBuffers(); // empty buffers, every binding valid before the first upload
 
-    void upload(const StrandSet& hair, RibbonTopology topology = RibbonTopology::Strips);
+    void upload(const StrandSet& hair, RibbonTopology topology = RibbonTopology::Triangles);
     // The per-strand modifiers in place (HairRenderer::set_strand_modifiers).
     void set_modifiers(const std::vector<glm::vec4>& modifiers);
     size_t strand_count() const { return segments_before_.empty() ? 0 : segments_before_.size() - 1; }

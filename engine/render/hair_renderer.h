@@ -41,9 +41,9 @@ struct FrameStats {
     bool shading_ran = false;
 };
 
-// How the ribbons' index buffer joins a strand's vertex pairs: one triangle strip a strand (primitive
-// restart between strands; the default, measured faster on llvmpipe in scripts/reports/render_speed.md), or
-// two triangles a segment (the earlier form, kept for that comparison).
+// How the ribbons' index buffer joins a strand's vertex pairs: two triangles a segment (the default), or
+// one triangle strip a strand (primitive restart between strands), the same triangles from a third of the
+// indices, compared by hairshade_render_bench --compare-ribbons (scripts/reports/render_speed.md).
 enum class RibbonTopology { Strips, Triangles };
 
 // How a progressive frame (HairRenderer::begin_refinement) is cut into steps: each step shades at most
@@ -80,7 +80,7 @@ public:
     HairRenderer& operator=(const HairRenderer&) = delete;
 
     void set_hair(const StrandSet& hair,
-                  RibbonTopology topology = RibbonTopology::Strips); // points, segments, per-strand data
+                  RibbonTopology topology = RibbonTopology::Triangles); // points, segments, per-strand data
     void set_lights(const std::vector<SrbfLight>& lights);
     void set_environment(const Image& equirect); // linear RGB latitude-longitude background
     void set_reference_directions(const std::vector<EnvDirection>& directions);
