@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "approx/convolution_table.h"
 #include "approx/xu.h"
 #include "input_error.h"
 #include "reference/convolution.h"
@@ -29,7 +30,7 @@ namespace {
 using nlohmann::json;
 
 enum class Op { S, Convolve };
-enum class Method { Xu, Reference };
+enum class Method { Xu, Reference, Table };
 
 struct Query {
     Op op = Op::S;
@@ -95,14 +96,17 @@ Query parse_query(const json& q, const std::string& where) {
     r.xi = unit_vector(q, "xi", where);
     r.lambda = number_in(q, "lambda", where, 0.01, 8.0);
     if (q.contains("method")) {
-        if (!q["method"].is_string()) throw InputError(where + ".method: expected \"xu\" or \"reference\"");
+        if (!q["method"].is_string()) throw InputError(where + ".method: expected \"xu\", \"reference\" or \"table\"");
         std::string m = q["method"];
         if (m == "xu")
             r.method = Method::Xu;
         else if (m == "reference")
             r.method = Method::Reference;
+        else if (m == "table")
+            r.method = Method::Table;
         else
-            throw InputError(where + ".method: unknown method '" + m + "' (expected \"xu\" or \"reference\")");
+            throw InputError(where + ".method: unknown method '" + m +
+                             "' (expected \"xu\", \"reference\" or \"table\")");
     }
     if (q.contains("m")) {
         if (!q["m"].is_number() || q["m"].get<double>() != std::floor(q["m"].get<double>()))
@@ -121,11 +125,15 @@ json lobes_json(const Lobes& l) {
     return {{"R", rgb(l.R)}, {"TT", rgb(l.TT)}, {"TRT", rgb(l.TRT)}, {"total", rgb(l.total())}};
 }
 
-// One query's answer; `converged` is false when the reference ran out of quadrature pieces.
-Lobes evaluate(const FiberParams& p, const Query& q, bool& converged) {
+const char* method_text(Method m) { return m == Method::Xu ? "xu" : (m == Method::Table ? "table" : "reference"); }
+
+// One query's answer; `converged` is false when the reference ran out of quadrature pieces. `table` is
+// the convolution table of p (method table), built before the queries run.
+Lobes evaluate(const FiberParams& p, const Query& q, const ConvolutionTable* table, bool& converged) {
     converged = true;
     if (q.op == Op::S) return marschner_S(p, q.wi, q.wo);
     if (q.method == Method::Xu) return convolve_xu(p, q.wo, q.xi, q.lambda, q.m);
+    if (q.method == Method::Table) return table->lookup(q.wo, q.xi, q.lambda);
     ReferenceSettings s;
     s.rel_tol = q.tolerance;
     ReferenceResult r = convolve_reference(p, q.wo, q.xi, q.lambda, s);
@@ -150,8 +158,8 @@ void print_table(std::ostream& out, const std::vector<Query>& queries, const std
         const Query& q = queries[i];
         bool s = q.op == Op::S;
         out << std::left << std::setw(4) << i << std::setw(10) << (s ? "S" : "convolve") << std::setw(10)
-            << (s ? "exact" : (q.method == Method::Xu ? "xu" : "reference")) << std::setw(20) << vec_text(q.wo)
-            << std::setw(20) << vec_text(s ? q.wi : q.xi) << std::setw(8);
+            << (s ? "exact" : method_text(q.method)) << std::setw(20) << vec_text(q.wo) << std::setw(20)
+            << vec_text(s ? q.wi : q.xi) << std::setw(8);
         if (s)
             out << "-";
         else
@@ -181,8 +189,17 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     for (size_t i = 0; i < request["queries"].size(); ++i)
         queries.push_back(parse_query(request["queries"][i], "queries[" + std::to_string(i) + "]"));
 
-    int slow = 0;
-    for (const Query& q : queries) slow += is_reference(q);
+    int slow = 0, tabled = 0;
+    for (const Query& q : queries) slow += is_reference(q), tabled += q.op == Op::Convolve && q.method == Method::Table;
+    // method table: Ren et al. 2010's convolution table of these parameters, as the renderer builds it
+    ConvolutionTable table;
+    if (tabled > 0) {
+        if (params.eccentricity != 1.0)
+            throw InputError("method \"table\" is for circular fibres (eccentricity 1, got " +
+                             std::to_string(params.eccentricity) + "): use \"xu\" for eccentric fibres");
+        table = build_convolution_table(params, ConvolutionTableSource::Xu, shader_convolution_table_size(),
+                                        kConvolutionTableIntervals, std::max(1, threads));
+    }
     std::vector<Lobes> results(queries.size());
     std::vector<char> converged(queries.size(), 1);
     std::atomic<size_t> next{0};
@@ -193,7 +210,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
         for (size_t i = next++; i < queries.size(); i = next++) {
             try {
                 bool ok = true;
-                results[i] = evaluate(params, queries[i], ok);
+                results[i] = evaluate(params, queries[i], &table, ok);
                 converged[i] = ok;
             } catch (...) { // rethrown on the calling thread after the join
                 std::lock_guard<std::mutex> lock(failure_mutex);

@@ -160,8 +160,8 @@ int run_render(const RenderOptions& o) {
     const GlInfo& gl = context->info();
     std::printf("%dx%d %s, %zu %s, %zu strands, %zu segments, %dx MSAA; %s, %s\n", rs.width, rs.height,
                 method_name(rs.method),
-                rs.method == ShadingMethod::Xu ? renderer.light_count() : renderer.direction_count(),
-                rs.method == ShadingMethod::Xu ? "SRBF lights" : "environment directions", scene.hair.strand_count(),
+                shades_srbf_lights(rs.method) ? renderer.light_count() : renderer.direction_count(),
+                shades_srbf_lights(rs.method) ? "SRBF lights" : "environment directions", scene.hair.strand_count(),
                 scene.hair.segment_count(), st.samples, context->kind().c_str(), gl.renderer.c_str());
     if (st.gpu_timed)
         std::printf(

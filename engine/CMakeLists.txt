@@ -21,6 +21,7 @@ add_library(hairshade_math STATIC
   srbf/srbf_lights.cpp
   approx/xu_tables.cpp
   approx/xu.cpp
+  approx/convolution_table.cpp
   reference/convolution.cpp
 )
 target_link_libraries(hairshade_math PUBLIC hairshade_base nlohmann_json::nlohmann_json Boost::headers
@@ -70,6 +71,7 @@ target_compile_definitions(hairshade_gpu PRIVATE HAIRSHADE_GLSL_DIR="${PROJECT_S
 add_library(hairshade_render STATIC
   render/camera.cpp
   render/hair_renderer.cpp
+  render/convolution_table_texture.cpp
   render/cpu_shading.cpp
   render/choose_lights.cpp
   render/self_shadowing.cpp

@@ -13,6 +13,8 @@ namespace hairshade::sl {
 float hs_table_C(int k, glm::vec2 uv);
 glm::vec3 hs_table_K_TT(glm::vec2 uv);
 glm::vec3 hs_table_K_TRT(glm::vec2 uv);
+// Host side of the convolution table's lookup hs_conv_table.glsl declares (approx/convolution_table.cpp).
+glm::vec3 hs_ct_fetch(int block, glm::vec3 uvw);
 
 namespace {
 using namespace glm;
@@ -24,6 +26,7 @@ using namespace glm;
 #include "hs_xu.glsl"
 #include "hs_shading.glsl"
 #include "hs_display.glsl"
+#include "hs_conv_table.glsl"
 
 inline float radians_of(double degrees) { return float(degrees * 0.017453292519943295); }
 

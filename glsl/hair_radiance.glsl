@@ -52,6 +52,14 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     return sum;
 }
 #else
+#ifdef HS_TABLE
+#include "hs_conv_table_gl.glsl"
+// The table holds circular fibres with the scene's uniform parameters (seed §2): a painted strand (its
+// sigma_a or beta_R scaled) or an eccentric fibre is shaded by xu in the same pass.
+bool hs_table_holds(HsFiber f) {
+    return f.eccentricity == 1.0 && f.beta_R == u_fiber.beta_R && f.sigma_a == u_fiber.sigma_a;
+}
+#endif
 struct HsGpuLight {
     vec4 xi_lambda; // unit direction (world), bandwidth lambda
     vec4 radiance;  // RGB amplitude L_j
@@ -80,7 +88,27 @@ float hs_light_transmittance(vec3 world, int j) {
 // T~(x, xi_j, lambda_j) when self-shadowing is on   seed §3, Ren et al. 2010 §4
 vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     vec3 sum = vec3(0.0);
-    for (int j = u_light_first; j < u_light_first + u_light_count; ++j) {
+    int last = u_light_first + u_light_count;
+#ifdef HS_TABLE
+    // Strands the table holds take this loop, the others (painted, eccentric) xu's below, compiled in only
+    // (HS_TABLE_XU) for frames that have such strands: llvmpipe runs both sides of a divergent if under a
+    // mask, and xu's code in the program, even where no lane enters it, made the table's shading about
+    // 2.5x slower (scripts/reports/convolution_table.md).
+    bool table = u_view == 1 || hs_table_holds(f);
+    vec3 wo_fibre = hs_to_fiber(fr, wo);
+    for (int j = u_light_first; j < (table ? last : u_light_first); ++j) {
+        HsGpuLight l = hs_lights[j];
+        float t = u_shadows == 1 ? hs_light_transmittance(world, j) : 1.0;
+        if (u_view == 1)
+            sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
+        else
+            sum += t * hs_shade_srbf_table(wo_fibre, hs_to_fiber(fr, l.xi_lambda.xyz), l.xi_lambda.w,
+                                           l.radiance.rgb, u_lobe_gains);
+    }
+    if (table) last = u_light_first;
+#endif
+#if !defined(HS_TABLE) || defined(HS_TABLE_XU)
+    for (int j = u_light_first; j < last; ++j) {
         HsGpuLight l = hs_lights[j];
         float t = u_shadows == 1 ? hs_light_transmittance(world, j) : 1.0;
         if (u_view == 1)
@@ -89,6 +117,7 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
             sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains,
                                         u_quadrature_intervals);
     }
+#endif
     return sum;
 }
 #endif

@@ -32,6 +32,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_marschner.cpp
   unit/test_xu_tables.cpp
   unit/test_xu.cpp
+  unit/test_convolution_table.cpp
   unit/test_reference.cpp
   unit/test_transmittance.cpp
   unit/test_glsl.cpp

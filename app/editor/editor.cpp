@@ -237,7 +237,7 @@ void Editor::set_view(DebugView v) {
         note("the transmittance view needs self-shadowing: turned on");
         set_shadows(true);
     }
-    if (v == DebugView::Error && settings_.method != ShadingMethod::Xu) set_method(ShadingMethod::Xu);
+    if (v == DebugView::Error && settings_.method == ShadingMethod::Reference) set_method(ShadingMethod::Xu);
     if (v == view_) return;
     view_ = v;
     mark_dirty();

@@ -70,7 +70,7 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& 
     }
     // the error view: xu and the reference without background, the reference kept while nothing changes
     RenderSettings xu = s, reference = s;
-    xu.method = ShadingMethod::Xu, xu.background = false;
+    xu.method = s.method == ShadingMethod::Table ? ShadingMethod::Table : ShadingMethod::Xu, xu.background = false;
     reference.method = ShadingMethod::Reference, reference.background = false;
     // the viewport's reference serves a screenshot of the same size too (same camera, same state)
     bool cached = error_reference_version_ == image_version_ && error_reference_.width == s.width &&

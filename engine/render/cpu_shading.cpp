@@ -14,6 +14,17 @@ glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std:
     return sum;
 }
 
+glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, const SampleGeometry& g,
+                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m) {
+    if (p.eccentricity != 1.0 || g.modifiers != glm::vec4(1.0f)) return shade_xu_cpu(p, g, lights, gains, m);
+    BoundConvolutionTable bound(table);
+    sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
+    glm::vec3 wo = sl::hs_to_fiber(fr, g.wo), sum(0.0f);
+    for (const SrbfLight& l : lights)
+        sum += sl::hs_shade_srbf_table(wo, sl::hs_to_fiber(fr, l.xi), l.lambda, l.L, gains);
+    return sum;
+}
+
 glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
                               const glm::vec3& gains) {
     sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);

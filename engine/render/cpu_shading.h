@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "approx/convolution_table.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"
 #include "scattering/fiber_params.h"
@@ -23,6 +24,11 @@ struct SampleGeometry {
 // Method xu: sum over the lights of L_j I(wo; xi_j, lambda_j), lobes weighted by gains.
 glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
                        const glm::vec3& gains, int m);
+
+// Method table: the convolution table of p for a strand it holds (modifiers 1, circular fibres), else xu
+// at m intervals, as glsl/hair_radiance.glsl's HS_TABLE branch.
+glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, const SampleGeometry& g,
+                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m);
 
 // Method reference: sum over the directions of L dw S cos theta_i.
 glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,

@@ -13,7 +13,7 @@ void check_settings(const RenderSettings& s, const FrameInputs& in) {
         throw InputError("the reference method needs the environment's directions");
     if (s.shadows && !in.has_shadowing)
         throw InputError("self-shadowing is on but no transmittance has been computed for this hair");
-    if (s.shadows && s.method == ShadingMethod::Xu && in.shadow_lights != in.light_count)
+    if (s.shadows && shades_srbf_lights(s.method) && in.shadow_lights != in.light_count)
         throw InputError("the self-shadowing transmittance was computed for " + std::to_string(in.shadow_lights) +
                          " lights, but " + std::to_string(in.light_count) +
                          " are set: recompute it when the lights change");

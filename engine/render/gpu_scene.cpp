@@ -34,7 +34,8 @@ void GpuScene::bind(const FrameTargets& targets) const {
                           {HS_UNIT_VISIBILITY_TANGENT, GL_TEXTURE_2D_MULTISAMPLE, targets.vis_tangent.get()},
                           {HS_UNIT_VISIBILITY_POSITION, GL_TEXTURE_2D_MULTISAMPLE, targets.vis_position.get()},
                           {HS_UNIT_DENSITY, GL_TEXTURE_3D, shadows.density.get()},
-                          {HS_UNIT_TRANSMITTANCE, GL_TEXTURE_3D, shadows.transmittance.get()}};
+                          {HS_UNIT_TRANSMITTANCE, GL_TEXTURE_3D, shadows.transmittance.get()},
+                          {HS_UNIT_CONV_TABLE, GL_TEXTURE_3D, conv_table.get()}};
     for (const Unit& u : units) {
         glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
         glBindTexture(u.target, u.texture);

@@ -39,8 +39,10 @@ void HairBuffers::upload(const StrandSet& hair) {
         segments_before_.push_back(indices.size() / 6);
     }
     std::vector<gpu::Strand> strands(hair.strand_count());
+    painted_ = false;
     for (size_t k = 0; k < strands.size(); ++k) {
         strands[k].modifiers = hair.modifiers[k];
+        painted_ = painted_ || hair.modifiers[k] != glm::vec4(1.0f);
         strands[k].major_axis = glm::vec4(hair.major_axis[k], 0.0f);
     }
     upload_ssbo(points_, points);
@@ -74,7 +76,11 @@ void HairBuffers::set_modifiers(const std::vector<glm::vec4>& modifiers) {
         throw std::runtime_error("set_strand_modifiers: the strand buffer cannot be mapped");
     }
     gpu::Strand* records = static_cast<gpu::Strand*>(mapped);
-    for (size_t k = 0; k < strands; ++k) records[k].modifiers = modifiers[k];
+    painted_ = false;
+    for (size_t k = 0; k < strands; ++k) {
+        records[k].modifiers = modifiers[k];
+        painted_ = painted_ || modifiers[k] != glm::vec4(1.0f);
+    }
     glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
 }

@@ -28,6 +28,8 @@ public:
     // The per-strand modifiers in place (HairRenderer::set_strand_modifiers).
     void set_modifiers(const std::vector<glm::vec4>& modifiers);
     size_t strand_count() const { return segments_before_.empty() ? 0 : segments_before_.size() - 1; }
+    // Whether some strand's modifiers differ from 1 (painted), which the convolution table does not hold.
+    bool painted() const { return painted_; }
 
     // All strands, or with settings.lod_min_width_px a subset widened by its inverse fraction when the
     // median fibre is thinner than that on screen (at the hair's centre); fills the stats' LOD fields.
@@ -38,6 +40,7 @@ public:
     GLuint strands() const { return strands_.get(); }
 
 private:
+    bool painted_ = false;
     GlVertexArray vao_{gl_create_vertex_array()};
     GlBuffer points_, segments_, strands_; // segments: the index buffer
     // the index buffer holds the strands in a fixed random order, so that its first segments_before_[k]

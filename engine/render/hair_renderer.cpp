@@ -100,7 +100,10 @@ void HairRenderer::set_environment(const Image& equirect) { impl_->scene.texture
 void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& directions) {
     impl_->scene.lights.set_directions(directions);
 }
-void HairRenderer::set_params(const FiberParams& p) { impl_->scene.fibre.set(p); }
+void HairRenderer::set_params(const FiberParams& p) {
+    impl_->scene.fibre.set(p);
+    impl_->scene.conv_table.set_params(p); // rebuilt on the next table frame
+}
 
 void HairRenderer::set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction) {
     if (!volume || !grid) return impl_->scene.shadows.clear();

@@ -15,10 +15,21 @@ static_assert(int(ToneCurve::Clamp) == sl::HS_TONEMAP_CLAMP && int(ToneCurve::Re
 ShadingMethod parse_method(const std::string& name) {
     if (name == "xu") return ShadingMethod::Xu;
     if (name == "reference") return ShadingMethod::Reference;
-    throw InputError("unknown shading method '" + name + "' (known: xu, reference)");
+    if (name == "table") return ShadingMethod::Table;
+    throw InputError("unknown shading method '" + name + "' (known: xu, reference, table)");
 }
 
-const char* method_name(ShadingMethod m) { return m == ShadingMethod::Xu ? "xu" : "reference"; }
+const char* method_name(ShadingMethod m) {
+    switch (m) {
+    case ShadingMethod::Xu:
+        return "xu";
+    case ShadingMethod::Reference:
+        return "reference";
+    case ShadingMethod::Table:
+        return "table";
+    }
+    return "xu";
+}
 
 RenderView parse_view(const std::string& name) {
     if (name == "shaded") return RenderView::Shaded;
@@ -38,7 +49,7 @@ const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "defe
 
 int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
     constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
-    double cost = method == ShadingMethod::Xu ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
+    double cost = shades_srbf_lights(method) ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
     return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
 }
 
@@ -66,9 +77,10 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec() {
         {"width", &R::width, closed(1, 16384), "px", "image width"},
         {"height", &R::height, closed(1, 16384), "px", "image height"},
         {"samples", &R::samples, closed(1, 32), "", "MSAA samples a pixel (at most the GL's GL_MAX_SAMPLES)", 1, 8},
-        {"method", choice_field<&R::method, method_name, 2>(), any_value(), "",
+        {"method", choice_field<&R::method, method_name, 3>(), any_value(), "",
          "xu: Xu et al. 2011's approximation under the SRBF lights; reference: the exact model summed over the "
-         "environment's directions (slow)"},
+         "environment's directions (slow); table: Ren et al. 2010's convolution table under the SRBF lights (xu "
+         "for painted strands and eccentric fibres)"},
         {"quadrature_intervals", &R::quadrature_intervals, closed(2, 8), "",
          "m, the intervals of xu's quadrature (seed §3.2)", 2, 8},
         {"reference_directions", &R::reference_directions, closed(6, 1572864), "",

@@ -10,15 +10,20 @@
 
 namespace hairshade {
 
-enum class ShadingMethod { Xu, Reference };
+// Xu: Xu et al. 2011's approximation under the SRBF lights; Reference: the exact model summed over the
+// environment's directions; Table: Ren et al. 2010's convolution table under the same SRBF lights (xu for
+// painted strands and eccentric fibres, which the table does not hold).
+enum class ShadingMethod { Xu, Reference, Table };
 // Deferred: a visibility pass keeps each MSAA sample's front strand and a full-screen pass shades each
 // pixel once. Forward: strands are shaded as they are rasterised (after a depth pre-pass, or without
 // one), the comparison path.
 enum class ShadingPath { Deferred, Forward };
 ShadingPath parse_path(const std::string& name); // "deferred" | "forward"
 const char* path_name(ShadingPath p);
-ShadingMethod parse_method(const std::string& name); // "xu" | "reference"; InputError otherwise
+ShadingMethod parse_method(const std::string& name); // "xu" | "reference" | "table"; InputError otherwise
 const char* method_name(ShadingMethod m);
+// Xu and Table shade the SRBF lights (their slices, power, effective transmittance); Reference the directions.
+inline bool shades_srbf_lights(ShadingMethod m) { return m != ShadingMethod::Reference; }
 // What the shading pass shows: the shaded hair, or (a debug view) the self-shadowing transmittance alone,
 // as the light-power weighted mean over the lights (xu) or directions (reference), grey, no background.
 enum class RenderView { Shaded, Transmittance };
@@ -76,6 +81,7 @@ void validate(const RenderSettings& s);
 // With self-shadowing the reference marches the density volume once a direction (at most 64 steps): a
 // cost of 150 instead of 80 (80 plus the march's steps, an estimate that LoopBudget.ShadowedReference*
 // checks, with one pass of 1,024 shadowed directions cut short).
+// Table takes xu's budget: its pass shades painted strands and eccentric fibres by xu.
 int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows = false);
 
 } // namespace hairshade

@@ -28,3 +28,12 @@ target_link_libraries(hairshade_lod_study PRIVATE hairshade_engine)
 # the measurements behind the density resolution rule, the default extinction, the step budget and the cone width).
 add_executable(hairshade_transmittance_bench transmittance_bench.cpp)
 target_link_libraries(hairshade_transmittance_bench PRIVATE hairshade_engine CLI11::CLI11)
+
+# hairshade_conv_table_study: the convolution table's error against its source and the reference, its memory
+# and build time, by resolution (how HS_CT_* in glsl/hs_conv_table.glsl were chosen).
+add_executable(hairshade_conv_table_study conv_table_study.cpp)
+target_link_libraries(hairshade_conv_table_study PRIVATE hairshade_engine)
+
+# hairshade_image_error: relative L1 / RMS of a linear render against another (method against reference).
+add_executable(hairshade_image_error image_error.cpp)
+target_link_libraries(hairshade_image_error PRIVATE hairshade_engine)

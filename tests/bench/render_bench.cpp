@@ -26,6 +26,7 @@ struct Options {
     std::vector<float> gains = {1.0f, 1.0f, 1.0f};
     int max_shades = 4;
     std::string backend = "auto";
+    std::string method = "xu"; // the method of the timed rows: xu or table
 };
 
 FrameStats run(HairRenderer& r, const Camera& cam, const RenderSettings& s, int frames) {
@@ -69,6 +70,10 @@ int main(int argc, char** argv) {
                  "image error: max_shades 1, 2 and m = 2, 3 against max_shades 4, m = 4; with --reference, xu against "
                  "the reference");
     app.add_option("--backend", o.backend, "auto, egl or osmesa");
+    app.add_option("--method", o.method,
+                   "method of the timed rows: xu or table (Ren et al. 2010's convolution table; its first frame builds "
+                   "the table)")
+        ->check(CLI::IsMember({"xu", "table"}));
     app.add_option("--max-shades", o.max_shades, "distinct strands shaded a pixel");
     app.add_option("--gains", o.gains, "lobe gains R TT TRT (a 0 skips the lobe)")->expected(3);
     CLI11_PARSE(app, argc, argv);
@@ -82,10 +87,12 @@ int main(int argc, char** argv) {
         RenderSettings s;
         s.width = o.width, s.height = o.height, s.samples = o.samples, s.quadrature_intervals = o.m;
         s.time_passes = true;
+        s.method = parse_method(o.method);
         s.max_shades = o.max_shades;
         s.lobe_gains = glm::vec3(o.gains[0], o.gains[1], o.gains[2]);
-        std::printf("%s, %s; %dx%d, %dx MSAA, %d lights, m = %d, best of %d frames\n", ctx->kind().c_str(),
-                    ctx->info().renderer.c_str(), o.width, o.height, o.samples, o.lights, o.m, o.frames);
+        std::printf("%s, %s; %dx%d, %dx MSAA, %d lights, method %s, m = %d, best of %d frames\n", ctx->kind().c_str(),
+                    ctx->info().renderer.c_str(), o.width, o.height, o.samples, o.lights, o.method.c_str(), o.m,
+                    o.frames);
         std::printf("%-12s %6s %9s %10s %10s %10s %10s %10s %8s\n", "config", "layers", "segments", "prepass ms",
                     "shading ms", "other ms", "GPU ms", "wall ms", "fps");
         std::printf("(pass times: wall clock, the GPU waited for after each pass; GPU ms: the timer queries' sum)\n");
@@ -122,6 +129,19 @@ int main(int argc, char** argv) {
             std::printf("%-12s hair covers %zu pixels (%.0f%%): %.0f ns of shading per (covered pixel, light)\n", "",
                         covered, 100.0 * double(covered) / (double(o.width) * o.height),
                         1e6 * st.shading_wall_ms / (double(covered) * o.lights));
+            if (s.method == ShadingMethod::Table) {
+                // a parameter edit rebuilds the table in the next frame's shading pass: its cost is that
+                // frame's shading time less a frame's with the table built
+                FiberParams edited;
+                edited.eta += 0.01;
+                r.set_params(edited);
+                FrameStats rebuilt = r.render(cam, s);
+                FrameStats steady = r.render(cam, s);
+                std::printf("%-12s table rebuild after a parameter edit: %.0f ms (shading %.1f ms, then %.1f ms)\n", "",
+                            rebuilt.shading_wall_ms - steady.shading_wall_ms, rebuilt.shading_wall_ms,
+                            steady.shading_wall_ms);
+                r.set_params(FiberParams{});
+            }
             if (o.compare_prepass) {
                 s.path = ShadingPath::Forward;
                 s.depth_prepass = true;
@@ -158,10 +178,10 @@ int main(int argc, char** argv) {
             ref.method = ShadingMethod::Reference;
             FrameStats xu = run(r, cam, s, o.frames);
             FrameStats st = r.render(cam, ref, stderr_progress("reference"));
-            print_row("xu", 1, base.segment_count(), xu);
+            print_row(o.method.c_str(), 1, base.segment_count(), xu);
             print_row("reference", 1, base.segment_count(), st);
-            std::printf("reference / xu wall time: %.0fx (%zu directions vs %d lights)\n", st.wall_ms / xu.wall_ms,
-                        r.direction_count(), o.lights);
+            std::printf("reference / %s wall time: %.0fx (%zu directions vs %d lights)\n", o.method.c_str(),
+                        st.wall_ms / xu.wall_ms, r.direction_count(), o.lights);
             if (o.quality) {
                 // the images' difference on the hair alone (background off in both)
                 RenderSettings a = s, b = ref;
@@ -169,9 +189,13 @@ int main(int argc, char** argv) {
                 a.time_passes = b.time_passes = false;
                 r.render(cam, b);
                 Image ref_image = r.read_linear();
-                r.render(cam, a);
-                RelativeDifference e = relative_difference(r.read_linear(), ref_image);
-                std::printf("xu against reference on the hair: relative L1 %.3f, relative RMS %.3f\n", e.l1, e.rms);
+                for (ShadingMethod m : {ShadingMethod::Xu, ShadingMethod::Table}) {
+                    a.method = m;
+                    r.render(cam, a);
+                    RelativeDifference e = relative_difference(r.read_linear(), ref_image);
+                    std::printf("%s against reference on the hair: relative L1 %.4f, relative RMS %.4f\n",
+                                method_name(m), e.l1, e.rms);
+                }
             }
         }
     } catch (const InputError& e) {

@@ -49,6 +49,19 @@ TEST(EvalCli, AnswersSAndConvolveQueries) {
     EXPECT_NEAR(double(j["results"][0]["total"][0]), sum, 1e-6 * sum);
 }
 
+// Method table: the convolution table's lookup, near xu's answer (the table is built from it).
+TEST(EvalCli, ConvolveByTheTable) {
+    EvalRun j = run_eval(R"({"queries": [
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "xu"},
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "table"}]})");
+    ASSERT_EQ(j.code, 0) << j.err;
+    nlohmann::json a = nlohmann::json::parse(j.out);
+    double xu = a["results"][0]["total"][1], table = a["results"][1]["total"][1];
+    EXPECT_GT(table, 0.0);
+    EXPECT_NE(table, xu);
+    EXPECT_NEAR(table / xu, 1.0, 0.1);
+}
+
 // Directions of any length are normalised without over- or underflow.
 TEST(EvalCli, HugeAndTinyVectorsAreDirections) {
     EvalRun a = run_eval(R"({"queries": [{"op": "S", "wi": [0, 1e300, 1e300], "wo": [0, 1, 0]},
@@ -94,6 +107,9 @@ TEST(EvalCli, BadInputNamesTheProblemAndExitsTwo) {
         {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0]}]})", "missing 'lambda'"},
         {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5, "method": "ren"}]})",
          "unknown method 'ren'"},
+        {R"({"params": {"eccentricity": 0.9}, "queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0],
+            "lambda": 0.5, "method": "table"}]})",
+         "method \"table\" is for circular fibres"},
         {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5, "m": 40}]})", "m = 40"},
     };
     for (const BadCase& c : cases) {

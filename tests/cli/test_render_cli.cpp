@@ -65,6 +65,22 @@ TEST(RenderCli, WritesATinyPng) {
     EXPECT_GT(hi - lo, 0.1f) << "a flat image";
 }
 
+// Method table (Ren et al. 2010's convolution table) renders, close to xu's image (the table is built
+// from xu's closed form; tests/bench/conv_table_study.cpp measures how close).
+TEST(RenderCli, TableMethodRendersNearXu) {
+    const fs::path dir = fresh_dir("table");
+    const fs::path table = dir / "table.exr";
+    CliRun r = run_render("--method table --set render.background=false --out " + table.string(), dir);
+    expect_rendered(r, table);
+    EXPECT_NE(r.out.find("table, "), std::string::npos) << r.out;
+    const fs::path xu_dir = fresh_dir("table_xu");
+    const fs::path xu = xu_dir / "xu.exr";
+    expect_rendered(run_render("--method xu --set render.background=false --out " + xu.string(), xu_dir), xu);
+    RelativeDifference d = relative_difference(read_image(table.string()), read_image(xu.string()));
+    EXPECT_GT(d.l1, 0.0);
+    EXPECT_LT(d.l1, 0.1);
+}
+
 TEST(RenderCli, WritesATinyLinearExr) {
     const fs::path dir = fresh_dir("exr");
     const fs::path file = dir / "x.exr";
@@ -144,6 +160,8 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"hair_file_and_procedural_keys", "--hair some.hair --out OUT/x.png", "hair.file or hair.procedural, not both"},
         {"zero_lights", "--lights 0 --out OUT/x.png", "--lights"},
         {"zero_width", "--width 0 --out OUT/x.png", "--width"},
+        {"unknown_method", "--method ren --out OUT/x.png", "--method"},
+        {"unknown_method_key", "--set render.method=ren --out OUT/x.png", "ren"},
         // Mesa then reports 3.3 for every context it makes, so EGL and OSMesa both fail the 4.3 core check
         {"no_gl43_context", "--out OUT/x.png", "no usable OpenGL 4.3 context", "MESA_GL_VERSION_OVERRIDE=3.3"},
         // the forward path's reference method sums passes over the pre-pass depth (the deferred path has its own)
@@ -182,8 +200,8 @@ TEST(RenderCli, HelpComesFromTheSpecs) {
     CliRun r = run_hairshade("render --help", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string& h = r.out;
-    EXPECT_NE(h.find("{xu,reference}"), std::string::npos) << h;
-    EXPECT_NE(h.find("one of xu, reference (render.method"), std::string::npos) << h;
+    EXPECT_NE(h.find("{xu,reference,table}"), std::string::npos) << h;
+    EXPECT_NE(h.find("one of xu, reference, table (render.method"), std::string::npos) << h;
     EXPECT_NE(h.find("image width in pixels, 1 .. 16384 (render.width"), std::string::npos) << h;
     EXPECT_NE(h.find("image height in pixels, 1 .. 16384 (render.height"), std::string::npos) << h;
     EXPECT_NE(h.find("`hairshade settings`"), std::string::npos) << "--set points at the keys' listing: " << h;

@@ -181,6 +181,65 @@ TEST_F(GpuMirror, ReferenceMatchesCpuPerPixel) {
     EXPECT_LT(c.worst, 1e-3);
 }
 
+// Method table: the table's strands by the convolution table, painted strands (2 and 5 here) by xu in
+// the same pass, against the CPU mirror of both (shade_table_cpu).
+TEST_F(GpuMirror, TableMatchesCpuPerPixelWithPaintedStrandsByXu) {
+    FiberParams p;
+    std::vector<SrbfLight> lights = studio_lights(8);
+    for (int k = 0; k < kStrands; ++k)
+        if (k != 2 && k != 5) sheet_.hair.modifiers[size_t(k)] = glm::vec4(1.0f);
+    renderer_->set_hair(sheet_.hair);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    settings_.method = ShadingMethod::Table;
+    renderer_->render(front_orthographic(), settings_);
+    Image gpu = renderer_->read_linear();
+    ConvolutionTable table = build_convolution_table(p, ConvolutionTableSource::Xu);
+    float peak = 0.0f;
+    std::vector<glm::vec3> want;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(
+            shade_table_cpu(table, p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    }
+    ASSERT_GT(peak, 0.01f);
+    // the painted strands really are xu's, the others differ from xu (by the table's interpolation)
+    for (int k : {2, 5})
+        EXPECT_EQ(want[size_t(k)],
+                  shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals));
+    EXPECT_NE(want[0], shade_xu_cpu(p, geometry(0), lights, settings_.lobe_gains, settings_.quadrature_intervals));
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+    EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
+}
+
+// Eccentric fibres are not the table's: method table shades them all by xu (the same image as xu's).
+TEST_F(GpuMirror, TableShadesEccentricFibresByXu) {
+    FiberParams p;
+    p.eccentricity = 0.9;
+    std::vector<SrbfLight> lights = studio_lights(5);
+    for (glm::vec4& m : sheet_.hair.modifiers) m = glm::vec4(1.0f); // nothing painted
+    renderer_->set_hair(sheet_.hair);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    renderer_->render(front_orthographic(), settings_);
+    Image xu = renderer_->read_linear();
+    settings_.method = ShadingMethod::Table;
+    renderer_->render(front_orthographic(), settings_);
+    Image table = renderer_->read_linear();
+    RelativeDifference d = relative_difference(table, xu);
+    EXPECT_LT(d.l1, 1e-5);
+    // and a parameter edit back to round fibres gives the table's image, which differs from xu's
+    p.eccentricity = 1.0;
+    renderer_->set_params(p);
+    renderer_->render(front_orthographic(), settings_);
+    Image round_table = renderer_->read_linear();
+    settings_.method = ShadingMethod::Xu;
+    renderer_->render(front_orthographic(), settings_);
+    EXPECT_GT(relative_difference(round_table, renderer_->read_linear()).l1, 1e-3);
+}
+
 // The display pass is the mirror's hs_display_encode of the linear image, to 8-bit rounding.
 TEST_F(GpuMirror, DisplayEncodingMatchesCpu) {
     std::vector<SrbfLight> lights = studio_lights(5);

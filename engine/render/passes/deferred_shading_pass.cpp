@@ -9,7 +9,7 @@ void DeferredShadingPass::run(FrameContext& f, const FrameTargets& targets, cons
     const RenderSettings& s = f.settings;
     glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
     glDisable(GL_DEPTH_TEST);
-    GlProgram& shade = programs_.get(s.method);
+    GlProgram& shade = programs_.get(s.method, scene.table_needs_xu());
     shade.use();
     f.set_view_uniforms(shade);
     set_method_uniforms(shade, f, scene);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "hs_bindings.glsl"
 #include "input_error.h"
 
 namespace hairshade {
@@ -13,7 +14,12 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
     p.set("u_quadrature_intervals", s.quadrature_intervals);
     p.set("u_shadows", s.shadows ? 1 : 0);
     p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
-    double power = s.method == ShadingMethod::Xu ? scene.lights.light_power() : scene.lights.direction_power();
+    double power = shades_srbf_lights(s.method) ? scene.lights.light_power() : scene.lights.direction_power();
+    if (s.method == ShadingMethod::Table) {
+        scene.conv_table.ensure_built(scene.textures, scene.fibre); // a new texture after an edit: bound here
+        glActiveTexture(GLenum(GL_TEXTURE0 + HS_UNIT_CONV_TABLE));
+        glBindTexture(GL_TEXTURE_3D, scene.conv_table.get());
+    }
     p.set("u_inverse_power", power > 0.0 ? float(1.0 / power) : 0.0f);
     scene.shadows.set_uniforms(p);
 }
@@ -21,7 +27,7 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
 void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades,
                         const std::function<void(int)>& draw) {
     const RenderSettings& s = f.settings;
-    bool xu = s.method == ShadingMethod::Xu;
+    bool xu = shades_srbf_lights(s.method);
     int total = int(xu ? scene.lights.light_count() : scene.lights.direction_count());
     int budget =
         s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
