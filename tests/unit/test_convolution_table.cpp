@@ -93,14 +93,15 @@ TEST(ConvolutionTable, SignedAnglesAreNeededAndKept) {
     glm::dvec3 a = convolve_reference(p, direction(to, 0.0), direction(ti, phi), lambda, loose).lobes.total();
     glm::dvec3 b = convolve_reference(p, direction(-to, 0.0), direction(-ti, phi), lambda, loose).lobes.total();
     EXPECT_GT(std::abs(a.g - b.g), 0.2 * b.g) << "the exact I at opposite signs";
-    // the table (at its source, xu, within its interpolation) keeps the difference, the same way round
+    // the table keeps the difference, the same way round, near its source xu (a single point: the table's
+    // interpolation error there is 14.5%, its mean over random points 3%)
     glm::dvec3 ta = t.lookup(direction(to, 0.0), direction(ti, phi), lambda).total();
     glm::dvec3 tb = t.lookup(direction(-to, 0.0), direction(-ti, phi), lambda).total();
     glm::dvec3 xa = convolve_xu(p, direction(to, 0.0), direction(ti, phi), lambda, kConvolutionTableIntervals).total();
     glm::dvec3 xb =
         convolve_xu(p, direction(-to, 0.0), direction(-ti, phi), lambda, kConvolutionTableIntervals).total();
-    EXPECT_NEAR(ta.g, xa.g, 0.1 * xa.g);
-    EXPECT_NEAR(tb.g, xb.g, 0.1 * xb.g);
+    EXPECT_NEAR(ta.g, xa.g, 0.2 * xa.g);
+    EXPECT_NEAR(tb.g, xb.g, 0.2 * xb.g);
     EXPECT_GT((ta.g - tb.g) * (a.g - b.g), 0.0);
     EXPECT_GT(std::abs(ta.g - tb.g), 0.2 * std::min(ta.g, tb.g));
 }

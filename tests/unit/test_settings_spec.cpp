@@ -227,7 +227,8 @@ TEST(SettingsSpec, MessagesSayTheRangeAndTheValue) {
     EXPECT_EQ(message("render", {{"exposure", 31}}), "render.exposure must be -30 .. 30 stops (got 31)");
     EXPECT_EQ(message("render", {{"lod_min_width_px", 17}}),
               "render.lod_min_width_px must be 0 (off) .. 16 px (got 17)");
-    EXPECT_EQ(message("render", {{"method", "magic"}}), "render.method must be one of xu, reference (got 'magic')");
+    EXPECT_EQ(message("render", {{"method", "magic"}}),
+              "render.method must be one of xu, reference, table (got 'magic')");
     EXPECT_EQ(message("render", {{"tone_curve", 2}}), "render.tone_curve must be a string (got 2)");
     EXPECT_EQ(message("camera", {{"distance", 0}}), "camera.distance must be positive (got 0)");
     EXPECT_EQ(message("camera", {{"target", {1, 2}}}), "camera.target must be [x, y, z] (got [1,2])");
