@@ -130,15 +130,19 @@ int main(int argc, char** argv) {
                         covered, 100.0 * double(covered) / (double(o.width) * o.height),
                         1e6 * st.shading_wall_ms / (double(covered) * o.lights));
             if (s.method == ShadingMethod::Table) {
-                // a parameter edit rebuilds the table in the next frame's shading pass: its cost is that
-                // frame's shading time less a frame's with the table built
+                // a parameter edit rebuilds the table in the next frame's shading pass: on a 16 x 16 image
+                // that pass is the rebuild, less a pass's with the table built
+                RenderSettings tiny = s;
+                tiny.width = tiny.height = 16;
+                r.render(cam, tiny);
                 FiberParams edited;
                 edited.eta += 0.01;
                 r.set_params(edited);
-                FrameStats rebuilt = r.render(cam, s);
-                FrameStats steady = r.render(cam, s);
-                std::printf("%-12s table rebuild after a parameter edit: %.0f ms (shading %.1f ms, then %.1f ms)\n", "",
-                            rebuilt.shading_wall_ms - steady.shading_wall_ms, rebuilt.shading_wall_ms,
+                FrameStats rebuilt = r.render(cam, tiny);
+                FrameStats steady = r.render(cam, tiny);
+                std::printf("%-12s table rebuild after a parameter edit: %.0f ms (a 16x16 frame's shading %.1f ms, "
+                            "then %.1f ms)\n",
+                            "", rebuilt.shading_wall_ms - steady.shading_wall_ms, rebuilt.shading_wall_ms,
                             steady.shading_wall_ms);
                 r.set_params(FiberParams{});
             }
