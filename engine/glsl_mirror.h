@@ -17,6 +17,8 @@ float hs_table_C(int k, glm::vec2 uv);
 glm::vec4 hs_table_C4(int group, glm::vec2 uv);
 glm::vec3 hs_table_K_TT(glm::vec2 uv);
 glm::vec3 hs_table_K_TRT(glm::vec2 uv);
+// Host side of the convolution table's lookup hs_conv_table.glsl declares (approx/convolution_table.cpp).
+glm::vec3 hs_ct_fetch(int block, glm::vec3 uvw);
 
 // What the per-edit fit tables of glsl/hs_xu_fits.glsl depend on besides the node (sigma_a is the node's).
 struct XuFitKey {
@@ -43,6 +45,7 @@ using namespace glm;
 #include "hs_xu.glsl"
 #include "hs_shading.glsl"
 #include "hs_display.glsl"
+#include "hs_conv_table.glsl"
 
 // GL_LINEAR's taps on one axis of `size` texel-centred nodes, clamped to the edge.
 inline void hs_linear_taps(float u, int size, int& i0, int& i1, float& w) {

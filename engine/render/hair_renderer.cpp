@@ -476,9 +476,13 @@ void HairRenderer::set_reference_directions(const std::vector<EnvDirection>& dir
     impl_->direction_power_before = power_prefix(directions, &direction_power);
     impl_->touched_scene();
 }
+// The same values again (the editor sets them every frame) upload nothing: the fit tables and the
+// convolution table are rebuilt only for new values.
 void HairRenderer::set_params(const FiberParams& p) {
+    if (impl_->params && same_params(*impl_->params, p)) return;
     impl_->scene.fibre.set(p);
-    if (!impl_->params || !same_params(*impl_->params, p)) impl_->touched_scene();
+    impl_->scene.conv_table.set_params(p); // rebuilt on the next table frame
+    impl_->touched_scene();
     impl_->params = p;
 }
 

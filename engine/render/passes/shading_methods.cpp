@@ -4,18 +4,23 @@
 #include <algorithm>
 #include <string>
 
+#include "hs_bindings.glsl"
 #include "input_error.h"
 
 namespace hairshade {
 
-GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals) {
+GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu) {
     if (m == ShadingMethod::Reference) return reference_.get();
+    if (m == ShadingMethod::Table && !table_needs_xu) return table_.get();
+    bool table = m == ShadingMethod::Table;
     int i = std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
-    std::unique_ptr<LazyProgram>& xu = xu_[size_t(i)];
-    if (!xu)
-        xu =
-            std::make_unique<LazyProgram>(vertex_, fragment_, std::vector<std::string>{"HS_XU_M " + std::to_string(i)});
-    return xu->get();
+    std::unique_ptr<LazyProgram>& program = (table ? table_xu_ : xu_)[size_t(i)];
+    if (!program) {
+        std::vector<std::string> defines{"HS_XU_M " + std::to_string(i)};
+        if (table) defines.insert(defines.begin(), {"HS_TABLE", "HS_TABLE_XU"});
+        program = std::make_unique<LazyProgram>(vertex_, fragment_, defines);
+    }
+    return program->get();
 }
 
 void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& scene) {
@@ -27,7 +32,12 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
     for (size_t l = 0; l < split.size(); ++l) p.set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
     p.set("u_shadows", s.shadows ? 1 : 0);
     p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
-    double power = s.method == ShadingMethod::Xu ? scene.lights.light_power() : scene.lights.direction_power();
+    double power = shades_srbf_lights(s.method) ? scene.lights.light_power() : scene.lights.direction_power();
+    if (s.method == ShadingMethod::Table) {
+        scene.conv_table.ensure_built(scene.textures, scene.fibre); // a new texture after an edit: bound here
+        glActiveTexture(GLenum(GL_TEXTURE0 + HS_UNIT_CONV_TABLE));
+        glBindTexture(GL_TEXTURE_3D, scene.conv_table.get());
+    }
     p.set("u_inverse_power", power > 0.0 ? float(1.0 / power) : 0.0f);
     scene.shadows.set_uniforms(p);
 }
