@@ -34,6 +34,3 @@ target_link_libraries(hairshade_transmittance_bench PRIVATE hairshade_engine CLI
 add_executable(hairshade_conv_table_study conv_table_study.cpp)
 target_link_libraries(hairshade_conv_table_study PRIVATE hairshade_engine)
 
-# hairshade_image_error: relative L1 / RMS of a linear render against another (method against reference).
-add_executable(hairshade_image_error image_error.cpp)
-target_link_libraries(hairshade_image_error PRIVATE hairshade_engine)
