@@ -9,6 +9,9 @@
 
 layout(std140, binding = HS_BINDING_FIBER) uniform HsFiberBlock { HsFiber u_fiber; };
 uniform int u_quadrature_intervals;
+#ifndef HS_XU_M
+#define HS_XU_M u_quadrature_intervals
+#endif
 
 layout(location = 0) out vec4 o_R;
 layout(location = 1) out vec4 o_TT;
@@ -23,7 +26,7 @@ void main() {
     float lambda = hs_ct_lambda_node(node, HS_CT_LAMBDA_NODES);
     HsFiber f = u_fiber;
     f.eccentricity = 1.0; // the table is for circular fibres
-    HsLobes l = hs_xu_convolve(f, wo, xi, lambda, u_quadrature_intervals);
+    HsLobes l = hs_xu_convolve(f, wo, xi, lambda, HS_XU_M);
     float inverse = 1.0 / hs_srbf_integral(lambda);
     o_R = vec4(l.R * inverse, 0.0);
     o_TT = vec4(l.TT * inverse, 0.0);

@@ -64,14 +64,20 @@ std::vector<float> ConvolutionTableTexture::build_on_gpu(const ShadingTextures& 
                                          {GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, lobes[1].get()},
                                          {GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, lobes[2].get()}},
                                         "convolution table's build target");
-    if (!program_) program_ = std::make_unique<GlProgram>("fullscreen.vert", "conv_table_build.frag");
+    if (!program_)
+        program_ = std::make_unique<GlProgram>(
+            "fullscreen.vert", "conv_table_build.frag",
+            std::vector<std::string>{"HS_XU_M " + std::to_string(kConvolutionTableIntervals)});
     const struct {
         int unit;
         GLenum target;
         GLuint texture;
     } units[] = {{HS_UNIT_TABLE_C, GL_TEXTURE_2D_ARRAY, xu_tables.table_C.get()},
                  {HS_UNIT_TABLE_K_TT, GL_TEXTURE_2D, xu_tables.table_K_TT.get()},
-                 {HS_UNIT_TABLE_K_TRT, GL_TEXTURE_2D, xu_tables.table_K_TRT.get()}};
+                 {HS_UNIT_TABLE_K_TRT, GL_TEXTURE_2D, xu_tables.table_K_TRT.get()},
+                 {HS_UNIT_TABLE_C4, GL_TEXTURE_2D_ARRAY, xu_tables.table_C4.get()},
+                 {HS_UNIT_XU_FIT_TT, GL_TEXTURE_2D, fibre.fit_tt()},
+                 {HS_UNIT_XU_FIT_TRT, GL_TEXTURE_2D_ARRAY, fibre.fit_trt()}};
     for (const auto& u : units) {
         glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
         glBindTexture(u.target, u.texture);
@@ -79,6 +85,11 @@ std::vector<float> ConvolutionTableTexture::build_on_gpu(const ShadingTextures& 
     glBindBufferBase(GL_UNIFORM_BUFFER, HS_BINDING_FIBER, fibre.buffer());
     program_->use();
     program_->set("u_quadrature_intervals", kConvolutionTableIntervals);
+    // xu's light-independent fits (glsl/hs_xu_fits.glsl), as the shading pass sets them
+    program_->set("u_xu_fit_axes", fibre.fit_axes());
+    const std::vector<glm::vec2>& split = fibre.fit_split();
+    for (size_t l = 0; l < split.size(); ++l)
+        program_->set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
