@@ -80,7 +80,9 @@ const std::map<std::string, ActionRule>& rules() {
         {"method",
          {{},
           [](const json& a) {
-              return a["method"] == "xu" || a["method"] == "reference" ? "" : "needs \"xu\" or \"reference\"";
+              return a["method"] == "xu" || a["method"] == "table" || a["method"] == "reference"
+                         ? ""
+                         : "needs \"xu\", \"table\" or \"reference\"";
           }}},
         {"lobe",
          {{"on", "gain"},

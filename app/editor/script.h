@@ -13,7 +13,7 @@ namespace hairshade {
 //   {"pan": [dx, dy]}  window pixels;         {"frame": true}  frame the hair again
 //   {"shadows": true}                         self-shadowing on or off (waits for it)
 //   {"view": "shaded"|"R"|"TT"|"TRT"|"transmittance"|"error"}
-//   {"method": "xu"|"reference"}
+//   {"method": "xu"|"table"|"reference"}
 //   {"lobe": "R"|"TT"|"TRT", "on": false, "gain": 1.0}   ("on" and "gain" each optional)
 //   {"exposure": stops}   {"melanin": [eumelanin, pheomelanin]}
 //   {"lights": N}                             refit N SRBF lights (waits for the fit)
