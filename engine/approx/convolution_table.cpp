@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "constants.h"
+#include "approx/xu_tables.h"
 #include "glsl_mirror.h"
 #include "input_error.h"
 #include "reference/convolution.h"
@@ -16,15 +17,6 @@ namespace hairshade {
 namespace {
 
 thread_local const ConvolutionTable* bound_table = nullptr; // the table hs_ct_fetch samples
-
-// Texel-centre linear filtering on one axis with clamp-to-edge: the two indices and the second's weight.
-void linear_taps(float u, int size, int& i0, int& i1, float& w) {
-    float x = u * float(size) - 0.5f;
-    float fl = std::floor(x);
-    w = x - fl;
-    i0 = std::min(std::max(int(fl), 0), size - 1);
-    i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
-}
 
 glm::vec3 texel(const ConvolutionTable& t, int block, int x, int y, int z) {
     size_t i = ((size_t(block) * size_t(t.size.phi) + size_t(z)) * size_t(t.size.d) + size_t(y)) * size_t(t.size.h) +

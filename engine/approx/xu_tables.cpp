@@ -28,15 +28,6 @@ T lerp(const T& a, const T& b, float t) {
     return a + (b - a) * t;
 }
 
-// Texel-centre linear filtering on one axis: the two texel indices and the weight of the second.
-void linear_taps(float u, int size, int& i0, int& i1, float& w) {
-    float x = u * float(size) - 0.5f;
-    float fl = std::floor(x);
-    w = x - fl;
-    i0 = std::min(std::max(int(fl), 0), size - 1);
-    i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
-}
-
 // GL_LINEAR on an nx x ny texel grid (x fastest) with clamp-to-edge.
 template <class T>
 T bilinear(const T* data, int nx, int ny, glm::vec2 uv) {
@@ -87,6 +78,14 @@ glm::dvec3 k_direct(double eta, double theta_d, bool trt) {
 }
 
 } // namespace
+
+void linear_taps(float u, int size, int& i0, int& i1, float& w) {
+    float x = u * float(size) - 0.5f;
+    float fl = std::floor(x);
+    w = x - fl;
+    i0 = std::min(std::max(int(fl), 0), size - 1);
+    i1 = std::min(std::max(int(fl) + 1, 0), size - 1);
+}
 
 double ck_kappa_at_node(int i) {
     double t = double(i) / double(sl::HS_CK_SIGMA_SIZE - 1);

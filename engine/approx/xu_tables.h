@@ -41,6 +41,9 @@ glm::dvec3 k_trt_direct(double eta, double theta_d);
 
 // Linear filtering with texel-centred nodes and clamp-to-edge, as GL_LINEAR samples a texture.
 float sample_ck(const XuTables& t, int k, glm::vec2 uv);
+// Texel-centre linear filtering on one axis with clamp-to-edge, as GL_LINEAR does: the two texel indices
+// and the weight of the second (the CPU mirrors' lookups).
+void linear_taps(float u, int size, int& i0, int& i1, float& w);
 glm::vec3 sample_k(const std::vector<glm::vec3>& table, glm::vec2 uv);
 
 } // namespace hairshade
