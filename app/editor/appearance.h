@@ -23,7 +23,6 @@ struct Appearance {
     glm::vec3 effective_lobe_gains() const;
 };
 
-bool same_params(const FiberParams& a, const FiberParams& b);
 // Equal parameters, lobes and exposure, and the same modifier array (by identity: a stroke makes a new one).
 bool operator==(const Appearance& a, const Appearance& b);
 inline bool operator!=(const Appearance& a, const Appearance& b) { return !(a == b); }

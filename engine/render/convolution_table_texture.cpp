@@ -13,9 +13,9 @@ namespace hairshade {
 
 namespace {
 
-bool same_table_params(const FiberParams& a, const FiberParams& b) {
-    return a.eta == b.eta && a.alpha_R_deg == b.alpha_R_deg && a.beta_R_deg == b.beta_R_deg && a.sigma_a == b.sigma_a &&
-           a.w_c_deg == b.w_c_deg && a.delta_eta == b.delta_eta && a.k_G == b.k_G && a.delta_h_M == b.delta_h_M;
+bool same_table_params(FiberParams a, const FiberParams& b) {
+    a.eccentricity = b.eccentricity; // eccentric fibres are shaded by xu, not from the table
+    return same_params(a, b);
 }
 
 // The GL state the build changes, put back when it ends.

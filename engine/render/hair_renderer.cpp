@@ -440,12 +440,6 @@ bool same_lights(const std::vector<SrbfLight>& a, const std::vector<SrbfLight>& 
            });
 }
 
-bool same_params(const FiberParams& a, const FiberParams& b) {
-    return a.eta == b.eta && a.alpha_R_deg == b.alpha_R_deg && a.beta_R_deg == b.beta_R_deg && a.sigma_a == b.sigma_a &&
-           a.eccentricity == b.eccentricity && a.w_c_deg == b.w_c_deg && a.delta_eta == b.delta_eta && a.k_G == b.k_G &&
-           a.delta_h_M == b.delta_h_M;
-}
-
 template <class T>
 std::vector<double> power_prefix(const std::vector<T>& items, double (*power)(const T&)) {
     std::vector<double> before(items.size() + 1, 0.0);

@@ -82,4 +82,10 @@ void set_param(FiberParams& p, const std::string& name, const std::vector<double
     p.sigma_a = {values[0], values[1], values[2]};
 }
 
+bool same_params(const FiberParams& a, const FiberParams& b) {
+    return a.eta == b.eta && a.alpha_R_deg == b.alpha_R_deg && a.beta_R_deg == b.beta_R_deg && a.sigma_a == b.sigma_a &&
+           a.eccentricity == b.eccentricity && a.w_c_deg == b.w_c_deg && a.delta_eta == b.delta_eta && a.k_G == b.k_G &&
+           a.delta_h_M == b.delta_h_M;
+}
+
 } // namespace hairshade

@@ -42,6 +42,8 @@ std::string unknown_param_message(const std::string& name);
 
 // Throws InputError naming the first parameter that is NaN or out of its valid range.
 void validate(const FiberParams& p);
+// Every parameter equal (the renderer and the editor skip work for the same values again).
+bool same_params(const FiberParams& a, const FiberParams& b);
 
 // Sets one parameter by its DESIGN §3 name ("sigma_a" takes three values); throws InputError on an
 // unknown name or an out-of-range value.
