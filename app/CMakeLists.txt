@@ -9,6 +9,7 @@ add_executable(hairshade
   render_command.cpp
   edit_command.cpp
   editor/appearance.cpp
+  editor/band_planner.cpp
   editor/brush.cpp
   editor/editor.cpp
   editor/editor_frame.cpp

@@ -95,6 +95,7 @@ add_library(hairshade_render STATIC
   render/passes/forward_shading_pass.cpp
   render/passes/display_pass.cpp
   render/passes/picking_pass.cpp
+  render/passes/row_work_pass.cpp
 )
 target_link_libraries(hairshade_render PUBLIC hairshade_gpu hairshade_fit)
 

@@ -5,6 +5,7 @@
 #include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
+#include "hs_pixel_shades.glsl"
 
 layout(location = 0) out vec4 o_radiance;
 layout(binding = HS_UNIT_VISIBILITY_TANGENT) uniform sampler2DMS u_visibility_tangent;   // xyz tangent, w strand (-1: no hair)
@@ -27,51 +28,23 @@ vec3 hs_background(vec2 pixel) {
     return textureLod(u_environment, hs_equirect_uv(direction), 0.0).rgb;
 }
 
-const int HS_MAX_SHADES = 32; // render.samples' limit
-
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    // the distinct strands of the samples (the first u_max_shades of them), the first sample of each and
-    // how many samples each covers; then one shade each, in a loop of its own so that the pixels of a SIMD
-    // block shade together however their samples are ordered
-    int strand_of[HS_MAX_SHADES];
-    int first_sample[HS_MAX_SHADES];
-    int covered[HS_MAX_SHADES];
-    int empty = 0, pending = 0, shades = 0;
-    int last_strand = -1, last_shade = -1;
-    for (int s = 0; s < u_samples; ++s) {
-        int strand = int(texelFetch(u_visibility_tangent, pixel, s).w);
-        if (strand < 0) {
-            ++empty;
-            continue;
-        }
-        if (strand != last_strand) {
-            last_strand = strand;
-            last_shade = -1;
-            for (int k = 0; k < shades; ++k)
-                if (strand_of[k] == strand) last_shade = k; // A B A: A's shade again
-            if (last_shade < 0 && shades < u_max_shades) {
-                strand_of[shades] = strand;
-                first_sample[shades] = s;
-                covered[shades] = 0;
-                last_shade = shades++;
-            }
-        }
-        if (last_shade >= 0) ++covered[last_shade];
-        else ++pending;
-    }
+    // the distinct strands of the samples, then one shade each, in a loop of its own so that the pixels of
+    // a SIMD block shade together however their samples are ordered
+    HsPixelShades p = hs_pixel_shades(u_visibility_tangent, pixel, u_samples, u_max_shades);
     vec3 sum = vec3(0.0);
     int shaded_samples = 0;
-    for (int k = 0; k < shades; ++k) {
-        int s = first_sample[k];
+    for (int k = 0; k < p.shades; ++k) {
+        int s = p.first_sample[k];
         vec3 tangent = texelFetch(u_visibility_tangent, pixel, s).xyz;
         vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
-        int strand = strand_of[k];
-        sum += float(covered[k]) *
+        int strand = p.strand_of[k];
+        sum += float(p.covered[k]) *
                hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
-        shaded_samples += covered[k];
+        shaded_samples += p.covered[k];
     }
-    if (pending > 0) sum += float(pending) / float(shaded_samples) * sum;
-    if (empty > 0 && u_background == 1) sum += float(empty) * hs_background(gl_FragCoord.xy);
+    if (p.pending > 0) sum += float(p.pending) / float(shaded_samples) * sum;
+    if (p.empty > 0 && u_background == 1) sum += float(p.empty) * hs_background(gl_FragCoord.xy);
     o_radiance = vec4(sum / float(u_samples), 1.0);
 }

@@ -45,7 +45,10 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_hairstyles.cpp
   unit/test_layering.cpp
   unit/test_progress.cpp
+  unit/test_band_planner.cpp
+  ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
 )
+target_include_directories(hairshade_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
 
 hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_transmittance_gpu.cpp

@@ -43,6 +43,7 @@ DebugView parse_debug_view(const std::string& name) {
 Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale)
     : json_(std::move(scene_json)), base_dir_(std::move(base_dir)) {
     set_viewport_scale(viewport_scale);
+    band_planner_.guess(int(ShadingMethod::Reference), 2e-4); // a direction costs about a tenth of a light
     // on the GL thread: lights.count "auto" renders
     scene_ = build_scene(json_, base_dir_, stderr_progress("fitting SRBF lights"), light_count_by_rendering());
     for (const std::string& w : scene_.warnings) note("warning: " + w);

@@ -16,6 +16,7 @@
 
 #include "appearance.h"
 #include "background_job.h"
+#include "band_planner.h"
 #include "brush.h"
 #include "image_texture.h"
 #include "melanin.h"
@@ -236,15 +237,16 @@ private:
     void show_display(bool preview, int width, int height);
     int viewport_pixels_w(float scale) const;
     int viewport_pixels_h(float scale) const;
-    // ms a step of `items` over `pixels` pixels takes, by method and shades (measured as the steps run)
-    double step_cost_ms(const RenderSettings& s, int items, double pixels) const;
-    void learn_step_cost(const RenderSettings& s, int items, double pixels, double ms);
-    RefinementOptions options_for(const RenderSettings& s, int total_items);
+    RefinementOptions options_for(const RenderSettings& s, int total_items) const;
+    // The next step's predicted time (0 before a stage has begun): a UI frame takes no step it cannot afford.
+    double next_step_ms() const;
+    void plan_next_slice(const Stage& st); // bands of kBandBudgetMs each for the slice to come
+    static constexpr double kBandBudgetMs = kStepBudgetMs / 2;
+    BandPlanner band_planner_;
     std::deque<Stage> stages_;
     bool stage_begun_ = false;
     int stage_steps_ = 0;
     Image error_xu_; // the error view's xu image, waiting for its reference
-    std::vector<std::pair<std::pair<int, int>, double>> cost_per_item_pixel_; // (method, shades) -> ms
     std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
     bool first_frame_pending_ = false, refined_pending_ = false;
     double ui_frame_max_ms_ = 0.0;

@@ -107,6 +107,11 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
         }
         // steps until the budget of a UI frame is spent; an edit's first frame is shown at once
         for (int steps = 1; !stages_.empty(); ++steps) {
+            if (steps > 1 && steps_per_frame_ == 0 &&
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() +
+                        next_step_ms() >
+                    budget_ms)
+                break; // the next step would overrun the UI frame: it waits for the next one
             if (run_stage_step()) break;
             if (steps_per_frame_ > 0 && steps >= steps_per_frame_) break;
             if (steps_per_frame_ == 0 &&
@@ -187,11 +192,10 @@ void Editor::screenshot(const std::string& path, int width, int height, const Pr
     bool with_reference = settings.method == ShadingMethod::Reference || (view_ == DebugView::Error && !cached);
     ProgressFn shown = progress;
     if (with_reference) {
-        RenderSettings reference = settings;
-        reference.method = ShadingMethod::Reference;
-        double pixels = double(width) * double(height);
-        double ms = step_cost_ms(reference, settings_.reference_directions, pixels);
-        if (view_ == DebugView::Error) ms += step_cost_ms(settings, light_count(), pixels);
+        // the viewport's hair coverage and the cost of a shade as measured
+        double shades = double(width) * double(height) * band_planner_.shades_per_pixel();
+        double ms = band_planner_.ms_per_shade(int(ShadingMethod::Reference)) * settings_.reference_directions * shades;
+        if (view_ == DebugView::Error) ms += band_planner_.ms_per_shade(int(settings.method)) * light_count() * shades;
         char what[160];
         std::snprintf(what, sizeof what, "screenshot %dx%d with the reference (%d directions): about %.0f s", width,
                       height, settings_.reference_directions, ms / 1000.0);

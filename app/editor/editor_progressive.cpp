@@ -39,49 +39,22 @@ int Editor::viewport_pixels_h(float scale) const {
     return std::max(1, int(std::lround(float(viewport_.height) * scale)));
 }
 
-double Editor::step_cost_ms(const RenderSettings& s, int items, double pixels) const {
-    int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
-    double per = -1.0, per_one_shade = -1.0;
-    for (const auto& [key, ms] : cost_per_item_pixel_) {
-        if (key.first == int(s.method) && key.second == shades) per = ms;
-        if (key.first == int(s.method) && key.second == 1) per_one_shade = ms;
-    }
-    if (per < 0.0 && per_one_shade >= 0.0) per = per_one_shade * double(shades); // an estimate until measured
-    if (per < 0.0) per = slices_lights(s) ? 2e-3 : 2e-4; // llvmpipe's order of magnitude before any measure
-    return per * double(items) * pixels;
-}
-
-void Editor::learn_step_cost(const RenderSettings& s, int items, double pixels, double ms) {
-    if (items < 1 || pixels < 1.0) return;
-    int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
-    double per = ms / (double(items) * pixels);
-    for (auto& [key, v] : cost_per_item_pixel_)
-        if (key.first == int(s.method) && key.second == shades) {
-            // steady, yet quick to follow an edit of m or the hair; one slow step (a shader compiled at its
-            // first draw, the machine busy for a moment) at most doubles it
-            v = std::min(2.0 * v, 0.5 * v + 0.5 * per);
-            return;
-        }
-    cost_per_item_pixel_.push_back({{int(s.method), shades}, per});
-}
-
 // The one-shot frame's slices of the lights (the reference: directions), so that the refined frame is
 // render()'s bit for bit, unless a slice over the image would take longer than kFirstSliceMs (then fewer
-// items a slice: the same image within float summation order), over bands small enough for the step budget.
-RefinementOptions Editor::options_for(const RenderSettings& s, int total_items) {
+// items a slice: the same image within float summation order). The bands follow from the measured cost
+// (plan_next_slice).
+RefinementOptions Editor::options_for(const RenderSettings& s, int total_items) const {
     RefinementOptions o;
     int shades = std::clamp(s.max_shades, 1, std::max(1, s.samples));
     int chunk =
         s.pass_items > 0 ? s.pass_items : loop_budget_items(s.method, s.quadrature_intervals, shades, s.shadows);
     if (!slices_lights(s)) chunk = std::min(chunk, std::max(1, s.reference_chunk));
     chunk = std::clamp(chunk, 1, std::max(1, total_items));
-    double slice_ms = step_cost_ms(s, chunk, double(s.width) * double(s.height));
+    double slice_ms = band_planner_.predict_slice(chunk);
     o.items_per_step = 0;           // render()'s
     if (slice_ms > kFirstSliceMs) { // smaller slices: the first refined image comes sooner
         o.items_per_step = std::max(1, int(double(chunk) * kFirstSliceMs / slice_ms));
-        slice_ms *= double(o.items_per_step) / double(chunk);
     }
-    o.bands = std::clamp(int(std::ceil(slice_ms / kStepBudgetMs)), 1, std::max(1, s.height / 4));
     return o;
 }
 
@@ -133,20 +106,32 @@ void Editor::plan_stages() {
 void Editor::begin_stage(Stage& st) {
     RenderSettings& s = st.settings;
     int total = int(slices_lights(s) ? renderer_.light_count() : renderer_.direction_count());
+    auto t0 = std::chrono::steady_clock::now();
+    // begun once for the visibility and its work per row, again (the visibility kept) when the cost as
+    // measured asks for other slices
+    RefinementOptions first;
+    first.items_per_step = st.kind == StageKind::Preview ? 1 : 0;
+    renderer_.begin_refinement(camera_, s, forced_options_ && st.kind != StageKind::Preview ? *forced_options_ : first);
+    band_planner_.begin(int(s.method), s.width, renderer_.refinement_row_shades());
     if (st.kind == StageKind::Preview) {
         // as many of the brightest lights as the budget allows, over one band
-        double one = step_cost_ms(s, 1, double(s.width) * double(s.height));
-        int items = std::clamp(int(kPreviewBudgetMs / std::max(one, 1e-6)), 1, std::max(1, total));
-        st.options.items_per_step = items;
+        double one = std::max(band_planner_.predict_slice(1), 1e-6);
+        st.options.items_per_step = std::clamp(int(kPreviewBudgetMs / one), 1, std::max(1, total));
         st.options.bands = 1;
     } else {
         st.options = forced_options_ ? *forced_options_ : options_for(s, total);
     }
-    auto t0 = std::chrono::steady_clock::now();
-    renderer_.begin_refinement(camera_, s, st.options);
+    const RefinementState& rs = renderer_.refinement();
+    int wanted = st.options.items_per_step > 0 ? std::min(st.options.items_per_step, rs.item_count) : 0;
+    bool again = rs.active && wanted > 0 && wanted != rs.items_per_step;
+    if (!again && rs.active && wanted == 0 && st.kind == StageKind::Preview) again = true;
+    if (again && !(forced_options_ && st.kind != StageKind::Preview))
+        renderer_.begin_refinement(camera_, s, st.options);
+    if (st.kind != StageKind::Preview && !forced_options_) plan_next_slice(st);
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
-        std::fprintf(stderr, "begin: stage %d %dx%d, %d items a step, %d bands: %.1f ms\n", int(st.kind), s.width,
-                     s.height, renderer_.refinement().items_per_step, st.options.bands, ms_since(t0));
+        std::fprintf(stderr, "begin: stage %d %dx%d, %d items a step, %d bands: %.1f ms (%.2g ms a shade)\n",
+                     int(st.kind), s.width, s.height, renderer_.refinement().items_per_step,
+                     int(renderer_.pending_band_starts().size()) - 1, ms_since(t0), band_planner_.ms_per_shade());
     stage_begun_ = true;
     stage_steps_ = 0;
 }
@@ -195,23 +180,25 @@ bool Editor::run_stage_step() {
     Stage& st = stages_.front();
     if (!stage_begun_) begin_stage(st);
     const RefinementState& rs = renderer_.refinement();
+    double predicted = next_step_ms();
     auto t0 = std::chrono::steady_clock::now();
-    int band_rows = std::max(1, st.settings.height / std::max(1, rs.bands));
-    int slice_first = (rs.steps_done / std::max(1, rs.bands)) * rs.items_per_step;
-    int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
     bool shown = renderer_.refine(1);
     double step_ms = ms_since(t0);
-    learn_step_cost(st.settings, items, double(band_rows) * double(st.settings.width), step_ms);
+    // the step just done (the renderer took the planned bands at the slice's start)
+    int done = std::max(0, rs.steps_done - 1), bands = std::max(1, rs.bands);
+    int band = done % bands, slice_first = (done / bands) * rs.items_per_step;
+    int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
+    int row_begin = rs.band_starts.empty() ? 0 : rs.band_starts[size_t(band)];
+    int row_end = rs.band_starts.empty() ? st.settings.height : rs.band_starts[size_t(band) + 1];
+    band_planner_.learn(row_begin, row_end, items, step_ms);
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
-        std::fprintf(stderr, "step: stage %d %dx%d, %d items x %d rows: %.1f ms%s\n", int(st.kind), st.settings.width,
-                     st.settings.height, items, band_rows, step_ms, shown ? " (shown)" : "");
+        std::fprintf(stderr, "step: stage %d %dx%d, %d items x rows %d-%d: %.1f ms (predicted %.1f)%s\n", int(st.kind),
+                     st.settings.width, st.settings.height, items, row_begin, row_end, step_ms, predicted,
+                     shown ? " (shown)" : "");
     ++stage_steps_;
     bool last = !rs.active || (st.max_steps > 0 && stage_steps_ >= st.max_steps);
-    if (!last && st.kind != StageKind::Preview && !forced_options_) { // bands for the cost as measured now
-        double slice_ms = step_cost_ms(st.settings, rs.items_per_step, double(st.settings.width) * st.settings.height);
-        int bands = std::clamp(int(std::ceil(slice_ms / kStepBudgetMs)), 1, std::max(1, st.settings.height / 4));
-        if (bands != rs.bands) renderer_.set_refinement_bands(bands);
-    }
+    if (!last && st.kind != StageKind::Preview && !forced_options_ && rs.steps_done % bands == 0)
+        plan_next_slice(st); // bands for the cost as measured now
     bool shows = st.kind == StageKind::Preview || st.kind == StageKind::Frame;
     if (shown && shows) {
         show_display(st.kind == StageKind::Preview, st.settings.width, st.settings.height);
@@ -225,6 +212,27 @@ bool Editor::run_stage_step() {
         finish_stage();
     }
     return first_frame_pending_;
+}
+
+void Editor::plan_next_slice(const Stage& st) {
+    const RefinementState& rs = renderer_.refinement();
+    if (!rs.active || band_planner_.height() != st.settings.height) return;
+    int slice_first = (rs.steps_done / std::max(1, rs.bands)) * rs.items_per_step;
+    int items = std::max(1, std::min(rs.items_per_step, rs.item_count - slice_first));
+    renderer_.set_refinement_band_starts(band_planner_.plan(items, kBandBudgetMs));
+}
+
+double Editor::next_step_ms() const {
+    if (stages_.empty() || !stage_begun_) return 0.0;
+    const RefinementState& rs = renderer_.refinement();
+    if (!rs.active) return 0.0;
+    int bands = std::max(1, rs.bands), band = rs.steps_done % bands;
+    int slice_first = (rs.steps_done / bands) * rs.items_per_step;
+    int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
+    const std::vector<int>& starts =
+        band == 0 && !renderer_.pending_band_starts().empty() ? renderer_.pending_band_starts() : rs.band_starts;
+    if (size_t(band) + 1 >= starts.size()) return 0.0;
+    return band_planner_.predict(starts[size_t(band)], starts[size_t(band) + 1], items);
 }
 
 bool Editor::cancel_refinement() {

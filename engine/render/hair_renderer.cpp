@@ -24,6 +24,7 @@
 #include "render/passes/display_pass.h"
 #include "render/passes/forward_shading_pass.h"
 #include "render/passes/picking_pass.h"
+#include "render/passes/row_work_pass.h"
 #include "render/passes/visibility_pass.h"
 
 namespace hairshade {
@@ -74,6 +75,8 @@ struct TargetSet {
     std::optional<VisibilityKey> visibility;
     std::optional<std::pair<uint64_t, RenderSettings>> shaded; // scene version, settings
     uint64_t last_used = 0;
+    std::vector<uint32_t> row_shades; // of the visibility above, at row_shades_max shades a pixel; empty: to count
+    int row_shades_max = 0;
 };
 
 template <class T>
@@ -120,6 +123,7 @@ struct HairRenderer::Impl {
     ForwardShadingPass forward_shading;
     DisplayPass display;
     PickingPass picking;
+    RowWorkPass row_work;
 
     // A progressive frame in flight: copies of what its FrameContext refers to.
     struct Refinement {
@@ -134,17 +138,17 @@ struct HairRenderer::Impl {
     };
     std::optional<Refinement> refinement;
     RefinementState refinement_state;
-    int pending_bands = 0; // set_refinement_bands, from the next slice
+    std::vector<int> pending_band_starts; // set_refinement_bands(_starts), from the next slice
 
     void end_refinement() {
-        pending_bands = 0;
+        pending_band_starts.clear();
         if (refinement && refinement_state.active) current->shaded.reset(); // a partial image
         refinement.reset();
         refinement_state.active = false;
     }
 
     // The warm-ups done: llvmpipe compiles a shader variant at its first draw.
-    std::set<std::tuple<int, int, int, int, int, bool>> warmed;
+    std::set<std::tuple<int, int, int, int, int, bool>> warmed, warmed_steps; // render()'s, the refinements'
     FrameStats render(const Camera& cam, const RenderSettings& s, const ProgressFn& progress) {
         end_refinement();
         std::tuple<int, int, int, int, int, bool> key{s.width,       s.height,    s.samples,
@@ -166,6 +170,7 @@ struct HairRenderer::Impl {
         if (t.width != s.width || t.height != s.height || t.samples != samples || !t.msaa_fbo) {
             pick->visibility.reset();
             pick->shaded.reset();
+            pick->row_shades.clear();
         }
         t.ensure(s.width, s.height, samples);
         pick->last_used = ++use_clock;
@@ -204,6 +209,7 @@ struct HairRenderer::Impl {
         if (t.visibility && *t.visibility == k) return;
         t.visibility.reset();
         t.shaded.reset();
+        t.row_shades.clear();
         visibility.run(f, t.targets);
         f.stats.visibility_ran = true;
         if (!f.warming) t.visibility = k, ++visibility_runs;
@@ -334,6 +340,19 @@ struct HairRenderer::Impl {
         if (o.items_per_step > 0) r.plan.chunk = std::min(r.plan.chunk, o.items_per_step);
         r.slices = std::max(1, (r.plan.total + r.plan.chunk - 1) / r.plan.chunk);
         r.stats.shading_passes = r.slices;
+        // llvmpipe compiles a shader variant at its first draw (seconds on a busy machine), and the slices
+        // after the first blend, another variant: both drawn once now over the first band's rows, which the
+        // first slice overwrites, so that no step of the frame compiles
+        std::tuple<int, int, int, int, int, bool> key{s.width,       s.height,    s.samples,
+                                                      int(s.method), int(s.path), s.depth_prepass};
+        if (!warmed_steps.count(key) && r.plan.total > 0) {
+            f.timed = false;
+            int rows = std::min(s.height, kBandRows);
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, false, 0, rows);
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, true, 0, rows);
+            glFinish();
+            warmed_steps.insert(key);
+        }
         r.stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         t.shaded.reset();
         refinement_state = RefinementState{};
@@ -342,6 +361,7 @@ struct HairRenderer::Impl {
         refinement_state.item_count = r.plan.total;
         refinement_state.items_per_step = r.plan.chunk;
         refinement_state.bands = r.options.bands;
+        refinement_state.band_starts = equal_band_starts(r.options.bands, s.height);
         refinement_state.lights = r.plan.lights;
         refinement = std::move(r);
         return refinement_state.step_count;
@@ -349,10 +369,14 @@ struct HairRenderer::Impl {
 
     // Bands start at multiples of kBandRows (software rasterisers shade blocks of 4 x 4 pixels: a band
     // that cut through them would shade some pixels twice, masked); the last ends at the image's top.
-    static constexpr int kBandRows = 4;
-    static int band_row(int band, int bands, int height) {
+    static constexpr int kBandRows = HairRenderer::kRefinementBandRows;
+    static std::vector<int> equal_band_starts(int bands, int height) {
         int units = (height + kBandRows - 1) / kBandRows;
-        return std::min(height, kBandRows * int(int64_t(units) * band / bands));
+        bands = std::clamp(bands, 1, std::max(1, units));
+        std::vector<int> starts(size_t(bands) + 1);
+        for (int b = 0; b <= bands; ++b)
+            starts[size_t(b)] = std::min(height, kBandRows * int(int64_t(units) * b / bands));
+        return starts;
     }
 
     double power_before(int items) const {
@@ -374,20 +398,21 @@ struct HairRenderer::Impl {
         reset_state(r.settings);
         scene.bind(t.targets);
         RefinementState& st = refinement_state;
-        int bands = r.options.bands, height = t.targets.height;
+        int bands = r.options.bands;
         bool slice_completed = false;
         for (int i = 0; i < steps && st.steps_done < st.step_count; ++i) {
-            if (pending_bands > 0 && st.steps_done % bands == 0) { // at a slice's start
+            if (!pending_band_starts.empty() && st.steps_done % bands == 0) { // at a slice's start
                 int slices_done = st.steps_done / bands;
-                r.options.bands = bands = std::min(pending_bands, std::max(1, (height + kBandRows - 1) / kBandRows));
+                st.band_starts = std::move(pending_band_starts);
+                pending_band_starts.clear();
+                r.options.bands = bands = int(st.band_starts.size()) - 1;
                 st.steps_done = slices_done * bands;
                 st.step_count = r.slices * bands;
                 st.bands = bands;
-                pending_bands = 0;
             }
             int slice = st.steps_done / bands, band = st.steps_done % bands;
             int first = slice * r.plan.chunk, count = std::max(0, std::min(r.plan.chunk, r.plan.total - first));
-            int row_begin = band_row(band, bands, height), row_end = band_row(band + 1, bands, height);
+            int row_begin = st.band_starts[size_t(band)], row_end = st.band_starts[size_t(band) + 1];
             deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end);
             ++st.steps_done;
             if (band == bands - 1) {
@@ -503,8 +528,34 @@ bool HairRenderer::only_display(const Camera& camera, const RenderSettings& sett
     return impl_->only_display(camera, settings);
 }
 void HairRenderer::set_refinement_bands(int bands) {
-    if (impl_->refinement && impl_->refinement_state.active && bands >= 1) impl_->pending_bands = bands;
+    if (impl_->refinement && impl_->refinement_state.active && bands >= 1)
+        impl_->pending_band_starts = Impl::equal_band_starts(bands, impl_->refinement->settings.height);
 }
+void HairRenderer::set_refinement_band_starts(const std::vector<int>& starts) {
+    if (!impl_->refinement || !impl_->refinement_state.active) return;
+    int height = impl_->refinement->settings.height;
+    bool valid = starts.size() >= 2 && starts.front() == 0 && starts.back() == height;
+    for (size_t b = 1; valid && b < starts.size(); ++b)
+        valid = starts[b] > starts[b - 1] && (b + 1 == starts.size() || starts[b] % kRefinementBandRows == 0);
+    if (!valid)
+        throw std::invalid_argument("refinement bands must start at row 0, end at the image's height (" +
+                                    std::to_string(height) + "), ascend, and start at multiples of " +
+                                    std::to_string(kRefinementBandRows) + " rows");
+    impl_->pending_band_starts = starts;
+}
+const std::vector<uint32_t>& HairRenderer::refinement_row_shades() {
+    static const std::vector<uint32_t> none;
+    Impl& m = *impl_;
+    if (!m.refinement || !m.refinement_state.active) return none;
+    TargetSet& t = *m.current;
+    int shades = std::clamp(m.refinement->settings.max_shades, 1, std::max(1, t.targets.samples));
+    if (t.row_shades.empty() || t.row_shades_max != shades) {
+        t.row_shades = m.row_work.shades_per_row(t.targets, m.scene.hair.vertex_array(), shades);
+        t.row_shades_max = shades;
+    }
+    return t.row_shades;
+}
+const std::vector<int>& HairRenderer::pending_band_starts() const { return impl_->pending_band_starts; }
 const RefinementState& HairRenderer::refinement() const { return impl_->refinement_state; }
 FrameStats HairRenderer::refinement_stats() const {
     return impl_->refinement ? impl_->refinement->stats : FrameStats{};

@@ -60,10 +60,11 @@ struct RefinementState {
     int steps_done = 0, step_count = 0;
     int items_done = 0; // items shaded over the whole image (lights 24 of 40)
     int item_count = 0;
-    int items_per_step = 0;    // lights (directions) a step shades
-    int bands = 1;             // the steps of a slice
-    bool lights = true;        // the items are lights (false: the reference's directions)
-    double power_shaded = 0.0; // the fraction of the items' luminance power in the image so far, 0 .. 1
+    int items_per_step = 0;       // lights (directions) a step shades
+    int bands = 1;                // the steps of a slice
+    std::vector<int> band_starts; // the slice's bands: band b covers rows [band_starts[b], band_starts[b + 1])
+    bool lights = true;           // the items are lights (false: the reference's directions)
+    double power_shaded = 0.0;    // the fraction of the items' luminance power in the image so far, 0 .. 1
 };
 
 // The order a progressive frame wants: the brightest first (luminance x SRBF integral; for directions their
@@ -122,6 +123,17 @@ public:
     // Another number of bands from the next slice on (the steps' cost as measured); the steps done and
     // their count follow. Ignored without a refinement.
     void set_refinement_bands(int bands);
+    // Bands of any heights from the next slice on: rows [starts[b], starts[b + 1]), starts[0] = 0, the last
+    // the image's height, ascending, the others multiples of kRefinementBandRows (std::invalid_argument
+    // otherwise). Ignored without a refinement.
+    void set_refinement_band_starts(const std::vector<int>& starts);
+    static constexpr int kRefinementBandRows = 4; // software rasterisers shade blocks of 4 x 4 pixels
+    // The progressive frame's work per image row, bottom row first (the bands' rows): the shades the
+    // deferred pass gives its pixels (distinct front strands, at most max_shades a pixel), counted by a
+    // pass over the visibility target (a few ms) once per visibility; empty without a refinement.
+    const std::vector<uint32_t>& refinement_row_shades();
+    // The band starts the next slice takes (set_refinement_band*), empty when it keeps the current ones.
+    const std::vector<int>& pending_band_starts() const;
     const RefinementState& refinement() const;
     FrameStats refinement_stats() const; // the progressive frame's stats (shading and wall time summed)
 

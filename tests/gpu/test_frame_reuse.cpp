@@ -212,6 +212,51 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     brighter.exposure = 0.5f;
     EXPECT_FALSE(r.render(state_.camera, brighter).shading_ran);
 
+    // bands of any heights, changed between slices: the same image within summation order
+    edit_and_undo();
+    steps = r.begin_refinement(state_.camera, state_.settings, o);
+    int height = state_.settings.height;
+    EXPECT_THROW(r.set_refinement_band_starts({0, 6, height}), std::invalid_argument) << "not a multiple of 4";
+    EXPECT_THROW(r.set_refinement_band_starts({0, 8, 8, height}), std::invalid_argument) << "not ascending";
+    EXPECT_THROW(r.set_refinement_band_starts({0, 8}), std::invalid_argument) << "short of the height";
+    r.set_refinement_band_starts({0, 4, 20, height});
+    r.refine();
+    EXPECT_EQ(r.refinement().bands, 3);
+    EXPECT_EQ(r.refinement().band_starts, (std::vector<int>{0, 4, 20, height}));
+    r.refine(2); // the first slice done
+    r.set_refinement_band_starts({0, height});
+    r.refine();
+    EXPECT_EQ(r.refinement().bands, 1);
+    EXPECT_EQ(r.refinement().steps_done, 2) << "the next slice's step, counted in its bands";
+    while (r.refinement().active) r.refine();
+    expect_within_summation_order(r.read_linear(), one_shot, "xu, bands of 4, 16 and the rest, then one");
+
+    // the work per row: the pixels' shades (distinct front strands, at most max_shades), nothing where no
+    // hair is, and the sum no more than samples x pixels
+    edit_and_undo();
+    r.begin_refinement(state_.camera, state_.settings, o);
+    std::vector<uint32_t> rows = r.refinement_row_shades();
+    ASSERT_EQ(rows.size(), size_t(height));
+    uint64_t total = 0;
+    int empty_rows = 0;
+    for (uint32_t n : rows) total += n, empty_rows += n == 0 ? 1 : 0;
+    int shades = std::clamp(state_.settings.max_shades, 1, state_.settings.samples);
+    EXPECT_GT(total, 0u);
+    EXPECT_LE(total, uint64_t(shades) * uint64_t(state_.settings.width) * uint64_t(height));
+    EXPECT_GT(empty_rows, 0) << "the hair does not fill the frame's height";
+    // the hair's rows from the linear image: a row with hair in it has shades
+    RenderSettings no_background = state_.settings;
+    no_background.background = false;
+    r.render(state_.camera, no_background);
+    Image hair_only = r.read_linear();
+    for (int y = 0; y < height; ++y) {
+        bool hair = false;
+        for (int x = 0; x < hair_only.width; ++x) hair = hair || hair_only.at(x, height - 1 - y, 0) > 0.0f;
+        if (hair) {
+            EXPECT_GT(rows[size_t(y)], 0u) << "row " << y << " (bottom-up) shows hair";
+        }
+    }
+
     // the reference: directions
     auto radiance = [&](const glm::vec3& w) { return srbf_radiance(state_.lights, w); };
     std::vector<EnvDirection> dirs = cube_directions(radiance, 384);
