@@ -54,6 +54,7 @@ struct FrameReport {
     double refined_ms = -1.0;
     double ui_frame_max_ms = 0.0; // the longest UI frame (loop iteration) of the last refinement
     int refine_frames = 0;        // the UI frames (panel drawn, input taken) it took
+    int table_parts = 0;          // the parts its convolution table was built in (method table; 0: not rebuilt)
     double frame_ms() const { return stats.gpu_timed ? stats.gpu_ms : stats.wall_ms; }
 };
 
@@ -221,7 +222,8 @@ private:
     // ---- progressive frames (editor_progressive.cpp)
     // One refinement of the renderer: the coarse first frame, the frame itself, or the error view's xu and
     // reference images (coarse, then at full size).
-    enum class StageKind { Preview, Frame, ErrorXu, ErrorReference };
+    // TableBuild: method table's convolution table, built in parts after an edit (its preview is xu's).
+    enum class StageKind { Preview, Frame, ErrorXu, ErrorReference, TableBuild };
     struct Stage {
         StageKind kind = StageKind::Frame;
         RenderSettings settings;
@@ -242,6 +244,10 @@ private:
     double next_step_ms() const;
     void plan_next_slice(const Stage& st); // bands of kBandBudgetMs each for the slice to come
     static constexpr double kBandBudgetMs = kStepBudgetMs / 2;
+    bool run_table_build_step(); // a part of the table's build, of about kBandBudgetMs
+    double table_ms_per_row_ = 0.4 * 2.0;
+    int table_parts_ =
+        0; // of the refinement in flight // measured as the parts run (llvmpipe at 2 threads: about 0.4 ms)
     BandPlanner band_planner_;
     std::deque<Stage> stages_;
     bool stage_begun_ = false;

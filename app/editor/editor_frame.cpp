@@ -172,6 +172,7 @@ void Editor::frame_shown(std::chrono::steady_clock::time_point when) {
         report_.refined_ms = ms(*unrefined_edit_);
         report_.ui_frame_max_ms = ui_frame_max_ms_;
         report_.refine_frames = refine_ui_frames_;
+        report_.table_parts = table_parts_;
         unrefined_edit_.reset();
     }
     refined_pending_ = false;

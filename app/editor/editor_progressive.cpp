@@ -68,6 +68,7 @@ void Editor::plan_stages() {
     stage_begun_ = false;
     ui_frame_max_ms_ = 0.0;
     refine_ui_frames_ = 0;
+    table_parts_ = 0;
     int w = viewport_pixels_w(viewport_scale_), h = viewport_pixels_h(viewport_scale_);
     // the first frame: about kPreviewPixels pixels, a fixed size (another size would need its own
     // visibility pass, which costs more than the shading it saves)
@@ -99,7 +100,11 @@ void Editor::plan_stages() {
         stages_.push_back(stage_of(StageKind::Frame, full, false));
         return;
     }
-    if (pw < w || ph < h || preview_) stages_.push_back(stage_of(StageKind::Preview, coarse, true, 1));
+    // method table after a parameter edit: xu's first frame while the table is built in parts
+    bool table_build = full.method == ShadingMethod::Table && renderer_.table_stale();
+    if (table_build) coarse.method = ShadingMethod::Xu;
+    if (pw < w || ph < h || preview_ || table_build) stages_.push_back(stage_of(StageKind::Preview, coarse, true, 1));
+    if (!preview_ && table_build) stages_.push_back(stage_of(StageKind::TableBuild, full, false));
     if (!preview_) stages_.push_back(stage_of(StageKind::Frame, full, false));
 }
 
@@ -176,8 +181,27 @@ void Editor::finish_stage() {
 }
 
 // One step of the first stage. True when the first frame of an edit is ready: the caller swaps it at once.
+bool Editor::run_table_build_step() {
+    auto t0 = std::chrono::steady_clock::now();
+    int rows = std::max(1, int(kBandBudgetMs / std::max(table_ms_per_row_, 1e-3)));
+    int before = renderer_.table_build_rows_done();
+    bool built = renderer_.build_table_some(rows);
+    ++table_parts_;
+    double ms = ms_since(t0);
+    int drawn = built ? HairRenderer::table_build_rows() - before : renderer_.table_build_rows_done() - before;
+    if (!built && drawn > 0) table_ms_per_row_ = 0.5 * table_ms_per_row_ + 0.5 * ms / double(drawn);
+    if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+        std::fprintf(stderr, "table build: %d rows: %.1f ms%s\n", drawn, ms, built ? " (built)" : "");
+    if (built) {
+        stages_.pop_front();
+        stage_begun_ = false;
+    }
+    return false;
+}
+
 bool Editor::run_stage_step() {
     Stage& st = stages_.front();
+    if (st.kind == StageKind::TableBuild) return run_table_build_step();
     if (!stage_begun_) begin_stage(st);
     const RefinementState& rs = renderer_.refinement();
     double predicted = next_step_ms();
@@ -223,7 +247,9 @@ void Editor::plan_next_slice(const Stage& st) {
 }
 
 double Editor::next_step_ms() const {
-    if (stages_.empty() || !stage_begun_) return 0.0;
+    if (stages_.empty()) return 0.0;
+    if (stages_.front().kind == StageKind::TableBuild) return kBandBudgetMs;
+    if (!stage_begun_) return 0.0;
     const RefinementState& rs = renderer_.refinement();
     if (!rs.active) return 0.0;
     int bands = std::max(1, rs.bands), band = rs.steps_done % bands;
@@ -262,6 +288,18 @@ RefinementLine Editor::refinement_line() const {
     l.total = int(lights ? renderer_.light_count() : renderer_.direction_count());
     l.done = stage_begun_ ? rs.items_done : 0;
     std::string items = lights ? "lights" : "directions";
+    if (st.kind == StageKind::TableBuild) {
+        l.what = "building the table: rows";
+        l.total = HairRenderer::table_build_rows();
+        l.done = renderer_.table_build_rows_done();
+        return l;
+    }
+    if (st.kind == StageKind::TableBuild) {
+        l.what = "building the table: rows";
+        l.total = HairRenderer::table_build_rows();
+        l.done = renderer_.table_build_rows_done();
+        return l;
+    }
     if (st.kind == StageKind::ErrorXu)
         l.what = "error view: xu " + items;
     else if (st.kind == StageKind::ErrorReference)

@@ -20,20 +20,24 @@ bool same_table_params(FiberParams a, const FiberParams& b) {
 
 // The GL state the build changes, put back when it ends.
 struct SavedState {
-    GLint draw_fb = 0, read_fb = 0, program = 0, viewport[4] = {0, 0, 0, 0};
+    GLint draw_fb = 0, read_fb = 0, program = 0, viewport[4] = {0, 0, 0, 0}, scissor_box[4] = {0, 0, 0, 0};
     GLboolean blend = GL_FALSE, scissor = GL_FALSE, depth = GL_FALSE;
     SavedState() {
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw_fb);
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read_fb);
         glGetIntegerv(GL_CURRENT_PROGRAM, &program);
         glGetIntegerv(GL_VIEWPORT, viewport);
+        glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
         blend = glIsEnabled(GL_BLEND), scissor = glIsEnabled(GL_SCISSOR_TEST), depth = glIsEnabled(GL_DEPTH_TEST);
     }
     ~SavedState() {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_fb));
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_fb));
-        glUseProgram(GLuint(program));
+        // what was bound may have been deleted meanwhile (a program deleted while in use lives until it is
+        // unbound): 0 then
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_fb && glIsFramebuffer(GLuint(draw_fb)) ? GLuint(draw_fb) : 0);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fb && glIsFramebuffer(GLuint(read_fb)) ? GLuint(read_fb) : 0);
+        glUseProgram(program && glIsProgram(GLuint(program)) ? GLuint(program) : 0);
         glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
         (blend ? glEnable : glDisable)(GL_BLEND);
         (scissor ? glEnable : glDisable)(GL_SCISSOR_TEST);
         (depth ? glEnable : glDisable)(GL_DEPTH_TEST);
@@ -43,27 +47,33 @@ struct SavedState {
 } // namespace
 
 void ConvolutionTableTexture::set_params(const FiberParams& p) {
-    if (!same_table_params(p, params_)) stale_ = true;
+    if (!same_table_params(p, params_)) stale_ = true, rows_done_ = 0, parts_ms_ = 0.0;
     params_ = p;
 }
 
 void ConvolutionTableTexture::set_build(TableBuild b) {
-    if (b != build_) stale_ = true;
+    if (b != build_) stale_ = true, rows_done_ = 0, parts_ms_ = 0.0;
     build_ = b;
 }
 
-std::vector<float> ConvolutionTableTexture::build_on_gpu(const ShadingTextures& xu_tables,
-                                                         const FibreBlock& fibre) const {
+int ConvolutionTableTexture::build_rows_total() {
+    const ConvolutionTableSize s = shader_convolution_table_size();
+    return s.d * s.nodes;
+}
+
+void ConvolutionTableTexture::draw_rows(const ShadingTextures& xu_tables, const FibreBlock& fibre, int row_begin,
+                                        int row_end) const {
     const ConvolutionTableSize s = shader_convolution_table_size();
     const int width = s.h * s.phi, height = s.d * s.nodes;
     SavedState saved;
-    GlTexture lobes[3] = {render_target_texture(GL_RGBA32F, width, height),
-                          render_target_texture(GL_RGBA32F, width, height),
-                          render_target_texture(GL_RGBA32F, width, height)};
-    GlFramebuffer fb = make_framebuffer({{GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, lobes[0].get()},
-                                         {GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, lobes[1].get()},
-                                         {GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, lobes[2].get()}},
-                                        "convolution table's build target");
+    if (!build_fb_) {
+        for (GlTexture& t : lobes_) t = render_target_texture(GL_RGBA32F, width, height);
+        build_fb_ = make_framebuffer({{GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, lobes_[0].get()},
+                                      {GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, lobes_[1].get()},
+                                      {GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, lobes_[2].get()}},
+                                     "convolution table's build target");
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, build_fb_.get());
     if (!program_)
         program_ = std::make_unique<GlProgram>(
             "fullscreen.vert", "conv_table_build.frag",
@@ -92,12 +102,24 @@ std::vector<float> ConvolutionTableTexture::build_on_gpu(const ShadingTextures& 
         program_->set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, row_begin, width, row_end - row_begin);
+    if (!empty_vao_) empty_vao_ = GlVertexArray(gl_create_vertex_array());
+    GLint vao = 0;
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+    glBindVertexArray(empty_vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(GLuint(vao));
+}
+
+std::vector<float> ConvolutionTableTexture::read_build_target() const {
+    const ConvolutionTableSize s = shader_convolution_table_size();
+    const int width = s.h * s.phi, height = s.d * s.nodes;
+    SavedState saved;
     // the three targets back, into the table's layout (x fastest, then y, then z = block x phi + k)
     std::vector<float> rgba(size_t(width) * size_t(height) * 4), texels(s.texels() * 3);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.get());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, build_fb_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     for (int lobe = 0; lobe < 3; ++lobe) {
         glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + lobe));
@@ -116,18 +138,40 @@ std::vector<float> ConvolutionTableTexture::build_on_gpu(const ShadingTextures& 
     return texels;
 }
 
-void ConvolutionTableTexture::ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const {
-    if (!stale_ && texture_.get() != 0) return;
-    auto t0 = std::chrono::steady_clock::now();
+void ConvolutionTableTexture::upload(const std::vector<float>& texels) const {
     const ConvolutionTableSize s = shader_convolution_table_size();
-    std::vector<float> texels =
-        build_ == TableBuild::Gpu
-            ? build_on_gpu(xu_tables, fibre)
-            : build_convolution_table(params_, ConvolutionTableSource::Xu, s, kConvolutionTableIntervals).texels;
     texture_ = texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, texels.data()});
     stale_ = false;
+    rows_done_ = 0;
     ++builds_;
-    build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, int rows) const {
+    if (!stale()) return true;
+    auto t0 = std::chrono::steady_clock::now();
+    if (build_ == TableBuild::Cpu) {
+        upload(build_convolution_table(params_, ConvolutionTableSource::Xu, shader_convolution_table_size(),
+                                       kConvolutionTableIntervals)
+                   .texels);
+    } else {
+        const int total = build_rows_total();
+        if (rows_done_ == 0) parts_ms_ = 0.0;
+        int end = std::min(total, rows_done_ + std::max(1, rows));
+        draw_rows(xu_tables, fibre, rows_done_, end);
+        rows_done_ = end;
+        if (rows_done_ >= total) {
+            upload(read_build_target());
+        } else {
+            glFinish(); // the part's time is spent now, not in the next draw
+        }
+    }
+    parts_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!stale_) build_ms_ = parts_ms_, parts_ms_ = 0.0;
+    return !stale_;
+}
+
+void ConvolutionTableTexture::ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const {
+    build_some(xu_tables, fibre, build_rows_total());
 }
 
 } // namespace hairshade

@@ -26,19 +26,33 @@ public:
     // Builds (from xu's closed form) and uploads when stale. The GPU build samples Xu's tables and the
     // fibre block (uploaded with the same parameters) and leaves the GL state as it found it.
     void ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const;
+    // The GPU build in parts, so that an edit does not stall the editor: the next `rows` of the build
+    // target's rows (build_rows_total() in all) drawn; the last part reads it back and uploads. True when the
+    // table is built (at once when it is not stale). A parameter edit meanwhile starts the build again.
+    bool build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, int rows) const;
+    bool stale() const { return stale_ || texture_.get() == 0; }
+    static int build_rows_total(); // the GPU build target's height
+    int build_rows_done() const { return rows_done_; }
     GLuint get() const { return texture_.get(); }
     bool eccentric() const { return params_.eccentricity != 1.0; } // the fibres, which the table is not for
     double last_build_ms() const { return build_ms_; }             // the last build and upload, wall time
     int builds() const { return builds_; }
 
 private:
-    std::vector<float> build_on_gpu(const ShadingTextures& xu_tables, const FibreBlock& fibre) const;
+    void draw_rows(const ShadingTextures& xu_tables, const FibreBlock& fibre, int row_begin, int row_end) const;
+    std::vector<float> read_build_target() const; // the three targets, into the table's layout
+    void upload(const std::vector<float>& texels) const;
 
     FiberParams params_;
     TableBuild build_ = TableBuild::Gpu;
     mutable bool stale_ = true;
     mutable GlTexture texture_;
     mutable std::unique_ptr<GlProgram> program_;
+    mutable GlTexture lobes_[3]; // the GPU build's targets, while a build is in parts
+    mutable GlFramebuffer build_fb_;
+    mutable GlVertexArray empty_vao_; // the build's fullscreen triangle reads no attributes
+    mutable int rows_done_ = 0;
+    mutable double parts_ms_ = 0.0; // the parts' time so far
     mutable double build_ms_ = 0.0;
     mutable int builds_ = 0;
 };

@@ -505,6 +505,13 @@ void HairRenderer::set_params(const FiberParams& p) {
     impl_->params = p;
 }
 
+bool HairRenderer::table_stale() const { return impl_->scene.conv_table.stale(); }
+bool HairRenderer::build_table_some(int rows) {
+    return impl_->scene.conv_table.build_some(impl_->scene.textures, impl_->scene.fibre, rows);
+}
+int HairRenderer::table_build_rows() { return ConvolutionTableTexture::build_rows_total(); }
+int HairRenderer::table_build_rows_done() const { return impl_->scene.conv_table.build_rows_done(); }
+
 void HairRenderer::set_shadowing(const DensityVolume* volume, const TransmittanceGrid* grid, float extinction) {
     impl_->touched_scene();
     if (!volume || !grid) return impl_->scene.shadows.clear();

@@ -120,6 +120,14 @@ public:
     // True when a frame of these settings would run the display pass alone (render() and begin_refinement
     // then show the image shaded before, at the new exposure or tone curve; begin_refinement returns 0).
     bool only_display(const Camera& camera, const RenderSettings& settings) const;
+    // Method table: whether the convolution table must be built for the parameters uploaded (the next
+    // table frame builds it, about 0.4 s on llvmpipe), and its build in parts for the editor, between UI
+    // frames: the next `rows` of table_build_rows() drawn, the last part read back and uploaded; true when
+    // built. A progressive frame in flight goes on.
+    bool table_stale() const;
+    bool build_table_some(int rows);
+    static int table_build_rows();
+    int table_build_rows_done() const;
     // Another number of bands from the next slice on (the steps' cost as measured); the steps done and
     // their count follow. Ignored without a refinement.
     void set_refinement_bands(int bands);

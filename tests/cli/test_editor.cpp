@@ -326,6 +326,40 @@ TEST(Editor, AnEditRefinesProgressivelyWithThePanelDrawnBetweenSteps) {
     EXPECT_GE(report_figure(r.out, "auto", "refined_ms"), 0.0) << r.out;
 }
 
+// Method table after a parameter edit: xu's coarse frame first, the convolution table built in parts over
+// the next UI frames, then the table's frame, equal to a one-shot render of it.
+TEST(Editor, ATableEditShowsXuFirstAndBuildsTheTableInParts) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("table_in_parts");
+    constexpr int kPanel = 390, kWidth = 520, kHeight = 320, kAboveStatus = kHeight - 26;
+    CliRun r = run_script(dir, R"([
+      {"method": "table"},
+      {"set": "eta=1.7"},
+      {"report": "table"},
+      {"window_screenshot": "window.png"},
+      {"screenshot": "one_shot.png"}
+    ])",
+                          std::to_string(kWidth) + "x" + std::to_string(kHeight));
+    ASSERT_EQ(r.code, 0) << r.err;
+    double first = report_figure(r.out, "table", "first_frame_ms"),
+           refined = report_figure(r.out, "table", "refined_ms");
+    double parts = report_figure(r.out, "table", "table_parts");
+    std::printf("[ editor   ] table edit: first frame %.0f ms, refined %.0f ms, table built in %.0f parts\n", first,
+                refined, parts);
+    EXPECT_GE(first, 0.0) << r.out;
+    EXPECT_GE(refined, first) << r.out;
+    EXPECT_GE(parts, 2.0) << "the table was built at once (or not rebuilt): " << r.out;
+    Image window = load(dir / "window.png"), one_shot = load(dir / "one_shot.png");
+    ASSERT_EQ(one_shot.width, kWidth - kPanel);
+    ASSERT_EQ(window.width, kWidth);
+    size_t beyond_one_step = 0;
+    for (int y = 0; y < kAboveStatus; ++y)
+        for (int x = 0; x < kWidth - kPanel; ++x)
+            for (int c = 0; c < 3; ++c)
+                beyond_one_step += std::abs(window.at(kPanel + x, y, c) - one_shot.at(x, y, c)) > 1.5f / 255.0f;
+    EXPECT_EQ(beyond_one_step, 0u) << "the refined table frame is not the one-shot table frame";
+}
+
 // Lights refitted in the background, the map turned, shadows computed in the background, new hair: each
 // waits for its work, then shows in the frame.
 TEST(Editor, LightsShadowsAndHairChange) {

@@ -287,5 +287,36 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     EXPECT_FALSE(r.refinement().active);
 }
 
+TEST_F(FrameReuse, TheTableBuiltInPartsEqualsTheTableBuiltAtOnce) {
+    State table = state_;
+    table.settings.method = ShadingMethod::Table;
+    Image at_once = fresh_frame(table).first;
+
+    HairRenderer r;
+    r.set_hair(hair_);
+    upload(r, table);
+    EXPECT_TRUE(r.table_stale());
+    int total = HairRenderer::table_build_rows(), parts = 0;
+    ASSERT_GT(total, 8);
+    // a parameter edit in the middle starts the build again, for the new values
+    EXPECT_FALSE(r.build_table_some(5));
+    EXPECT_EQ(r.table_build_rows_done(), 5);
+    FiberParams other = table.params;
+    other.eta = 1.7f;
+    r.set_params(other);
+    EXPECT_EQ(r.table_build_rows_done(), 0);
+    EXPECT_TRUE(r.table_stale());
+    r.set_params(table.params);
+    while (!r.build_table_some(7)) {
+        ++parts;
+        ASSERT_LT(parts, total) << "the build ends";
+    }
+    EXPECT_EQ(parts, (total + 6) / 7 - 1);
+    EXPECT_FALSE(r.table_stale());
+    EXPECT_TRUE(r.build_table_some(1)) << "built: nothing to do";
+    r.render(table.camera, table.settings);
+    expect_same_pixels(r.read_linear(), at_once, "the table built in parts of 7 rows");
+}
+
 } // namespace
 } // namespace hairshade
