@@ -222,8 +222,9 @@ private:
     // ---- progressive frames (editor_progressive.cpp)
     // One refinement of the renderer: the coarse first frame, the frame itself, or the error view's xu and
     // reference images (coarse, then at full size).
-    // TableBuild: method table's convolution table, built in parts after an edit (its preview is xu's).
-    enum class StageKind { Preview, Frame, ErrorXu, ErrorReference, TableBuild };
+    // TableBuild: method table's convolution table, built in parts after an edit (its preview is xu's);
+    // Visibility: the frame's visibility pass in parts (after a camera edit; at once done when kept).
+    enum class StageKind { Preview, Frame, ErrorXu, ErrorReference, TableBuild, Visibility };
     struct Stage {
         StageKind kind = StageKind::Frame;
         RenderSettings settings;
@@ -244,10 +245,11 @@ private:
     double next_step_ms() const;
     void plan_next_slice(const Stage& st); // bands of kBandBudgetMs each for the slice to come
     static constexpr double kBandBudgetMs = kStepBudgetMs / 2;
-    bool run_table_build_step(); // a part of the table's build, of about kBandBudgetMs
-    double table_ms_per_row_ = 0.4 * 2.0;
-    int table_parts_ =
-        0; // of the refinement in flight // measured as the parts run (llvmpipe at 2 threads: about 0.4 ms)
+    bool run_table_build_step();               // a part of the table's build, of about kBandBudgetMs
+    double table_ms_per_row_ = 0.8;            // measured as the parts run (llvmpipe at 2 threads: about 0.4 ms)
+    int table_parts_ = 0;                      // of the refinement in flight
+    bool run_visibility_step(const Stage& st); // a part of the visibility pass, of about kBandBudgetMs
+    double visibility_ms_per_segment_ = 2e-3;  // measured (llvmpipe: about 0.85e-3 ms a segment)
     BandPlanner band_planner_;
     std::deque<Stage> stages_;
     bool stage_begun_ = false;

@@ -96,6 +96,9 @@ void Editor::plan_stages() {
     }
     RenderSettings full = frame_settings(w, h), coarse = full;
     coarse.width = pw, coarse.height = ph, coarse.max_shades = 1;
+    // a subset of the strands, widened (the level of detail at 1 px): the visibility pass is bound by the
+    // segments, not the pixels (about 230 ms for 270,000 at any size on llvmpipe), and a camera edit needs one
+    coarse.lod_min_width_px = std::max(coarse.lod_min_width_px, 1.0f);
     if (!preview_ && renderer_.only_display(camera_, full)) { // exposure, tone curve: the display pass alone
         stages_.push_back(stage_of(StageKind::Frame, full, false));
         return;
@@ -105,6 +108,7 @@ void Editor::plan_stages() {
     if (table_build) coarse.method = ShadingMethod::Xu;
     if (pw < w || ph < h || preview_ || table_build) stages_.push_back(stage_of(StageKind::Preview, coarse, true, 1));
     if (!preview_ && table_build) stages_.push_back(stage_of(StageKind::TableBuild, full, false));
+    if (!preview_) stages_.push_back(stage_of(StageKind::Visibility, full, false));
     if (!preview_) stages_.push_back(stage_of(StageKind::Frame, full, false));
 }
 
@@ -199,9 +203,27 @@ bool Editor::run_table_build_step() {
     return false;
 }
 
+bool Editor::run_visibility_step(const Stage& st) {
+    auto t0 = std::chrono::steady_clock::now();
+    size_t segments = size_t(std::max(1000.0, kBandBudgetMs / std::max(visibility_ms_per_segment_, 1e-6)));
+    size_t before = renderer_.visibility_segments_done();
+    bool done = renderer_.draw_visibility_some(camera_, st.settings, segments);
+    double ms = ms_since(t0);
+    size_t drawn = done ? 0 : renderer_.visibility_segments_done() - before; // at once done: kept, or all drawn
+    if (drawn >= 1000) visibility_ms_per_segment_ = 0.5 * visibility_ms_per_segment_ + 0.5 * ms / double(drawn);
+    if (std::getenv("HAIRSHADE_EDIT_STEPS") && (drawn > 0 || ms > 1.0))
+        std::fprintf(stderr, "visibility: %zu segments: %.1f ms%s\n", drawn, ms, done ? " (complete)" : "");
+    if (done) {
+        stages_.pop_front();
+        stage_begun_ = false;
+    }
+    return false;
+}
+
 bool Editor::run_stage_step() {
     Stage& st = stages_.front();
     if (st.kind == StageKind::TableBuild) return run_table_build_step();
+    if (st.kind == StageKind::Visibility) return run_visibility_step(st);
     if (!stage_begun_) begin_stage(st);
     const RefinementState& rs = renderer_.refinement();
     double predicted = next_step_ms();
@@ -248,7 +270,8 @@ void Editor::plan_next_slice(const Stage& st) {
 
 double Editor::next_step_ms() const {
     if (stages_.empty()) return 0.0;
-    if (stages_.front().kind == StageKind::TableBuild) return kBandBudgetMs;
+    if (stages_.front().kind == StageKind::TableBuild || stages_.front().kind == StageKind::Visibility)
+        return kBandBudgetMs;
     if (!stage_begun_) return 0.0;
     const RefinementState& rs = renderer_.refinement();
     if (!rs.active) return 0.0;
@@ -288,10 +311,22 @@ RefinementLine Editor::refinement_line() const {
     l.total = int(lights ? renderer_.light_count() : renderer_.direction_count());
     l.done = stage_begun_ ? rs.items_done : 0;
     std::string items = lights ? "lights" : "directions";
+    if (st.kind == StageKind::Visibility) {
+        l.what = "visibility: segments";
+        l.total = int(scene_.hair.segment_count());
+        l.done = int(renderer_.visibility_segments_done());
+        return l;
+    }
     if (st.kind == StageKind::TableBuild) {
         l.what = "building the table: rows";
         l.total = HairRenderer::table_build_rows();
         l.done = renderer_.table_build_rows_done();
+        return l;
+    }
+    if (st.kind == StageKind::Visibility) {
+        l.what = "visibility: segments";
+        l.total = int(scene_.hair.segment_count());
+        l.done = int(renderer_.visibility_segments_done());
         return l;
     }
     if (st.kind == StageKind::TableBuild) {

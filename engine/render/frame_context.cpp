@@ -31,6 +31,17 @@ void FrameContext::draw_ribbons() const {
     if (n) glDrawElements(GL_TRIANGLES, GLsizei(6 * n), GL_UNSIGNED_INT, nullptr);
 }
 
+void FrameContext::draw_ribbons(size_t first, size_t count) const {
+    if (strip || warming) {
+        if (first == 0) draw_ribbons();
+        return;
+    }
+    first = std::min(first, segments), count = std::min(count, segments - first);
+    if (count)
+        glDrawElements(GL_TRIANGLES, GLsizei(6 * count), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(6 * first * sizeof(GLuint)));
+}
+
 void FrameContext::draw_fullscreen() const {
     if (warming) glScissor(0, 0, 1, 1), glEnable(GL_SCISSOR_TEST);
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -171,6 +171,7 @@ struct HairRenderer::Impl {
             pick->visibility.reset();
             pick->shaded.reset();
             pick->row_shades.clear();
+            if (partial_set == pick) partial_visibility.reset(), partial_set = nullptr;
         }
         t.ensure(s.width, s.height, samples);
         pick->last_used = ++use_clock;
@@ -204,9 +205,46 @@ struct HairRenderer::Impl {
     }
 
     // The deferred path's visibility pass unless its buffer holds this view (the warm-up frame never keeps one).
+    // A visibility pass in parts (draw_visibility_some): its frame, the target set and the segments drawn.
+    std::optional<VisibilityKey> partial_visibility;
+    TargetSet* partial_set = nullptr;
+    size_t partial_done = 0;
+
+    bool draw_visibility_some(const Camera& cam, const RenderSettings& s, size_t segments) {
+        end_refinement();
+        if (s.path != ShadingPath::Deferred) return true; // the forward path has no visibility target
+        check_settings(s, scene.inputs());
+        int samples = clamped_samples(s);
+        TargetSet& t = targets_for(s, samples);
+        FrameStats stats;
+        LevelOfDetail lod = scene.hair.level_of_detail(cam, s, stats);
+        ProgressFn none;
+        FrameContext f{s, cam, cam.projection(float(s.width) / float(s.height)) * cam.view(), stats, none};
+        f.segments = lod.segments, f.indices = lod.indices, f.strip = lod.strip, f.width_scale = lod.width_scale;
+        VisibilityKey k = visibility_key(f);
+        if (t.visibility && *t.visibility == k) return true;
+        if (!partial_visibility || !(*partial_visibility == k) || partial_set != &t) {
+            t.visibility.reset();
+            t.shaded.reset();
+            t.row_shades.clear();
+            partial_visibility = k, partial_set = &t, partial_done = 0;
+        }
+        reset_state(s);
+        scene.bind(t.targets);
+        size_t count = f.strip ? f.segments : std::min(std::max<size_t>(segments, 1), f.segments - partial_done);
+        visibility.run_part(f, t.targets, partial_done, count);
+        glFinish(); // the part's time is spent now
+        partial_done += count;
+        if (partial_done < f.segments) return false;
+        partial_visibility.reset(), partial_set = nullptr;
+        t.visibility = k, ++visibility_runs;
+        return true;
+    }
+
     void ensure_visibility(FrameContext& f, TargetSet& t) {
         VisibilityKey k = visibility_key(f);
         if (t.visibility && *t.visibility == k) return;
+        if (partial_set == &t) partial_visibility.reset(), partial_set = nullptr; // drawn over
         t.visibility.reset();
         t.shaded.reset();
         t.row_shades.clear();
@@ -253,6 +291,7 @@ struct HairRenderer::Impl {
             }
         } else {
             t.visibility.reset(); // the forward path draws into the depth the visibility target shares
+            if (partial_set == &t) partial_visibility.reset(), partial_set = nullptr;
             t.shaded.reset();
             background.run(f, t.targets);
             forward_shading.run(f, t.targets, scene);
@@ -504,6 +543,11 @@ void HairRenderer::set_params(const FiberParams& p) {
     impl_->touched_scene();
     impl_->params = p;
 }
+
+bool HairRenderer::draw_visibility_some(const Camera& camera, const RenderSettings& settings, size_t segments) {
+    return impl_->draw_visibility_some(camera, settings, segments);
+}
+size_t HairRenderer::visibility_segments_done() const { return impl_->partial_visibility ? impl_->partial_done : 0; }
 
 bool HairRenderer::table_stale() const { return impl_->scene.conv_table.stale(); }
 bool HairRenderer::build_table_some(int rows) {

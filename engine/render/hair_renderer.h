@@ -120,6 +120,12 @@ public:
     // True when a frame of these settings would run the display pass alone (render() and begin_refinement
     // then show the image shaded before, at the new exposure or tone curve; begin_refinement returns 0).
     bool only_display(const Camera& camera, const RenderSettings& settings) const;
+    // The visibility pass of a frame of these settings in parts, for the editor after a camera edit: the
+    // next `segments` segments drawn (the ribbon strips: all at once); true when the visibility buffer is
+    // complete (at once when it is kept), equal to the one-shot pass's bit for bit. A frame of these
+    // settings then finds it kept; another frame into the same targets meanwhile starts it again.
+    bool draw_visibility_some(const Camera& camera, const RenderSettings& settings, size_t segments);
+    size_t visibility_segments_done() const; // of the pass in parts in flight (0: none)
     // Method table: whether the convolution table must be built for the parameters uploaded (the next
     // table frame builds it, about 0.4 s on llvmpipe), and its build in parts for the editor, between UI
     // frames: the next `rows` of table_build_rows() drawn, the last part read back and uploaded; true when

@@ -3,13 +3,17 @@
 
 namespace hairshade {
 
-void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) {
+void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) { run_part(f, targets, 0, f.segments); }
+
+void VisibilityPass::run_part(FrameContext& f, const FrameTargets& targets, size_t first, size_t count) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.visibility_fbo.get());
-    const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    glClearBufferfv(GL_COLOR, 0, no_hair);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    if (first == 0) {
+        const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearBufferfv(GL_COLOR, 0, no_hair);
+        glClearBufferfv(GL_COLOR, 1, zero);
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+        glClear(GL_DEPTH_BUFFER_BIT);
+    }
     f.stats.background_wall_ms = f.wall_mark();
 
     timer.begin(f.timed);
@@ -18,7 +22,7 @@ void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) {
     GlProgram& vis = program_.get();
     vis.use();
     f.set_view_uniforms(vis);
-    f.draw_ribbons();
+    f.draw_ribbons(first, count);
     timer.end();
     f.stats.prepass_wall_ms = f.wall_mark();
 }

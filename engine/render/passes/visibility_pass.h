@@ -11,6 +11,9 @@ namespace hairshade {
 class VisibilityPass {
 public:
     void run(FrameContext& f, const FrameTargets& targets);
+    // The pass in parts (the editor after a camera edit): segments [first, first + count) of f's, the
+    // target cleared before the first part. The parts in order give run()'s target bit for bit.
+    void run_part(FrameContext& f, const FrameTargets& targets, size_t first, size_t count);
     PassTimer timer; // stats.prepass_ms
 
 private:
