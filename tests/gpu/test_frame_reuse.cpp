@@ -318,5 +318,33 @@ TEST_F(FrameReuse, TheTableBuiltInPartsEqualsTheTableBuiltAtOnce) {
     expect_same_pixels(r.read_linear(), at_once, "the table built in parts of 7 rows");
 }
 
+TEST_F(FrameReuse, TheVisibilityPassInPartsEqualsTheOneShotPass) {
+    Image one_shot = fresh_frame(state_).first;
+    HairRenderer r;
+    r.set_hair(hair_);
+    upload(r, state_);
+    size_t segments = hair_.segment_count(), parts = 1;
+    ASSERT_GT(segments, 1000u);
+    while (!r.draw_visibility_some(state_.camera, state_.settings, 1000)) {
+        ++parts;
+        EXPECT_EQ(r.visibility_segments_done(), std::min(segments, 1000 * (parts - 1)));
+        ASSERT_LE(parts, segments) << "the pass ends";
+    }
+    EXPECT_EQ(parts, (segments + 999) / 1000);
+    EXPECT_EQ(r.visibility_runs(), 1u);
+    EXPECT_TRUE(r.draw_visibility_some(state_.camera, state_.settings, 1000)) << "kept: done at once";
+    FrameStats stats = r.render(state_.camera, state_.settings);
+    EXPECT_FALSE(stats.visibility_ran) << "the frame found the visibility drawn in parts";
+    expect_same_pixels(r.read_linear(), one_shot, "the visibility pass in parts of 1,000 segments");
+
+    // a frame of another view in between starts the parts again
+    Camera turned = state_.camera;
+    turned.yaw_deg += 15.0f;
+    EXPECT_FALSE(r.draw_visibility_some(turned, state_.settings, 1000));
+    r.render(state_.camera, state_.settings);
+    EXPECT_FALSE(r.draw_visibility_some(turned, state_.settings, 1000));
+    EXPECT_EQ(r.visibility_segments_done(), 1000u) << "begun again";
+}
+
 } // namespace
 } // namespace hairshade
