@@ -30,6 +30,12 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
 find_package(Ceres REQUIRED)
+# The path tracer's ray tracing (engine/pathtrace): Debian's libembree-dev (Embree 3).
+find_package(embree 3 QUIET)
+if(NOT embree_FOUND)
+  message(FATAL_ERROR "Embree 3 not found: the path tracer needs it (Debian: apt-get install libembree-dev; "
+                      "scripts/install_deps.sh installs it)")
+endif()
 
 include(cmake/glad.cmake)
 

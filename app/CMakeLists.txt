@@ -7,6 +7,7 @@ add_executable(hairshade
   fit_env_command.cpp
   glfw_context.cpp
   render_command.cpp
+  pathtrace_command.cpp
   edit_command.cpp
   editor/appearance.cpp
   editor/brush.cpp

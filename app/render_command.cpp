@@ -14,6 +14,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "io/file_names.h"
+#include "pathtrace_command.h"
 #include "render/choose_lights.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
@@ -61,13 +62,20 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
                     "number of SRBF lights (lights.count), 1 .. 128: those fitted to the scene's environment map, or "
                     "of the studio preset; not for a lights file")
         ->check(CLI::Range(1, 128));
-    const std::vector<std::string> methods = choices_of("method");
+    std::vector<std::string> methods = choices_of("method");
     cmd->add_option("--method", o.method,
                     "shading method, one of " + CLI::detail::join(methods, ", ") +
                         " (render.method; the scene's when not given, " +
                         setting_value_text(render_key("method"), RenderSettings{}) + " by default). " +
-                        render_key("method").meaning)
-        ->check(CLI::IsMember(methods));
+                        render_key("method").meaning +
+                        " Or pathtrace: the CPU path tracer (Embree; the ground truth), render.method \"pathtrace\" "
+                        "in a scene or --set; it runs before and without the GL renderer, so render.* keys of "
+                        "the GL passes do not apply; shadows.enabled=false turns its occlusion and secondary rays "
+                        "off (single scattering, as reference without shadows)")
+        ->check(CLI::IsMember([&] {
+            methods.push_back("pathtrace");
+            return methods;
+        }()));
     add_size_option(cmd, "--width", o.width, "width");
     add_size_option(cmd, "--height", o.height, "height");
     cmd->add_option("--backend", o.backend,
@@ -84,6 +92,18 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
         "--shadows", o.shadows,
         "self-shadowing on (the effective transmittance of each light; the same as --set shadows.enabled=true)");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
+    cmd->add_option("--spp", o.spp,
+                    "pathtrace: samples a pixel, 1 .. 1000000 (default 16); the even and odd samples make two "
+                    "half images whose difference over the hair is the printed error estimate");
+    cmd->add_option("--max-depth", o.max_depth,
+                    "pathtrace: scattering events a path, 1 .. 1000 (default 8; 1 is single scattering with "
+                    "ray-traced shadows); Russian roulette from the third");
+    cmd->add_option("--seed", o.seed, "pathtrace: the seed of every pixel's random stream (default 1)");
+    cmd->add_option("--threads", o.threads,
+                    "pathtrace: threads, 0 = every core (default); the image does not depend on it");
+    cmd->add_option("--pixel-filter", o.pixel_filter,
+                    "pathtrace: box (default: uniform over each pixel, the box filter the raster's 4x MSAA "
+                    "samples) or msaa4 (only the raster's four sample points, edges covered as it covers them)");
     return cmd;
 }
 
@@ -138,6 +158,13 @@ int run_render(const RenderOptions& o) {
     std::string ext = lower_extension(o.out);
     if (ext != ".png" && ext != ".exr") throw InputError("--out " + o.out + ": the output must be .png or .exr");
     nlohmann::json j = scene_with_options(o);
+    if (wants_pathtrace(j)) return run_pathtrace(o, j);
+    for (const auto& [flag, value] : {std::pair<const char*, const std::string&>{"--spp", o.spp},
+                                      {"--max-depth", o.max_depth},
+                                      {"--seed", o.seed},
+                                      {"--threads", o.threads},
+                                      {"--pixel-filter", o.pixel_filter}})
+        if (!value.empty()) throw InputError(std::string(flag) + " is an option of --method pathtrace");
     ProgressFn fit_progress = o.quiet ? ProgressFn() : stderr_progress("fitting SRBF lights");
     // the context first: choosing the number of lights (lights.count "auto") renders
     std::unique_ptr<GlContext> context = make_context(o.backend, 64, 64);

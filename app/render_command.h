@@ -21,6 +21,8 @@ struct RenderOptions {
     std::string out;
     bool shadows = false;
     bool quiet = false;
+    // --method pathtrace only (text, checked by the path tracer: a bad value is exit 2 naming it)
+    std::string spp, max_depth, seed, threads, pixel_filter;
 };
 
 // Registers the subcommand and its flags on `app`; returns the subcommand.

@@ -4,6 +4,7 @@
 #   math   scattering/ srbf/ approx/ reference/, glsl_mirror.h, lobes.h   -> base
 #   assets io/ image/ hair/                                              -> math
 #   fit    fit/ (Ceres)                                                  -> assets
+#   pathtrace pathtrace/ (Embree 3: the CPU path tracer)                 -> assets
 #   gpu    gpu/ (GL contexts, programs, resources)                       -> base
 #   render render/                                                       -> gpu, fit
 #   scene  scene/                                                        -> render
@@ -49,6 +50,16 @@ add_library(hairshade_fit STATIC
   fit/fit_cache.cpp
 )
 target_link_libraries(hairshade_fit PUBLIC hairshade_assets Ceres::ceres)
+
+# pathtrace: the ground truth, a CPU path tracer over the real fibres (Embree 3 round curves) with the exact
+# model, the environment map as its light; knows nothing of GL, the camera comes as a matrix.
+add_library(hairshade_pathtrace STATIC
+  pathtrace/fibre_sampling.cpp
+  pathtrace/env_light.cpp
+  pathtrace/ray_scene.cpp
+  pathtrace/path_tracer.cpp
+)
+target_link_libraries(hairshade_pathtrace PUBLIC hairshade_assets PRIVATE embree)
 
 # gpu: OpenGL 4.3 contexts (EGL, OSMesa), shader programs and GL resources; knows nothing of hair.
 add_library(hairshade_gpu STATIC
@@ -110,4 +121,4 @@ target_compile_definitions(hairshade_scene PRIVATE HAIRSHADE_DATA_DIR="${PROJECT
 
 # hairshade_engine: all of it, for the program and the tests.
 add_library(hairshade_engine INTERFACE)
-target_link_libraries(hairshade_engine INTERFACE hairshade_scene)
+target_link_libraries(hairshade_engine INTERFACE hairshade_scene hairshade_pathtrace)

@@ -9,6 +9,7 @@ packages=(
   libopenimageio-dev libopenexr-dev libceres-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libosmesa6-dev python3-glad
   libglfw3-dev libimgui-dev libstb-dev xvfb xauth
+  libembree-dev
 )
 # The report scripts (not the tests) also plot with matplotlib.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then

@@ -108,6 +108,18 @@ TEST(Layering, TheTargetsFormNoCycle) {
                 << "cycle: hairshade_" << target << " links hairshade_" << down << ", which reaches it back";
 }
 
+// The path tracer is the truth the GL methods are measured against: it shares the assets and the model
+// with them, never the renderer (no GL, nothing approximate).
+TEST(Layering, ThePathTracerStandsOnTheAssetsNotTheRenderer) {
+    TargetGraph g = read_targets();
+    ASSERT_TRUE(g.links.count("pathtrace")) << "engine/CMakeLists.txt should define hairshade_pathtrace";
+    EXPECT_EQ(g.folder_target["pathtrace"], "pathtrace");
+    const std::set<std::string> below = reachable(g, "pathtrace");
+    EXPECT_TRUE(below.count("assets") && below.count("math"));
+    for (const char* other : {"gpu", "render", "scene", "fit"}) EXPECT_FALSE(below.count(other)) << other;
+    EXPECT_TRUE(g.links["engine"].count("pathtrace")) << "hairshade_engine should link the path tracer";
+}
+
 TEST(Layering, EverySourceFileIsInTheTargetOfItsFolder) {
     TargetGraph g = read_targets();
     std::string cmake = read_text(kEngine / "CMakeLists.txt");

@@ -1,0 +1,16 @@
+// `hairshade render --method pathtrace`: the CPU path tracer's run of a scene (the ground truth).
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "render_command.h"
+
+namespace hairshade {
+
+// True when the scene (after the command line's options) asks for the path tracer.
+bool wants_pathtrace(const nlohmann::json& scene);
+
+// Renders `scene` (render.method "pathtrace") with o's path-tracer options to o.out. Throws InputError
+// for bad input (before writing anything).
+int run_pathtrace(const RenderOptions& o, nlohmann::json scene);
+
+} // namespace hairshade
