@@ -45,6 +45,8 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_hairstyles.cpp
   unit/test_layering.cpp
   unit/test_progress.cpp
+  unit/test_fibre_sampling.cpp
+  unit/test_pathtrace.cpp
 )
 
 hairshade_test_binary(hairshade_gpu_tests gpu
