@@ -71,6 +71,7 @@ hairshade_test_binary(hairshade_cli_tests cli
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
+  cli/test_pathtrace_cli.cpp
 )
 
 hairshade_test_binary(hairshade_editor_tests editor

@@ -1,0 +1,98 @@
+// `hairshade render --method pathtrace` as a user runs it: a tiny linear EXR with rays/s and the error
+// estimate printed, the same image for a seed, the scene file's render.method, and bad options (exit 2).
+#include <gtest/gtest.h>
+
+#include "cli_run.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace hairshade {
+namespace {
+
+using namespace cli_test;
+
+// A small head, few samples: a second or so.
+const std::string kSmall = "render --width 40 --height 30 --set hair.procedural.strands=300 "
+                           "--set hair.procedural.segments=8 --quiet ";
+
+fs::path fresh(const std::string& name) { return cli_test::fresh_dir("pathtrace_cli", name); }
+
+TEST(PathTraceCli, WritesALinearExrAndPrintsRaysPerSecondAndTheErrorEstimate) {
+    const fs::path dir = fresh("exr");
+    const fs::path file = dir / "pt.exr";
+    CliRun r = run_hairshade(kSmall + "--method pathtrace --spp 4 --max-depth 2 --seed 3 --out " + file.string(), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("40x30 pathtrace, 4 spp"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("rays/s"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("error estimate:"), std::string::npos) << r.out;
+    EXPECT_EQ(entries_of(dir), std::vector<std::string>{"pt.exr"});
+    Image img = read_image(file.string());
+    ASSERT_EQ(img.width, 40);
+    ASSERT_EQ(img.height, 30);
+    double sum = 0.0;
+    for (float v : img.pixels) {
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << v;
+        sum += v;
+    }
+    EXPECT_GT(sum, 0.0);
+
+    // the same seed again, and with another thread count: the same file contents; another seed differs
+    const fs::path again = dir / "again.exr", other = dir / "other.exr";
+    ASSERT_EQ(run_hairshade(
+                  kSmall + "--method pathtrace --spp 4 --max-depth 2 --seed 3 --threads 1 --out " + again.string(), dir)
+                  .code,
+              0);
+    ASSERT_EQ(
+        run_hairshade(kSmall + "--method pathtrace --spp 4 --max-depth 2 --seed 4 --out " + other.string(), dir).code,
+        0);
+    EXPECT_EQ(read_image(again.string()).pixels, img.pixels);
+    EXPECT_NE(read_image(other.string()).pixels, img.pixels);
+}
+
+TEST(PathTraceCli, TheSceneKeyRenderMethodPathtraceRunsIt) {
+    const fs::path dir = fresh("scene_key");
+    CliRun r = run_hairshade(
+        kSmall + "--set render.method=pathtrace --spp 2 --max-depth 1 --out " + (dir / "x.png").string(), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("pathtrace, 2 spp"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir / "x.png"));
+}
+
+TEST(PathTraceCli, BadSppOrMaxDepthExitsTwoNamingItAndWritesNothing) {
+    struct Case {
+        const char* name;
+        std::string args;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"spp_zero", "--spp 0", "--spp must be a whole number 1 .. 1000000 (got \"0\")"},
+        {"spp_negative", "--spp -5", "--spp must be a whole number"},
+        {"spp_not_a_number", "--spp many", "(got \"many\")"},
+        {"spp_fraction", "--spp 2.5", "(got \"2.5\")"},
+        {"max_depth_zero", "--spp 2 --max-depth 0", "--max-depth must be a whole number 1 .. 1000 (got \"0\")"},
+        {"max_depth_not_a_number", "--spp 2 --max-depth deep", "--max-depth must be a whole number"},
+        {"seed_not_a_number", "--spp 2 --seed x", "--seed must be a whole number"},
+        {"unknown_filter", "--spp 2 --pixel-filter gauss", "unknown pixel filter 'gauss'"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        const fs::path dir = fresh(c.name);
+        CliRun r = run_hairshade(kSmall + "--method pathtrace " + c.args + " --out " + (dir / "x.exr").string(), dir);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << r.err;
+        EXPECT_TRUE(entries_of(dir).empty());
+    }
+    // the path tracer's options without it are a mistake, not ignored
+    const fs::path dir = fresh("spp_without_pathtrace");
+    CliRun r = run_hairshade(kSmall + "--method xu --spp 8 --out " + (dir / "x.exr").string(), dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--spp is an option of --method pathtrace"), std::string::npos) << r.err;
+    EXPECT_TRUE(entries_of(dir).empty());
+}
+
+} // namespace
+} // namespace hairshade
