@@ -91,9 +91,10 @@ struct Tracer {
     const PathTraceSettings& s;
     const RayScene& scene;
 
-    // The radiance along one camera ray; `hit_hair` says whether it met a fibre first.
-    glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& dir0, float t_far, Rng& rng, bool& hit_hair,
-                       uint64_t& rays) const {
+    // The radiance along one camera ray; `hit_hair` says whether it met a fibre first. `first_light`: the
+    // random numbers of the first scattering's light sample (stratified over the pixel's samples).
+    glm::vec3 radiance(const glm::vec3& origin, const glm::vec3& dir0, float t_far, const glm::vec2& first_light,
+                       Rng& rng, bool& hit_hair, uint64_t& rays) const {
         glm::vec3 L(0.0f), beta(1.0f), dir = dir0;
         RayOrigin from{origin, -1};
         float last_pdf = 0.0f;
@@ -115,28 +116,33 @@ struct Tracer {
             if (h.kind == RayHit::Kind::Fibre) {
                 const FibreScattering f(params, hair.modifiers[h.strand], s.lobe_gains, h.tangent,
                                         hair.major_axis[h.strand], wo);
-                if (!scatter(f, next, rng, depth, beta, L, last_pdf, dir, rays)) break;
+                if (!scatter(f, next, first_light, rng, depth, beta, L, last_pdf, dir, rays)) break;
             } else {
                 const Lambert f{h.normal, head.albedo};
-                if (!scatter(f, next, rng, depth, beta, L, last_pdf, dir, rays)) break;
+                if (!scatter(f, next, first_light, rng, depth, beta, L, last_pdf, dir, rays)) break;
             }
             from = next;
         }
         return finite(L) ? L : glm::vec3(0.0f);
     }
 
+    bool occluded(const RayOrigin& at, const glm::vec3& wi, uint64_t& rays) const {
+        ++rays;
+        return scene.occluded(at, wi);
+    }
+
     // One scattering event: the light's sample, then the BSDF's; true when the path goes on along `dir`.
     template <class Scatterer>
-    bool scatter(const Scatterer& f, const RayOrigin& at, Rng& rng, int depth, glm::vec3& beta, glm::vec3& L,
-                 float& last_pdf, glm::vec3& dir, uint64_t& rays) const {
-        const float u1 = rng.uniform(), u2 = rng.uniform();
+    bool scatter(const Scatterer& f, const RayOrigin& at, const glm::vec2& first_light, Rng& rng, int depth,
+                 glm::vec3& beta, glm::vec3& L, float& last_pdf, glm::vec3& dir, uint64_t& rays) const {
+        float u1 = rng.uniform(), u2 = rng.uniform();
+        if (depth == 0) u1 = first_light.x, u2 = first_light.y;
         if (light.power() > 0.0) {
             float light_pdf = 0.0f;
             const glm::vec3 wi = light.sample(u1, u2, light_pdf);
             const glm::vec3 fc = light_pdf > 0.0f ? f.eval(wi) : glm::vec3(0.0f);
             if (positive(fc)) {
-                bool visible = true;
-                if (s.occlusion) visible = !scene.occluded(at, wi), ++rays;
+                const bool visible = !s.occlusion || !occluded(at, wi, rays);
                 if (visible) L += beta * fc * light.radiance(wi) * (power_heuristic(light_pdf, f.pdf(wi)) / light_pdf);
             }
         }
@@ -145,8 +151,7 @@ struct Tracer {
         const float w = light.power() > 0.0 ? power_heuristic(bs.pdf, light.pdf(bs.wi)) : 1.0f;
         const bool last = !s.occlusion || depth + 1 >= s.max_depth;
         if (last) { // the BSDF sample's share of the direct light, and the end of the path
-            bool visible = true;
-            if (s.occlusion) visible = !scene.occluded(at, bs.wi), ++rays;
+            const bool visible = !s.occlusion || !occluded(at, bs.wi, rays);
             if (visible) L += beta * bs.weight * light.radiance(bs.wi) * w;
             return false;
         }
@@ -184,19 +189,39 @@ PathTraceResult path_trace(const StrandSet& hair, const HeadMesh& head, const Fi
     std::atomic<int> next_row{0}, rows_done{0};
     std::atomic<uint64_t> rays{0};
 
+    const int n_half[2] = {(s.spp + 1) / 2, s.spp / 2}; // the even and the odd samples
     auto work = [&](int index) {
         uint64_t my_rays = 0;
+        std::vector<uint32_t> order[2][4]; // [half][axis]: each sample's stratum of each stratified axis
         for (int row; (row = next_row.fetch_add(1)) < H;) {
             for (int x = 0; x < W; ++x) {
                 Rng rng = Rng::for_pixel(uint64_t(row) * uint64_t(W) + uint64_t(x), s.seed);
+                // Latin hypercube strata of the first light sample's (u1, u2) and of the position in the pixel
+                // (box filter): each sample a random stratum of each axis (no stratum tied to another axis or
+                // to an msaa4 point), within each half on its own so that the halves stay independent, as the
+                // error estimate needs
+                for (int k = 0; k < 2; ++k)
+                    for (std::vector<uint32_t>& o : order[k]) {
+                        o.resize(size_t(n_half[k]));
+                        for (int j = 0; j < n_half[k]; ++j) o[size_t(j)] = uint32_t(j);
+                        for (int j = n_half[k] - 1; j > 0; --j)
+                            std::swap(o[size_t(j)], o[rng.next_u32() % uint32_t(j + 1)]);
+                    }
                 glm::vec3 a(0.0f), b(0.0f);
                 int hits = 0;
                 for (int i = 0; i < s.spp; ++i) {
+                    const int k = i % 2, j = i / 2;
+                    const float strata = float(n_half[k]);
+                    auto stratified = [&](int axis) {
+                        return std::min((float(order[k][axis][size_t(j)]) + rng.uniform()) / strata, 0.99999994f);
+                    };
+                    const float u1 = stratified(0);
+                    const glm::vec2 first_light(u1, stratified(1));
                     float sx, sy; // window coordinates within the pixel, y up
                     if (s.filter == PixelFilter::Msaa4) {
                         sx = kMsaa4Positions[(i / 2) % 4][0], sy = kMsaa4Positions[(i / 2) % 4][1];
                     } else {
-                        sx = rng.uniform(), sy = rng.uniform();
+                        sx = stratified(2), sy = stratified(3);
                     }
                     const float wx = float(x) + sx, wy = float(H - 1 - row) + sy;
                     const glm::vec2 ndc(2.0f * wx / float(W) - 1.0f, 2.0f * wy / float(H) - 1.0f);
@@ -206,7 +231,7 @@ PathTraceResult path_trace(const StrandSet& hair, const HeadMesh& head, const Fi
                     const glm::vec3 d = far_p - near_p;
                     const float len = glm::length(d);
                     bool hit_hair = false;
-                    const glm::vec3 L = tracer.radiance(near_p, d / len, len, rng, hit_hair, my_rays);
+                    const glm::vec3 L = tracer.radiance(near_p, d / len, len, first_light, rng, hit_hair, my_rays);
                     (i % 2 == 0 ? a : b) += L;
                     hits += hit_hair ? 1 : 0;
                 }
@@ -226,7 +251,7 @@ PathTraceResult path_trace(const StrandSet& hair, const HeadMesh& head, const Fi
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     r.rays = rays.load();
 
-    const int n_a = (s.spp + 1) / 2, n_b = s.spp / 2;
+    const int n_a = n_half[0], n_b = n_half[1];
     r.image = Image(W, H, 3), r.half_a = Image(W, H, 3), r.half_b = Image(W, H, 3);
     for (size_t i = 0; i < r.image.pixels.size(); ++i) {
         r.image.pixels[i] = (sum_a.pixels[i] + sum_b.pixels[i]) / float(s.spp);
