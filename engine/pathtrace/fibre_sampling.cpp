@@ -101,7 +101,7 @@ FibreScattering::FibreScattering(const FiberParams& params, const glm::vec4& mod
     const float sin_td = std::sin(theta_o_);
     const float eta1 = sl::hs_bravais_eta1(f.eta, sin_td), eta2 = sl::hs_bravais_eta2(f.eta, sin_td);
     float w[3] = {0.0f, 0.0f, 0.0f};
-    constexpr int kSteps = 16;
+    constexpr int kSteps = 8; // a heuristic (the pdf is exact whatever the shares): 8 offsets suffice
     for (int i = 0; i < kSteps; ++i) {
         const float h = -1.0f + (float(i) + 0.5f) * (2.0f / float(kSteps));
         const glm::vec3 t1 = sl::hs_absorption(f.sigma_a, f.eta, sin_td, h, eta1);
