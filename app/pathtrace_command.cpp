@@ -13,6 +13,7 @@
 #include "pathtrace/path_tracer.h"
 #include "render/cpu_shading.h"
 #include "scene/scene.h"
+#include "scene/scene_upload.h"
 
 namespace hairshade {
 
@@ -70,13 +71,15 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     // the light: the map the lights were fitted to, else the lights' own sum (as the raster's background)
     std::unique_ptr<EnvironmentLight> light;
     std::string light_text;
+    const Image background = environment_background(scene); // exactly what the raster's background shows
     if (scene.environment) {
-        light.reset(new EnvironmentLight(scene.environment->radiance, scene.environment->rotation_deg));
+        light.reset(new EnvironmentLight(scene.environment->radiance, scene.environment->rotation_deg, background));
         light_text = scene.environment->source + " (" + std::to_string(scene.environment->radiance.width) + "x" +
                      std::to_string(scene.environment->radiance.height) + ", every texel)";
     } else {
         light.reset(new EnvironmentLight(
-            equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 1024, 512), 0.0f));
+            equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 1024, 512), 0.0f,
+            background));
         light_text = scene.lights_description + " as a 1024x512 map";
     }
     PathTraceCamera cam;

@@ -24,6 +24,7 @@ EnvironmentLight::EnvironmentLight(const Image& latlong, float rotation_deg) {
         throw std::invalid_argument("EnvironmentLight: a 2:1 RGB latitude-longitude image is needed");
     map_.radiance = latlong;
     map_.rotation_deg = rotation_deg;
+    background_ = map_;
     const int w = latlong.width, h = latlong.height;
     row_cdf_.assign(size_t(h) + 1, 0.0);
     texel_cdf_.assign(size_t(h) * size_t(w + 1), 0.0);
@@ -47,6 +48,14 @@ EnvironmentLight::EnvironmentLight(const Image& latlong, float rotation_deg) {
         row_cdf_[size_t(y) + 1] = power_ > 0.0 ? row_cdf_[size_t(y) + 1] / power_ : double(y + 1) / double(h);
     }
     row_cdf_[size_t(h)] = 1.0;
+}
+
+EnvironmentLight::EnvironmentLight(const Image& latlong, float rotation_deg, const Image& background)
+    : EnvironmentLight(latlong, rotation_deg) {
+    if (background.channels != 3 || background.width != 2 * background.height || background.height < 1)
+        throw std::invalid_argument("EnvironmentLight: the background must be a 2:1 RGB latitude-longitude image");
+    background_.radiance = background;
+    background_.rotation_deg = 0.0f;
 }
 
 double EnvironmentLight::texel_solid_angle(int y) const { return map_.texel_solid_angle(y); }

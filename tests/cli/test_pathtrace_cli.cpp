@@ -5,6 +5,7 @@
 #include "cli_run.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,28 @@ TEST(PathTraceCli, WritesALinearExrAndPrintsRaysPerSecondAndTheErrorEstimate) {
         0);
     EXPECT_EQ(read_image(again.string()).pixels, img.pixels);
     EXPECT_NE(read_image(other.string()).pixels, img.pixels);
+}
+
+// Where no hair is, the path tracer's camera rays see what the raster's background pass draws.
+TEST(PathTraceCli, TheBackgroundIsTheRastersBackground) {
+    const fs::path dir = fresh("background");
+    const fs::path pt = dir / "pt.exr", xu = dir / "xu.exr";
+    ASSERT_EQ(run_hairshade(kSmall + "--method pathtrace --spp 4 --pixel-filter msaa4 --out " + pt.string(), dir).code,
+              0);
+    ASSERT_EQ(run_hairshade(kSmall + "--method xu --out " + xu.string(), dir).code, 0);
+    const Image a = read_image(pt.string()), b = read_image(xu.string());
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    double diff = 0.0, sum = 0.0;
+    for (int y = 0; y < 3; ++y) // the top rows: sky above the framed head
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                diff += std::abs(a.at(x, y, c) - b.at(x, y, c));
+                sum += b.at(x, y, c);
+            }
+    std::printf("background rows: pathtrace and xu differ by %.2e relative L1\n", diff / sum);
+    EXPECT_GT(sum, 0.0);
+    EXPECT_LT(diff / sum, 0.01) << "the top rows differ by " << diff / sum;
 }
 
 TEST(PathTraceCli, TheSceneKeyRenderMethodPathtraceRunsIt) {
