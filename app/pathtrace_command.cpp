@@ -10,6 +10,7 @@
 #include "image/env_sampling.h"
 #include "input_error.h"
 #include "io/file_names.h"
+#include "pathtrace/fibre_sampling.h"
 #include "pathtrace/path_tracer.h"
 #include "render/cpu_shading.h"
 #include "scene/scene.h"
@@ -116,6 +117,18 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
         std::printf("error estimate: %.3g%% relative L1 over the hair (the half-sample images differ by %.3g%%; "
                     "the image's error is about half that)\n",
                     100.0 * r.error_estimate(), 100.0 * r.half_difference);
+    if (pt.occlusion && pt.max_depth > 1) {
+        double top = 0.0, top_theta = 0.0;
+        for (double deg = -60.0; deg <= 60.0; deg += 30.0) {
+            const glm::dvec3 a = fibre_albedo(scene.params, deg * 3.14159265358979 / 180.0);
+            if (std::max(a.x, std::max(a.y, a.z)) > top) top = std::max(a.x, std::max(a.y, a.z)), top_theta = deg;
+        }
+        if (top > 1.0)
+            std::printf("note: the fibre's albedo (S cos theta_i over the sphere) reaches %.2f (theta_o %.0f deg): "
+                        "above 1 Marschner's model gains energy at each scattering, so multiple scattering grows "
+                        "with --max-depth instead of converging (docs/rendering.md)\n",
+                        top, top_theta);
+    }
     std::printf("wrote %s (%dx%d)\n", o.out.c_str(), pt.width, pt.height);
     return 0;
 }

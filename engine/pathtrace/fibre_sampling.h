@@ -58,4 +58,9 @@ private:
     glm::vec3 lobe_prob_{0.0f};
 };
 
+// The fibre's albedo seen from theta_o (radians): int S cos theta_i d omega_i per channel, estimated from
+// `samples` of the sampler (deterministic). Marschner's model is not energy conserving: without absorption
+// it is 1.6 to 2.0, and above 1 a path's throughput grows at each scattering.
+glm::dvec3 fibre_albedo(const FiberParams& params, double theta_o, int samples = 20000);
+
 } // namespace hairshade

@@ -83,6 +83,20 @@ TEST(FibreSampling, WithoutAbsorptionTheSampledAlbedoMatchesTheIntegratedOne) {
     }
 }
 
+// What the CLI's note on energy gain reads: above 1 without absorption (the model's gain), below 1 for
+// black hair, and the same numbers on every call.
+TEST(FibreSampling, AlbedoIsAboveOneWithoutAbsorptionAndBelowForBlackHair) {
+    FiberParams clear, black;
+    clear.sigma_a = {0.0, 0.0, 0.0};
+    black.sigma_a = {3.35, 5.58, 10.96}; // eumelanin 8
+    const glm::dvec3 a = fibre_albedo(clear, 0.3), b = fibre_albedo(black, 0.3);
+    std::printf("albedo at theta_o 0.3: clear %.3f, black (%.3f %.3f %.3f)\n", a.x, b.x, b.y, b.z);
+    EXPECT_GT(a.x, 1.5);
+    EXPECT_LT(a.x, 2.2);
+    EXPECT_LT(b.x, 0.3);
+    EXPECT_EQ(fibre_albedo(clear, 0.3).x, a.x);
+}
+
 TEST(FibreSampling, ImportanceSampledEstimateMatchesUniformSampling) {
     FiberParams p; // brown
     const double theta_o = 20.0 * kPiD / 180.0, phi_o = -0.4;
