@@ -45,6 +45,8 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_hairstyles.cpp
   unit/test_layering.cpp
   unit/test_progress.cpp
+  unit/test_fibre_sampling.cpp
+  unit/test_pathtrace.cpp
   unit/test_band_planner.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
 )
@@ -64,6 +66,7 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_bindings.cpp
   gpu/test_frame_timing.cpp
   gpu/test_frame_reuse.cpp
+  gpu/test_pathtrace_vs_reference.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli
@@ -71,6 +74,7 @@ hairshade_test_binary(hairshade_cli_tests cli
   cli/test_render_cli.cpp
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
+  cli/test_pathtrace_cli.cpp
 )
 
 hairshade_test_binary(hairshade_editor_tests editor
