@@ -30,6 +30,11 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
 find_package(Ceres REQUIRED)
+# The head's OBJ files (issue 13): Debian's libtinyobjloader-dev.
+find_package(tinyobjloader CONFIG QUIET)
+if(NOT tinyobjloader_FOUND)
+  message(FATAL_ERROR "tinyobjloader not found: install Debian's libtinyobjloader-dev (scripts/install_deps.sh)")
+endif()
 
 include(cmake/glad.cmake)
 

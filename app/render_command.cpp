@@ -150,7 +150,7 @@ int run_render(const RenderOptions& o) {
     SelfShadowing shadowing;
     if (scene.shadows.enabled) {
         shadowing.update(scene.hair, scene.lights, scene.shadows,
-                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"));
+                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"), &scene.head);
         renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
     }
 

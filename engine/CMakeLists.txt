@@ -40,8 +40,11 @@ add_library(hairshade_assets STATIC
   hair/density_volume.cpp
   hair/transmittance.cpp
   hair/hair_file.cpp
+  hair/head.cpp
+  hair/head_obj.cpp
+  hair/head_density.cpp
 )
-target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO)
+target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO tinyobjloader::tinyobjloader)
 
 # fit: Gaussian SRBF lights fitted to an environment map (Ceres), and the fit cache.
 add_library(hairshade_fit STATIC
@@ -83,6 +86,7 @@ add_library(hairshade_render STATIC
   render/frame_context.cpp
   render/frame_targets.cpp
   render/hair_buffers.cpp
+  render/head_buffers.cpp
   render/light_buffers.cpp
   render/fibre_block.cpp
   render/shading_textures.cpp

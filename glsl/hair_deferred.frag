@@ -2,6 +2,7 @@
 // MSAA samples are shaded, at most u_max_shades distinct ones (each strand once a pixel, its samples
 // consecutive or not (A B A) sharing the shade; samples past the limit take the mean of the shaded ones),
 // and the pixel gets the samples' mean; samples with no hair see the environment when u_background is 1.
+// Samples of the head (HS_HEAD_ID) are shaded as one more "strand": hs_head_radiance at the first of them.
 #include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
@@ -40,8 +41,8 @@ void main() {
     int empty = 0, pending = 0, shades = 0;
     int last_strand = -1, last_shade = -1;
     for (int s = 0; s < u_samples; ++s) {
-        int strand = int(texelFetch(u_visibility_tangent, pixel, s).w);
-        if (strand < 0) {
+        int strand = int(texelFetch(u_visibility_tangent, pixel, s).w); // a strand, HS_HEAD_ID or HS_NO_HAIR_ID
+        if (strand == HS_NO_HAIR_ID) {
             ++empty;
             continue;
         }
@@ -67,8 +68,13 @@ void main() {
         vec3 tangent = texelFetch(u_visibility_tangent, pixel, s).xyz;
         vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
         int strand = strand_of[k];
-        sum += float(covered[k]) *
-               hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+        vec3 shade;
+        if (strand == HS_HEAD_ID) { // the head's samples share one shade, as a strand's do
+            shade = hs_head_radiance(normalize(tangent), world);
+        } else {
+            shade = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+        }
+        sum += float(covered[k]) * shade;
         shaded_samples += covered[k];
     }
     if (pending > 0) sum += float(pending) / float(shaded_samples) * sum;

@@ -13,6 +13,7 @@
 // the scene's parameters, radians: one std140 block (gpu::FiberBlock in engine/render/gpu_layout.h)
 layout(std140, binding = HS_BINDING_FIBER) uniform HsFiberBlock { HsFiber u_fiber; };
 uniform vec3 u_lobe_gains; // R, TT, TRT
+uniform vec3 u_head_albedo; // the head's linear RGB albedo (Lambertian)
 uniform int u_shadows;     // 1: self-shadowing (Ren et al. 2010's effective transmittance)
 uniform int u_view;        // 0: the shaded hair; 1: the transmittance alone (light-power weighted mean)
 uniform float u_inverse_power; // view 1: 1 / (sum of the lights' (or directions') luminance power)
@@ -50,6 +51,25 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
             sum += t * hs_shade_direction_exact(f, fr, wo, d.direction.xyz, d.radiance.rgb, u_lobe_gains);
     }
     return sum;
+}
+
+// The head (Lambertian, albedo u_head_albedo) by the same directions: sum of L dw max(0, n.w) albedo / pi, each
+// shadowed by its thin-ray transmittance from a point 1.5 density voxels out along the normal (the voxels at
+// the surface are the head's own, opaque). The exact version of xu's hs_srbf_cosine below.
+vec3 hs_head_radiance(vec3 n, vec3 world) {
+    vec3 sum = vec3(0.0);
+    HsDensityGrid g = hs_density_grid(u_density_origin, u_density_voxel);
+    vec3 lifted = world + n * (1.5 * u_density_voxel);
+    for (int k = u_direction_first; k < u_direction_first + u_direction_count; ++k) {
+        HsGpuDirection d = hs_directions[k];
+        float c = max(dot(n, d.direction.xyz), 0.0);
+        float t = u_shadows == 1 && c > 0.0 ? hs_transmittance(g, lifted, d.direction.xyz, 0.0, u_extinction, HS_SHADOW_MAX_STEPS) : 1.0;
+        if (u_view == 1)
+            sum += vec3(t * hs_luminance(d.radiance.rgb) * u_inverse_power);
+        else
+            sum += (t * c) * d.radiance.rgb;
+    }
+    return u_view == 1 ? sum : sum * u_head_albedo / HS_PI;
 }
 #else
 #ifdef HS_TABLE
@@ -121,6 +141,30 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     }
 #endif
     return sum;
+}
+
+// The head's effective transmittance of light j: the grid's, 1.5 grid voxels out along the normal (the voxels
+// at the surface hold the head's own, opaque), 1 outside the grid (nothing there to shadow it).
+float hs_head_transmittance(vec3 lifted, int j) {
+    vec3 uvw = hs_grid_uvw(lifted, u_grid_origin, u_grid_dims, u_grid_voxel);
+    if (any(lessThan(uvw, vec3(0.0))) || any(greaterThan(uvw, vec3(1.0)))) return 1.0;
+    return hs_light_transmittance(lifted, j);
+}
+
+// The head (Lambertian, albedo u_head_albedo) under this pass's SRBF lights, for xu and table alike:
+// sum of L_j T~_j albedo / pi E(n.xi_j, lambda_j), E the SRBF's clamped-cosine integral (hs_srbf_cosine).
+vec3 hs_head_radiance(vec3 n, vec3 world) {
+    vec3 sum = vec3(0.0);
+    vec3 lifted = world + n * (1.5 * u_grid_voxel);
+    for (int j = u_light_first; j < u_light_first + u_light_count; ++j) {
+        HsGpuLight l = hs_lights[j];
+        float t = u_shadows == 1 ? hs_head_transmittance(lifted, j) : 1.0;
+        if (u_view == 1)
+            sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
+        else
+            sum += (t * hs_srbf_cosine(dot(n, l.xi_lambda.xyz), l.xi_lambda.w)) * l.radiance.rgb;
+    }
+    return u_view == 1 ? sum : sum * u_head_albedo / HS_PI;
 }
 #endif
 

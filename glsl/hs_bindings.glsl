@@ -27,4 +27,8 @@
 #define HS_UNIT_XU_FIT_TRT 13
 #define HS_UNIT_TABLE_C4 14
 
+// the visibility target's id channel: a strand index >= 0, else one of these
+#define HS_NO_HAIR_ID -1
+#define HS_HEAD_ID -2
+
 #endif

@@ -41,4 +41,58 @@ float hs_srbf_convolution(vec3 xi1, float l1, vec3 xi2, float l2) {
     return p.amplitude * HS_TWO_PI * hs_one_minus_exp2_over(p.kappa);
 }
 
+// ---- the head's diffuse shading: an SRBF light against the clamped cosine
+
+// Gauss-Legendre on [-1, 1], 8 nodes: the i-th positive node (i = 0 .. 3) and its weight.
+vec2 hs_gauss_legendre8(int i) {
+    if (i == 0) return vec2(0.1834346424956498f, 0.3626837833783620f);
+    if (i == 1) return vec2(0.5255324099163290f, 0.3137066458778873f);
+    if (i == 2) return vec2(0.7966664774136267f, 0.2223810344533745f);
+    return vec2(0.9602898564975363f, 0.1012285362903763f);
+}
+
+// The mean over phi of max(0, a + b cos phi), b >= 0: (a phi0 + sqrt(b^2 - a^2)) / pi, cos phi0 = -a / b
+// (phi0 through atan, as Mesa's acos is a short polynomial: see hs_safe_asin).
+float hs_ring_clamped_mean(float a, float b) {
+    if (a >= b) return max(a, 0.0f);
+    if (a <= -b) return 0.0f;
+    float r = hs_safe_sqrt(b * b - a * a);
+    return (a * atan(r, -a) + r) / HS_PI;
+}
+
+// Integral over [a, b] of e^{k (t - 1)} t dt = [e^{k (t - 1)} (t / k - 1 / k^2)], written so that the
+// 1 / k^2 terms cancel without a difference of two large numbers.
+float hs_exp_t_integral(float k, float a, float b) {
+    float ea = exp(k * (a - 1.0f)), eb = exp(k * (b - 1.0f));
+    return (b * eb - a * ea) / k - eb * hs_one_minus_exp(k * (b - a)) / (k * k);
+}
+
+// E(mu, lambda) = integral over the sphere of G(w; xi, lambda) max(0, n.w) dw, mu = n.xi: the irradiance a
+// surface of normal n receives from a unit SRBF light (Lambertian shading is albedo / pi E). Over the rings of
+// directions at t = w.xi, G is constant and the clamped cosine's mean over a ring is closed form
+// (hs_ring_clamped_mean of a = t mu, b = sqrt(1 - t^2) sqrt(1 - mu^2)); for |t| > s = sqrt(1 - mu^2) a ring
+// lies wholly above or below the horizon and the mean is max(0, t mu), integrated exactly
+// (hs_exp_t_integral); the rings that cross the horizon, |t| <= s, take 8 Gauss-Legendre nodes in
+// u = e^{k (t - 1)} (e^{k (t - 1)} dt = du / k), which follows the light's falloff. Relative to the light's
+// integral the error is below 1e-3 for lambda in [0.03, 8] (tests/unit/test_head.cpp).
+float hs_srbf_cosine(float mu, float lambda) {
+    float k = hs_gc_kappa(lambda);
+    float m = clamp(mu, -1.0f, 1.0f);
+    float s = hs_safe_sqrt(1.0f - m * m);
+    float whole = m >= 0.0f ? m * hs_exp_t_integral(k, s, 1.0f) : m * hs_exp_t_integral(k, -1.0f, -s);
+    float u0 = exp(-k * (1.0f + s)), u1 = exp(k * (s - 1.0f));
+    float band = 0.0f;
+    if (u1 > 1e-30f) {
+        float half_width = 0.5f * (u1 - u0), middle = 0.5f * (u1 + u0);
+        for (int i = 0; i < 8; ++i) {
+            vec2 node = hs_gauss_legendre8(i >> 1);
+            float u = middle + ((i & 1) == 1 ? node.x : -node.x) * half_width;
+            float t = clamp(1.0f + log(u) / k, -1.0f, 1.0f);
+            band += node.y * hs_ring_clamped_mean(t * m, hs_safe_sqrt(1.0f - t * t) * s);
+        }
+        band *= half_width / k;
+    }
+    return HS_TWO_PI * (whole + band);
+}
+
 #endif

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libboost-dev
   libgtest-dev libbenchmark-dev glslang-tools
-  libopenimageio-dev libopenexr-dev libceres-dev
+  libopenimageio-dev libopenexr-dev libceres-dev libtinyobjloader-dev
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libosmesa6-dev python3-glad
   libglfw3-dev libimgui-dev libstb-dev xvfb xauth
 )

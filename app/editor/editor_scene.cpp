@@ -142,7 +142,10 @@ void Editor::replace_hair(Scene&& h, const nlohmann::json& hair_json) {
     if (stroke_) end_stroke();
     for (const std::string& w : h.warnings) note("warning: " + w);
     renderer_.set_hair(h.hair); // checks nothing the build did not: the strand set is finalised
+    renderer_.set_head(h.head);
     scene_.hair = std::move(h.hair);
+    scene_.head = std::move(h.head);
+    scene_.head_description = h.head_description;
     scene_.hair_description = h.hair_description;
     json_["hair"] = hair_json;
     live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
@@ -187,11 +190,14 @@ void Editor::restart_shadows() {
     std::shared_ptr<SelfShadowing> state = shadowing_ ? shadowing_ : std::make_shared<SelfShadowing>();
     shadowing_.reset();
     StrandSet hair = scene_.hair;
+    HeadMesh head = scene_.head;
     std::vector<SrbfLight> lights = scene_.lights;
     ShadowOptions options = shadows_;
     shadow_job_ = std::make_unique<BackgroundJob<std::shared_ptr<SelfShadowing>>>(
-        "self-shadowing", [state, hair = std::move(hair), lights = std::move(lights), options](JobProgress& progress) {
-            state->update(hair, lights, options, [&](const std::string& stage, float f) { progress.report(stage, f); });
+        "self-shadowing", [state, hair = std::move(hair), head = std::move(head), lights = std::move(lights),
+                           options](JobProgress& progress) {
+            state->update(
+                hair, lights, options, [&](const std::string& stage, float f) { progress.report(stage, f); }, &head);
             return state;
         });
 }

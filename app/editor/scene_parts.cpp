@@ -25,7 +25,7 @@ Scene build_view_part(const nlohmann::json& scene, const std::string& base_dir) 
 }
 
 Scene build_hair_part(const nlohmann::json& scene, const std::string& base_dir) {
-    nlohmann::json j = only_parts(scene, {"hair"});
+    nlohmann::json j = only_parts(scene, {"hair", "head"}); // the head: the procedural scalp's, or the roots' fit
     j["lights"] = kStandInLights;
     return build_scene(j, base_dir);
 }

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "hair/head.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -95,7 +96,18 @@ DensityVolume build_density_volume(const StrandSet& hair, const DensityOptions& 
     if (hair.radius.size() != hair.points.size())
         throw InputError("density volume: radius count differs from the point count");
     if (options.padding < 1) throw InputError("density volume: padding must be at least 1 voxel");
+    const bool with_head = options.head && !options.head->empty();
+    Bounds b = bounds_of(hair);
     int n = options.resolution > 0 ? options.resolution : auto_density_resolution(hair);
+    if (with_head) { // the box holds the head too; the automatic resolution keeps the hair's voxel (up to 128)
+        Bounds h = bounds_of(*options.head);
+        glm::vec3 hair_size = b.max - b.min;
+        b.min = glm::min(b.min, h.min), b.max = glm::max(b.max, h.max);
+        glm::vec3 size = b.max - b.min;
+        float grow = std::max({size.x, size.y, size.z}) / std::max({hair_size.x, hair_size.y, hair_size.z, 1e-6f});
+        if (options.resolution <= 0 && grow > 1.0f)
+            n = std::min(kMaxResolution, std::max(n, int(std::ceil(float(n) * grow))));
+    }
     if (n < 2 * options.padding + 1 || n > 1024)
         throw InputError("density volume: resolution must be " + std::to_string(2 * options.padding + 1) +
                          " .. 1024 (got " + std::to_string(n) + ")");
@@ -104,7 +116,6 @@ DensityVolume build_density_volume(const StrandSet& hair, const DensityOptions& 
     int multiple = 1 << (levels - 1);
     n = round_up(n, multiple);
 
-    Bounds b = bounds_of(hair);
     glm::vec3 size = b.max - b.min;
     float longest = std::max({size.x, size.y, size.z, 1e-6f});
     DensityVolume v;
@@ -136,6 +147,17 @@ DensityVolume build_density_volume(const StrandSet& hair, const DensityOptions& 
     }
     const float inv_volume = 1.0f / (v.voxel * v.voxel * v.voxel);
     for (float& m : mass) m *= inv_volume;
+    if (with_head) { // opaque, its mass kept apart so that the hair's stays checkable
+        std::vector<float> inside = head_inside_fraction(*options.head, v.dims, v.origin, v.voxel);
+        const float head_density = kHeadCrossingsPerVoxel / v.voxel;
+        double head_sum = 0.0;
+        for (size_t i = 0; i < mass.size(); ++i) {
+            mass[i] += head_density * inside[i];
+            head_sum += double(head_density) * double(inside[i]);
+        }
+        v.head_mass = head_sum * double(v.voxel) * double(v.voxel) * double(v.voxel);
+        v.has_head = true;
+    }
     v.levels.push_back(std::move(mass));
     for (int l = 1; l < levels; ++l) v.levels.push_back(halve(v.levels.back(), v.level_dims(l - 1)));
     return v;

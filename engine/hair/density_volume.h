@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "hair/head_mesh.h"
 #include "hair/strands.h"
 
 namespace hairshade {
@@ -23,6 +24,10 @@ struct DensityVolume {
     glm::vec3 origin{0.0f};                 // world position of the volume's lower corner (uvw = 0)
     float voxel = 1.0f;                     // level-0 voxel edge, world units
     std::vector<std::vector<float>> levels; // levels[l]: (dims >> l) voxels, each the box average of its 8 children
+    // The head's part of level 0 (build_density_volume with a head): its mass, sum(density) x voxel^3, which
+    // the total mass holds besides the hair's sum(length x 2 radius); 0 without a head.
+    double head_mass = 0.0;
+    bool has_head = false;
 
     int level_count() const { return int(levels.size()); }
     glm::ivec3 level_dims(int level) const { return glm::ivec3(dims.x >> level, dims.y >> level, dims.z >> level); }
@@ -34,12 +39,29 @@ struct DensityOptions {
     // level's factor); 0 = auto_density_resolution(hair).
     int resolution = 0;
     int padding = 2; // empty voxels, at least, between the hair's bounds and each face of the box
+    // The head, written in as opaque (kHeadCrossingsPerVoxel): the box then holds the head's bounds too, and
+    // the automatic resolution grows with the box (the voxel stays about a fibre width, up to 128). Null or
+    // empty: the hair alone, as before.
+    const HeadMesh* head = nullptr;
 };
+
+// The head's density: a voxel wholly inside it holds this many fibres crossed per voxel length (density
+// kHeadCrossingsPerVoxel / voxel), a voxel partly inside that times its inside fraction. At the default
+// extinction 0.6 one voxel of head passes exp(-9.6) = 7e-5 of the light, two 5e-9: the head is opaque
+// wherever the march crosses it (the mip levels average it, still opaque at every level it fills).
+inline constexpr float kHeadCrossingsPerVoxel = 16.0f;
+
+// The fraction of each voxel of the lattice (dims, origin, voxel; x fastest) inside the closed mesh: along
+// 2 x 2 rows a voxel parallel to x (offset a little off the voxel's quarter points so that no row meets an
+// edge or vertex of an axis-aligned mesh exactly), the crossings with the triangles sorted, inside between
+// the first and the second, the third and the fourth...; each row's inside length over the voxel, averaged.
+// A row with an odd count of crossings (an open mesh) drops its last one.
+std::vector<float> head_inside_fraction(const HeadMesh& head, glm::ivec3 dims, glm::vec3 origin, float voxel);
 
 // The resolution rule of resolution = 0 (measured; see density_volume.cpp).
 int auto_density_resolution(const StrandSet& hair);
 
-// Splats every segment: sub-steps of at most half a voxel, each piece's length x 2 radius (radius
+// Splats every segment (and with options.head the head, whose mass is kept apart in head_mass): sub-steps of at most half a voxel, each piece's length x 2 radius (radius
 // interpolated along the segment) distributed trilinearly to the 8 nearest voxel centres. The padding
 // keeps every weight inside the box, so the total mass sum(density) x voxel^3 equals the hair's
 // sum(length x 2 radius) up to float rounding.

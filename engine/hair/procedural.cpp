@@ -167,4 +167,9 @@ StrandSet generate_hair(const ProceduralHair& spec) {
     return s;
 }
 
+std::optional<Ellipsoid> procedural_scalp(const ProceduralHair& spec) {
+    if (spec.style == "sheet") return std::nullopt;
+    return Ellipsoid{glm::vec3(0.0f), glm::vec3(kScalpRadius)};
+}
+
 } // namespace hairshade

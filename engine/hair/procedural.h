@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "hair/head.h"
 #include "hair/strands.h"
 
 namespace hairshade {
@@ -32,5 +33,9 @@ inline constexpr float kDefaultWavyAmplitude = 0.8f;
 // segments share their roots and falling paths. Throws InputError for an unknown style or a parameter
 // out of range.
 StrandSet generate_hair(const ProceduralHair& spec);
+
+// The scalp the head, straight, wavy and curly styles grow their roots on (a sphere of radius 9 at the
+// origin; every root lies on it); none for the sheet.
+std::optional<Ellipsoid> procedural_scalp(const ProceduralHair& spec);
 
 } // namespace hairshade

@@ -1,10 +1,11 @@
-// Everything a frame reads that outlives it: hair, lights, fibre block, textures, shadows; bound in one place.
+// Everything a frame reads that outlives it: hair, head, lights, fibre block, textures, shadows; bound in one place.
 #pragma once
 #include "render/convolution_table_texture.h"
 #include "render/fibre_block.h"
 #include "render/frame_checks.h"
 #include "render/frame_targets.h"
 #include "render/hair_buffers.h"
+#include "render/head_buffers.h"
 #include "render/light_buffers.h"
 #include "render/shading_textures.h"
 #include "render/shadow_textures.h"
@@ -13,6 +14,7 @@ namespace hairshade {
 
 struct GpuScene {
     HairBuffers hair;
+    HeadBuffers head; // empty: no head
     LightBuffers lights;
     FibreBlock fibre;
     ShadingTextures textures;

@@ -204,7 +204,7 @@ struct HairRenderer::Impl {
         if (t.visibility && *t.visibility == k) return;
         t.visibility.reset();
         t.shaded.reset();
-        visibility.run(f, t.targets);
+        visibility.run(f, t.targets, scene.head);
         f.stats.visibility_ran = true;
         if (!f.warming) t.visibility = k, ++visibility_runs;
     }
@@ -453,6 +453,11 @@ void HairRenderer::set_hair(const StrandSet& hair, RibbonTopology topology) {
     impl_->scene.hair.upload(hair, topology);
     impl_->scene.fibre.set_strand_modifiers(hair.modifiers); // the fit tables' sigma_a range
     ++impl_->hair_version;
+    impl_->touched_scene();
+}
+void HairRenderer::set_head(const HeadMesh& head) {
+    impl_->scene.head.upload(head);
+    ++impl_->hair_version; // the visibility pass draws it
     impl_->touched_scene();
 }
 void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {

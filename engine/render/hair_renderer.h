@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "hair/head_mesh.h"
 #include "hair/strands.h"
 #include "image/image.h"
 #include "progress.h"
@@ -81,6 +82,11 @@ public:
 
     void set_hair(const StrandSet& hair,
                   RibbonTopology topology = RibbonTopology::Triangles); // points, segments, per-strand data
+    // The head (issue 13): drawn opaque in the visibility pass (hiding the hair behind it) and shaded as a
+    // Lambertian surface under the same lights (xu, table) or directions (reference); an empty mesh
+    // removes it. The deferred path only: the forward path draws no head. Shadows on the hair come from
+    // the density volume (set_shadowing), built with the head (SelfShadowing::update's head).
+    void set_head(const HeadMesh& head);
     void set_lights(const std::vector<SrbfLight>& lights);
     void set_environment(const Image& equirect); // linear RGB latitude-longitude background
     void set_reference_directions(const std::vector<EnvDirection>& directions);

@@ -24,6 +24,12 @@ uint64_t hair_key(const StrandSet& hair) {
     return fnv1a(hair.strand_start.data(), hair.strand_start.size() * sizeof(uint32_t), h);
 }
 
+uint64_t head_key(const HeadMesh* head, uint64_t h) {
+    if (!head || head->empty()) return h;
+    h = fnv1a(head->positions.data(), head->positions.size() * sizeof(glm::vec3), h ^ 0x68656164u);
+    return fnv1a(head->indices.data(), head->indices.size() * sizeof(uint32_t), h);
+}
+
 uint64_t light_key(const std::vector<SrbfLight>& lights) {
     uint64_t h = 1469598103934665603ull;
     for (const SrbfLight& l : lights) {
@@ -40,13 +46,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 } // namespace
 
 bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& lights, const ShadowOptions& options,
-                           const ProgressFn& progress) {
+                           const ProgressFn& progress, const HeadMesh* head) {
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadows.extinction must be a number >= 0 (got " + std::to_string(options.extinction) + ")");
     if (options.resolution != 0 && (options.resolution < 8 || options.resolution > 512))
         throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512 (got " + std::to_string(options.resolution) +
                          ")");
-    uint64_t hk = hair_key(hair), lk = light_key(lights);
+    uint64_t hk = head_key(head, hair_key(hair)), lk = light_key(lights);
     bool new_volume = hk != hair_key_ || options.resolution != resolution_;
     bool new_grid = new_volume || lk != light_key_ || options.extinction != extinction_;
     if (!new_grid) return false;
@@ -55,6 +61,7 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
         if (progress) progress("density volume", 0.0);
         DensityOptions d;
         d.resolution = options.resolution;
+        d.head = head;
         volume_ = build_density_volume(hair, d);
         density_seconds_ = seconds_since(t);
         if (progress) progress("density volume", 1.0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hair/density_volume.h"
+#include "hair/head_mesh.h"
 #include "hair/strands.h"
 #include "hair/transmittance.h"
 #include "progress.h"
@@ -34,9 +35,10 @@ public:
     // Brings the volume and the transmittance up to date for this hair, these lights and options: a
     // no-op (returns false) when none of them changed since the last call, else recomputes what depends
     // on the change (the density only when the hair or resolution changed) and returns true. `progress`
-    // gets a stage name and its fraction done.
+    // gets a stage name and its fraction done. A head (non-empty) is written into the volume as opaque
+    // (DensityOptions::head), so that it shadows the hair; its content is part of the hair's key.
     bool update(const StrandSet& hair, const std::vector<SrbfLight>& lights, const ShadowOptions& options,
-                const ProgressFn& progress = {});
+                const ProgressFn& progress = {}, const HeadMesh* head = nullptr);
 
     const DensityVolume& volume() const { return volume_; }
     const TransmittanceGrid& grid() const { return grid_; }

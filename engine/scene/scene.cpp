@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hair/hair_file.h"
+#include "hair/head.h"
 #include "input_error.h"
 #include "scene/params_json.h"
 #include "scene/settings_json.h"
@@ -21,7 +22,8 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render", "shadows"};
+const std::set<std::string> kTopKeys = {"description", "hair",   "lights",  "params",
+                                        "camera",      "render", "shadows", "head"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
@@ -30,6 +32,7 @@ const std::set<std::string> kLightKeys = {"preset",       "count", "file",      
 const std::set<std::string> kCameraKeys = setting_keys(camera_settings_spec());
 const std::set<std::string> kRenderKeys = setting_keys(render_settings_spec());
 const std::set<std::string> kShadowKeys = setting_keys(shadow_settings_spec());
+const std::set<std::string> kHeadKeys = {"enabled", "file", "albedo"};
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -52,6 +55,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
     if (path == "shadows") return &kShadowKeys;
+    if (path == "head") return &kHeadKeys;
     return nullptr;
 }
 
@@ -76,8 +80,8 @@ std::string resolve(const std::string& path, const std::string& base_dir) {
     return base_dir + "/" + path;
 }
 
-// hair.file (with hair.radius, hair.scale) or hair.procedural
-void build_hair(Scene& s, const json& j, const std::string& base_dir) {
+// hair.file (with hair.radius, hair.scale) or hair.procedural; returns the procedural styles' scalp
+std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir) {
     check_keys(j, kHairKeys, "hair");
     if (j.contains("file")) {
         if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
@@ -91,7 +95,7 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
         options.warnings = &s.warnings;
         s.hair = read_hair_file(path, options);
         s.hair_description = "hair file " + path;
-        return;
+        return std::nullopt;
     }
     for (const char* key : {"radius", "scale"})
         if (j.contains(key))
@@ -112,6 +116,58 @@ void build_hair(Scene& s, const json& j, const std::string& base_dir) {
     spec.curl_turns = number(p, "curl_turns", spec.curl_turns, "hair.procedural");
     s.hair = generate_hair(spec);
     s.hair_description = "procedural " + spec.style;
+    return procedural_scalp(spec);
+}
+
+float mean_root_radius(const StrandSet& hair) {
+    double sum = 0.0;
+    for (size_t k = 0; k < hair.strand_count(); ++k) sum += double(hair.radius[hair.strand_start[k]]);
+    return hair.strand_count() ? float(sum / double(hair.strand_count())) : 0.0f;
+}
+
+// head.*: on by default. head.file an OBJ mesh; else the ellipsoid under the procedural scalp (its radii one
+// fibre radius inside the roots), or for a hair file one fitted to its roots (fit_roots_ellipsoid, one mean
+// root radius under the innermost root; no head, with a warning, when none fits); the sheet has none.
+void build_head(Scene& s, const json& j, const std::string& base_dir, const std::optional<Ellipsoid>& scalp,
+                bool hair_from_file) {
+    check_keys(j, kHeadKeys, "head");
+    bool enabled = boolean(j, "enabled", true, "head");
+    glm::vec3 albedo = HeadMesh{}.albedo;
+    if (j.contains("albedo")) {
+        albedo = settings_json_detail::vec3_of(j["albedo"], "head.albedo");
+        for (int c = 0; c < 3; ++c)
+            if (!(albedo[c] >= 0.0f && albedo[c] <= 1.0f))
+                throw InputError("head.albedo must be three numbers in [0, 1] (got " + j["albedo"].dump() + ")");
+    }
+    std::string file = j.contains("file") ? resolve(text(j, "file", "", "head"), base_dir) : std::string();
+    if (j.contains("file") && file.empty()) throw InputError("head.file must name an OBJ file");
+    if (!enabled) {
+        s.head_description = "no head (head.enabled false)";
+        return;
+    }
+    float clearance = mean_root_radius(s.hair);
+    if (!file.empty()) {
+        s.head = read_head_obj(file, &s.warnings);
+        s.head_description = "head file " + file + " (" + std::to_string(s.head.triangle_count()) + " triangles)";
+    } else if (scalp) {
+        Ellipsoid e = *scalp;
+        e.radii -= glm::vec3(clearance);
+        s.head = ellipsoid_mesh(e);
+        s.head_description = "ellipsoid under the procedural scalp";
+    } else if (hair_from_file) {
+        std::optional<Ellipsoid> e = fit_roots_ellipsoid(s.hair, clearance);
+        if (e) {
+            s.head = ellipsoid_mesh(*e);
+            s.head_description = "ellipsoid fitted to the hair's roots";
+        } else {
+            s.head_description = "no head (no ellipsoid fits the hair's roots)";
+            s.warnings.push_back("head: no ellipsoid fits the hair's roots; rendering without a head (give head.file, "
+                                 "or head.enabled false to say so)");
+        }
+    } else {
+        s.head_description = "no head (the sheet has no scalp)";
+    }
+    s.head.albedo = albedo;
 }
 
 // lights.env: the map, rotated, fitted with N SRBFs (through the cache)   seed §2
@@ -297,7 +353,9 @@ Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& 
                   const LightCountStep& choose_light_count) {
     check_keys(j, kTopKeys, "scene");
     Scene s;
-    build_hair(s, j.value("hair", json::object()), base_dir);
+    json hair = j.value("hair", json::object());
+    std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir);
+    build_head(s, j.value("head", json::object()), base_dir, scalp, hair.is_object() && hair.contains("file"));
     s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hair/head_mesh.h"
 #include "hair/procedural.h"
 #include "fit/light_count.h"
 #include "image/env_map.h"
@@ -34,6 +35,10 @@ struct Scene {
     bool frame_camera = true; // the camera frames the hair's bounds (no distance/eye given)
     RenderSettings render;
     ShadowOptions shadows; // render.shadows follows shadows.enabled
+    // The head (head.*): the ellipsoid under a procedural scalp, one fitted to a hair file's roots, or
+    // head.file's OBJ mesh; empty with head.enabled false, for the sheet, or when no ellipsoid fits the roots.
+    HeadMesh head;
+    std::string head_description;
 };
 
 // Reads a JSON file; InputError "cannot open <what> <path>" or "<what> <path> is not valid JSON: ...".

@@ -22,6 +22,7 @@ Image environment_background(const Scene& scene) {
 
 void upload_scene(HairRenderer& renderer, const Scene& scene) {
     renderer.set_hair(scene.hair);
+    renderer.set_head(scene.head);
     renderer.set_lights(scene.lights);
     renderer.set_params(scene.params);
     renderer.set_environment(environment_background(scene));

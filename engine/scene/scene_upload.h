@@ -1,4 +1,4 @@
-// Hands a built scene to the renderer: hair, lights, parameters, the background and the reference's directions.
+// Hands a built scene to the renderer: hair, head, lights, parameters, the background and the reference's directions.
 #pragma once
 #include "render/hair_renderer.h"
 #include "scene/scene.h"

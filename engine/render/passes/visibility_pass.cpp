@@ -1,11 +1,13 @@
-// VisibilityPass: clear to "no hair" (strand -1), then the ribbons with depth test.
+// VisibilityPass: clear to "no hair" (HS_NO_HAIR_ID), then the ribbons and the head with depth test.
 #include "render/passes/visibility_pass.h"
+
+#include "hs_bindings.glsl"
 
 namespace hairshade {
 
-void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) {
+void VisibilityPass::run(FrameContext& f, const FrameTargets& targets, const HeadBuffers& head) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.visibility_fbo.get());
-    const float no_hair[4] = {0.0f, 0.0f, 0.0f, -1.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const float no_hair[4] = {0.0f, 0.0f, 0.0f, float(HS_NO_HAIR_ID)}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 0, no_hair);
     glClearBufferfv(GL_COLOR, 1, zero);
     glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
@@ -19,6 +21,12 @@ void VisibilityPass::run(FrameContext& f, const FrameTargets& targets) {
     vis.use();
     f.set_view_uniforms(vis);
     f.draw_ribbons();
+    if (!head.empty()) {
+        GlProgram& head_vis = head_program_.get();
+        head_vis.use();
+        f.set_view_uniforms(head_vis);
+        head.draw(f.warming);
+    }
     timer.end();
     f.stats.prepass_wall_ms = f.wall_mark();
 }
