@@ -45,6 +45,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_hairstyles.cpp
   unit/test_layering.cpp
   unit/test_progress.cpp
+  unit/test_head.cpp
 )
 
 hairshade_test_binary(hairshade_gpu_tests gpu

@@ -1,6 +1,8 @@
 // Reading a head from a Wavefront OBJ file with tinyobjloader: triangles, per-vertex normals, checks.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
@@ -38,6 +40,31 @@ std::vector<glm::vec3> vertex_normals(const HeadMesh& m) {
     return out;
 }
 
+// tinyobjloader reads "nan" as 0 and a missing coordinate as 0: every vertex line is checked first (three
+// finite numbers, an optional fourth, the weight).
+void check_vertex_lines(const std::string& path, const std::string& what) {
+    std::ifstream in(path);
+    std::string line;
+    for (size_t number = 1; std::getline(in, line); ++number) {
+        std::istringstream words(line);
+        std::string tag;
+        if (!(words >> tag) || tag != "v") continue;
+        int coordinates = 0;
+        for (std::string word; words >> word; ++coordinates) {
+            char* end = nullptr;
+            double value = std::strtod(word.c_str(), &end);
+            if (end != word.c_str() + word.size())
+                throw InputError(what + ", line " + std::to_string(number) + ": '" + word + "' is not a number");
+            if (!std::isfinite(value))
+                throw InputError(what + ", line " + std::to_string(number) + ": a vertex coordinate is not finite ('" +
+                                 word + "')");
+        }
+        if (coordinates < 3)
+            throw InputError(what + ", line " + std::to_string(number) + ": a vertex needs three coordinates (got " +
+                             std::to_string(coordinates) + ")");
+    }
+}
+
 } // namespace
 
 HeadMesh read_head_obj(const std::string& path, std::vector<std::string>* warnings) {
@@ -46,6 +73,7 @@ HeadMesh read_head_obj(const std::string& path, std::vector<std::string>* warnin
         std::ifstream probe(path);
         if (!probe) throw InputError("cannot open " + what);
     }
+    check_vertex_lines(path, what);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
