@@ -62,6 +62,7 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_bindings.cpp
   gpu/test_frame_timing.cpp
   gpu/test_frame_reuse.cpp
+  gpu/test_head_gpu.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli
