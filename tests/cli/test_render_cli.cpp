@@ -137,6 +137,9 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
     std::ofstream(scenes / "broken.json") << "{\"hair\": ";
     std::ofstream(scenes / "unknown_key.json") << R"({"hair": {"procedural": {"strands": 300}}, "colour": 1})";
     const std::string broken = (scenes / "broken.json").string(), unknown = (scenes / "unknown_key.json").string();
+    std::ofstream(scenes / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\n"; // vertices, no faces
+    std::ofstream(scenes / "nan.obj") << "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const std::string flat_obj = (scenes / "flat.obj").string(), nan_obj = (scenes / "nan.obj").string();
 
     const BadCase cases[] = {
         {"missing_scene", "--scene " + (scenes / "missing.json").string() + " --out OUT/x.png",
@@ -159,6 +162,12 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         // kSmallScene sets hair.procedural keys, which a hair file does not take
         {"hair_file_and_procedural_keys", "--hair some.hair --out OUT/x.png", "hair.file or hair.procedural, not both"},
         {"zero_lights", "--lights 0 --out OUT/x.png", "--lights"},
+        {"missing_head_file", "--set head.file=/nowhere/head.obj --out OUT/x.png",
+         "cannot open head file /nowhere/head.obj"},
+        {"head_without_triangles", "--set head.file=" + flat_obj + " --out OUT/x.png", "has no triangles"},
+        {"head_nan_vertex", "--set head.file=" + nan_obj + " --out OUT/x.png", "not finite"},
+        {"head_enabled_not_bool", "--set head.enabled=1 --out OUT/x.png", "head.enabled must be true or false"},
+        {"unknown_head_key", "--set head.colour=1 --out OUT/x.png", "unknown key 'colour'"},
         {"zero_width", "--width 0 --out OUT/x.png", "--width"},
         {"unknown_method", "--method ren --out OUT/x.png", "--method"},
         {"unknown_method_key", "--set render.method=ren --out OUT/x.png", "ren"},
