@@ -172,6 +172,7 @@ int run_render(const RenderOptions& o) {
                     software_gl(gl.renderer) ? "a software rasteriser's timer queries do not measure it"
                                              : "this driver has no timer queries");
     std::printf("lights: %s\n", scene.lights_description.c_str());
+    std::printf("head: %s\n", scene.head_description.c_str());
     if (scene.shadows.enabled) {
         const DensityVolume& v = shadowing.volume();
         const TransmittanceGrid& g = shadowing.grid();
