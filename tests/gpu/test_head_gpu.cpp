@@ -127,6 +127,32 @@ TEST_F(HeadFrames, ShadowsTheHairBehindIt) {
     }
 }
 
+TEST_F(HeadFrames, IsNotShadowedByItsOwnOpaqueVoxels) {
+    // one light from +z on the head's face towards the camera: nothing between them, so with self-shadowing on
+    // (the head opaque in the volume) its lit side must stay as bright as without
+    std::vector<SrbfLight> lights = {SrbfLight{glm::vec3(0.0f, 0.0f, 1.0f), 0.3f, glm::vec3(5.0f)}};
+    renderer->set_lights(lights);
+    renderer->set_reference_directions(
+        cube_directions([&](const glm::vec3& w) { return srbf_radiance(lights, w); }, 6 * 8 * 8));
+    renderer->set_head(head);
+    ShadowOptions options;
+    options.enabled = true;
+    SelfShadowing shadowing;
+    shadowing.update(hair, lights, options, {}, &head);
+    renderer->set_shadowing(&shadowing.volume(), &shadowing.grid(), options.extinction);
+    for (ShadingMethod m : {ShadingMethod::Xu, ShadingMethod::Reference}) {
+        SCOPED_TRACE(int(m));
+        RenderSettings s = settings;
+        s.method = m;
+        Image unshadowed = render(s);
+        s.shadows = true;
+        Image shadowed = render(s);
+        double before = window_luminance(unshadowed, 32, 32, 2), after = window_luminance(shadowed, 32, 32, 2);
+        ASSERT_GT(before, 0.0);
+        EXPECT_NEAR(after / before, 1.0, 0.03);
+    }
+}
+
 // The scene of tests' small head: the procedural head style, self-shadowed, under three studio lights.
 nlohmann::json small_scene() {
     return nlohmann::json{
