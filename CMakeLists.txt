@@ -36,6 +36,11 @@ if(NOT embree_FOUND)
   message(FATAL_ERROR "Embree 3 not found: the path tracer needs it (Debian: apt-get install libembree-dev; "
                       "scripts/install_deps.sh installs it)")
 endif()
+# The head's OBJ files (issue 13): Debian's libtinyobjloader-dev.
+find_package(tinyobjloader CONFIG QUIET)
+if(NOT tinyobjloader_FOUND)
+  message(FATAL_ERROR "tinyobjloader not found: install Debian's libtinyobjloader-dev (scripts/install_deps.sh)")
+endif()
 
 include(cmake/glad.cmake)
 

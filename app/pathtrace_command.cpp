@@ -87,8 +87,7 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     cam.inverse_view_projection =
         glm::inverse(scene.camera.projection(float(rs.width) / float(rs.height)) * scene.camera.view());
 
-    const HeadMesh no_head; // the scene's head is wired in with issue 13's head section
-    PathTraceResult r = path_trace(scene.hair, no_head, scene.params, *light, cam, pt, rs.width_scale,
+    PathTraceResult r = path_trace(scene.hair, scene.head, scene.params, *light, cam, pt, rs.width_scale,
                                    o.quiet ? ProgressFn() : stderr_progress("pathtrace"));
     if (ext == ".png") {
         Image shown(r.image.width, r.image.height, 3);
@@ -109,6 +108,7 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
                 pt.occlusion ? "" : " (shadows off: no occlusion or secondary rays, single scattering only)",
                 (unsigned long long)pt.seed, r.threads, scene.hair.strand_count(), scene.hair.segment_count());
     std::printf("light: %s\n", light_text.c_str());
+    std::printf("head: %s\n", scene.head.empty() ? "none" : scene.head_description.c_str());
     std::printf("rays: %llu in %.2f s: %.3g rays/s (scene build %.2f s)\n", (unsigned long long)r.rays, r.seconds,
                 r.rays_per_second(), r.build_seconds);
     if (std::isnan(r.half_difference))

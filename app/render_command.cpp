@@ -177,7 +177,7 @@ int run_render(const RenderOptions& o) {
     SelfShadowing shadowing;
     if (scene.shadows.enabled) {
         shadowing.update(scene.hair, scene.lights, scene.shadows,
-                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"));
+                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"), &scene.head);
         renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
     }
 
@@ -199,6 +199,7 @@ int run_render(const RenderOptions& o) {
                     software_gl(gl.renderer) ? "a software rasteriser's timer queries do not measure it"
                                              : "this driver has no timer queries");
     std::printf("lights: %s\n", scene.lights_description.c_str());
+    std::printf("head: %s\n", scene.head_description.c_str());
     if (scene.shadows.enabled) {
         const DensityVolume& v = shadowing.volume();
         const TransmittanceGrid& g = shadowing.grid();

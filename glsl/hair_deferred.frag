@@ -2,6 +2,7 @@
 // MSAA samples are shaded, at most u_max_shades distinct ones (each strand once a pixel, its samples
 // consecutive or not (A B A) sharing the shade; samples past the limit take the mean of the shaded ones),
 // and the pixel gets the samples' mean; samples with no hair see the environment when u_background is 1.
+// Samples of the head (HS_HEAD_ID) are shaded as one more "strand": hs_head_radiance at the first of them.
 #include "hs_bindings.glsl"
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
@@ -31,8 +32,8 @@ vec3 hs_background(vec2 pixel) {
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    // the distinct strands of the samples, then one shade each, in a loop of its own so that the pixels of
-    // a SIMD block shade together however their samples are ordered
+    // the distinct strands of the samples (the head counts as one), then one shade each, in a loop of its own
+    // so that the pixels of a SIMD block shade together however their samples are ordered
     HsPixelShades p = hs_pixel_shades(u_visibility_tangent, pixel, u_samples, u_max_shades);
     // nothing to add where no hair is: no blend of a float target (on llvmpipe it costs as much as a shade)
     if (p.shades == 0 && u_adding == 1) discard;
@@ -43,8 +44,13 @@ void main() {
         vec3 tangent = texelFetch(u_visibility_tangent, pixel, s).xyz;
         vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
         int strand = p.strand_of[k];
-        sum += float(p.covered[k]) *
-               hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+        vec3 shade;
+        if (strand == HS_HEAD_ID) { // the head's samples share one shade, as a strand's do
+            shade = hs_head_radiance(normalize(tangent), world);
+        } else {
+            shade = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+        }
+        sum += float(p.covered[k]) * shade;
         shaded_samples += p.covered[k];
     }
     if (p.pending > 0) sum += float(p.pending) / float(shaded_samples) * sum;

@@ -2,11 +2,13 @@
 #ifndef HS_PIXEL_SHADES_GLSL
 #define HS_PIXEL_SHADES_GLSL
 
+#include "hs_bindings.glsl"
+
 const int HS_MAX_SHADES = 32; // render.samples' limit
 
 // The first `max_shades` distinct strands of the samples (each strand once, its samples consecutive or
 // not: A B A shares A's shade), the first sample of each and how many samples each covers; `pending`
-// samples show a strand past the limit, `empty` ones no hair.
+// samples show a strand past the limit, `empty` ones no hair. The head (HS_HEAD_ID) counts as a strand.
 struct HsPixelShades {
     int strand_of[HS_MAX_SHADES];
     int first_sample[HS_MAX_SHADES];
@@ -19,8 +21,8 @@ HsPixelShades hs_pixel_shades(sampler2DMS visibility_tangent, ivec2 pixel, int s
     p.empty = 0, p.pending = 0, p.shades = 0;
     int last_strand = -1, last_shade = -1;
     for (int s = 0; s < samples; ++s) {
-        int strand = int(texelFetch(visibility_tangent, pixel, s).w);
-        if (strand < 0) {
+        int strand = int(texelFetch(visibility_tangent, pixel, s).w); // a strand, HS_HEAD_ID or HS_NO_HAIR_ID
+        if (strand == HS_NO_HAIR_ID) {
             ++p.empty;
             continue;
         }

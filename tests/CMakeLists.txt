@@ -47,6 +47,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_progress.cpp
   unit/test_fibre_sampling.cpp
   unit/test_pathtrace.cpp
+  unit/test_head.cpp
   unit/test_band_planner.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
 )
@@ -67,6 +68,7 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_frame_timing.cpp
   gpu/test_frame_reuse.cpp
   gpu/test_pathtrace_vs_reference.cpp
+  gpu/test_head_gpu.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli

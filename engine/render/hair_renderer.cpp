@@ -232,7 +232,7 @@ struct HairRenderer::Impl {
         reset_state(s);
         scene.bind(t.targets);
         size_t count = f.strip ? f.segments : std::min(std::max<size_t>(segments, 1), f.segments - partial_done);
-        visibility.run_part(f, t.targets, partial_done, count);
+        visibility.run_part(f, t.targets, scene.head, partial_done, count);
         glFinish(); // the part's time is spent now
         partial_done += count;
         if (partial_done < f.segments) return false;
@@ -248,7 +248,7 @@ struct HairRenderer::Impl {
         t.visibility.reset();
         t.shaded.reset();
         t.row_shades.clear();
-        visibility.run(f, t.targets);
+        visibility.run(f, t.targets, scene.head);
         f.stats.visibility_ran = true;
         if (!f.warming) t.visibility = k, ++visibility_runs;
     }
@@ -517,6 +517,11 @@ void HairRenderer::set_hair(const StrandSet& hair, RibbonTopology topology) {
     impl_->scene.hair.upload(hair, topology);
     impl_->scene.fibre.set_strand_modifiers(hair.modifiers); // the fit tables' sigma_a range
     ++impl_->hair_version;
+    impl_->touched_scene();
+}
+void HairRenderer::set_head(const HeadMesh& head) {
+    impl_->scene.head.upload(head);
+    ++impl_->hair_version; // the visibility pass draws it
     impl_->touched_scene();
 }
 void HairRenderer::set_lights(const std::vector<SrbfLight>& lights) {
