@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "gpu/gl_context.h"
+#include "hair/head.h"
 #include "hair/procedural.h"
 #include "image/env_sampling.h"
 #include "render/camera.h"
@@ -319,9 +320,19 @@ TEST_F(FrameReuse, TheTableBuiltInPartsEqualsTheTableBuiltAtOnce) {
 }
 
 TEST_F(FrameReuse, TheVisibilityPassInPartsEqualsTheOneShotPass) {
-    Image one_shot = fresh_frame(state_).first;
+    // with the head, drawn after the last part
+    std::optional<Ellipsoid> scalp = procedural_scalp(ProceduralHair{});
+    ASSERT_TRUE(scalp.has_value());
+    HeadMesh head = ellipsoid_mesh(*scalp, 24, 12);
+    HairRenderer fresh;
+    fresh.set_hair(hair_);
+    fresh.set_head(head);
+    upload(fresh, state_);
+    fresh.render(state_.camera, state_.settings);
+    Image one_shot = fresh.read_linear();
     HairRenderer r;
     r.set_hair(hair_);
+    r.set_head(head);
     upload(r, state_);
     size_t segments = hair_.segment_count(), parts = 1;
     ASSERT_GT(segments, 1000u);
