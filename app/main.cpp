@@ -47,13 +47,15 @@ void print_settings(const char* section, const std::vector<hairshade::SettingSpe
 }
 
 int list_settings() {
-    std::cout << "The scene's render, camera and shadows keys: set them in a scene file's objects or with --set "
-                 "KEY=VALUE (render, edit).\nThe default is a scene's without the key; data/scenes/default.json, "
-                 "which render and edit use without --scene, sets some.\n\n";
+    std::cout
+        << "The scene's render, camera, shadows and shading keys: set them in a scene file's objects or with --set "
+           "KEY=VALUE (render, edit).\nThe default is a scene's without the key; data/scenes/default.json, "
+           "which render and edit use without --scene, sets some.\n\n";
     std::cout << "key                          type   default   valid                       meaning\n";
     print_settings("render", hairshade::render_settings_spec());
     print_settings("camera", hairshade::camera_settings_spec());
     print_settings("shadows", hairshade::shadow_settings_spec());
+    print_settings("shading", hairshade::shading_settings_spec());
     return 0;
 }
 

@@ -22,6 +22,7 @@ add_library(hairshade_math STATIC
   approx/xu_tables.cpp
   approx/xu.cpp
   approx/xu_fit_tables.cpp
+  approx/dual_scattering_tables.cpp
   approx/convolution_table.cpp
   reference/convolution.cpp
 )

@@ -32,6 +32,9 @@ struct XuFitKey {
 // TRT (b1, e2, width_c, phi*) at node (j, i, cos 2 phi_h layer l of cos2_size).
 glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i);
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size);
+// The dual-scattering table's node values (approx/dual_scattering_tables.cpp): layer 0 (a_f, a_b, shift_f,
+// shift_b), layer 1 (width_f, width_b, 0, 0) at node (|theta_d| j, sigma i).
+glm::vec4 dual_scattering_node(const XuFitKey& key, int j, int i, int layer);
 // The mirror's fit tables: the whole sigma grid (nodes 0 .. kMirrorFitSigmaSize - 1), no table to build.
 constexpr int kMirrorFitSigmaSize = 4096;
 
@@ -44,6 +47,7 @@ using namespace glm;
 #include "hs_srbf.glsl"
 #include "hs_xu.glsl"
 #include "hs_shading.glsl"
+#include "hs_dual_scattering.glsl"
 #include "hs_display.glsl"
 #include "hs_conv_table.glsl"
 
@@ -90,6 +94,17 @@ vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) {
     int n = int(hs_xu_fit_axes(f).cos2_size);
     vec4 a = mix(xu_fit_node_TRT(k, x0, y0, layer, n), xu_fit_node_TRT(k, x1, y0, layer, n), wx);
     vec4 b = mix(xu_fit_node_TRT(k, x0, y1, layer, n), xu_fit_node_TRT(k, x1, y1, layer, n), wx);
+    return mix(a, b, wy);
+}
+
+vec4 hs_table_ds(HsFiber f, vec2 uv, int layer) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    hs_linear_taps(uv.x, HS_DS_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
+    XuFitKey k = hs_xu_fit_key(f);
+    vec4 a = mix(dual_scattering_node(k, x0, y0, layer), dual_scattering_node(k, x1, y0, layer), wx);
+    vec4 b = mix(dual_scattering_node(k, x0, y1, layer), dual_scattering_node(k, x1, y1, layer), wx);
     return mix(a, b, wy);
 }
 

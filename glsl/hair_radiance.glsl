@@ -52,6 +52,9 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     return sum;
 }
 #else
+#ifdef HS_DUAL
+#include "hs_dual_scattering_gl.glsl"
+#endif
 #ifdef HS_TABLE
 #include "hs_conv_table_gl.glsl"
 // The table holds circular fibres with the scene's uniform parameters (seed §2): a painted strand (its
@@ -87,8 +90,21 @@ float hs_light_transmittance(vec3 world, int j) {
     return texture(u_transmittance, vec3(uvw.xy, (float(j / 4) + z) / float(u_grid_blocks)))[j & 3];
 }
 
+#ifdef HS_DUAL
+uniform float u_extinction; // sigma of T = exp(-sigma tau): the fibres crossed towards a light from its T
+
+// Dual scattering of one light whose effective transmittance (direct fraction) is t: n fibres crossed
+// towards it from t, none without self-shadowing (then T_f = t = 1 and only the local term remains).
+vec3 hs_dual_light(HsFiber f, HsFrame fr, vec3 wo, HsGpuLight l, float t) {
+    float n = u_shadows == 1 ? hs_ds_crossings(t, u_extinction) : 0.0;
+    return hs_shade_srbf_dual(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, t, n);
+}
+#endif
+
 // sum over this pass's SRBF lights of L_j I(wo; xi_j, lambda_j), each times its effective transmittance
-// T~(x, xi_j, lambda_j) when self-shadowing is on   seed §3, Ren et al. 2010 §4
+// T~(x, xi_j, lambda_j) when self-shadowing is on   seed §3, Ren et al. 2010 §4; plus each light's dual
+// scattering in programs built with HS_DUAL (shading.multiple_scattering; Zinke et al. 2008, after the
+// single-scattering lobes)
 vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
     vec3 sum = vec3(0.0);
     int last = u_light_first + u_light_count;
@@ -104,9 +120,13 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
         float t = u_shadows == 1 ? hs_light_transmittance(world, j) : 1.0;
         if (u_view == 1)
             sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
-        else
+        else {
             sum += t * hs_shade_srbf_table(wo_fibre, hs_to_fiber(fr, l.xi_lambda.xyz), l.xi_lambda.w,
                                            l.radiance.rgb, u_lobe_gains);
+#ifdef HS_DUAL
+            sum += hs_dual_light(f, fr, wo, l, t);
+#endif
+        }
     }
     if (table) last = u_light_first;
 #endif
@@ -116,8 +136,12 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
         float t = u_shadows == 1 ? hs_light_transmittance(world, j) : 1.0;
         if (u_view == 1)
             sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
-        else
+        else {
             sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains, HS_XU_M);
+#ifdef HS_DUAL
+            sum += hs_dual_light(f, fr, wo, l, t);
+#endif
+        }
     }
 #endif
     return sum;

@@ -29,15 +29,18 @@ const char* debug_view_name(DebugView v) {
         return "transmittance";
     case DebugView::Error:
         return "error";
+    case DebugView::MultipleScattering:
+        return "multiple scattering";
     }
     return "shaded";
 }
 
 DebugView parse_debug_view(const std::string& name) {
     for (DebugView v : {DebugView::Shaded, DebugView::LobeR, DebugView::LobeTT, DebugView::LobeTRT,
-                        DebugView::Transmittance, DebugView::Error})
+                        DebugView::Transmittance, DebugView::Error, DebugView::MultipleScattering})
         if (name == debug_view_name(v)) return v;
-    throw InputError("unknown view '" + name + "' (known: shaded, R, TT, TRT, transmittance, error)");
+    throw InputError("unknown view '" + name +
+                     "' (known: shaded, R, TT, TRT, transmittance, error, multiple scattering)");
 }
 
 Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_scale)
@@ -150,6 +153,7 @@ nlohmann::json Editor::json_now() const {
     r.view = view_ == DebugView::Transmittance ? RenderView::Transmittance : RenderView::Shaded;
     settings_to_json(r, render_settings_spec(), j["render"]);
     settings_to_json(shadows_, shadow_settings_spec(), j["shadows"]);
+    settings_to_json(settings_, shading_settings_spec(), j["shading"]);
     j["camera"] = nlohmann::json::object(); // placed where it is now: no framing
     settings_to_json(camera_, camera_settings_spec(), j["camera"]);
     if (scene_.environment && j["lights"].is_object()) j["lights"]["rotation_deg"] = rotation_deg_;

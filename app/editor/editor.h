@@ -28,8 +28,9 @@ namespace hairshade {
 
 // What the viewport shows: the shaded hair, one lobe alone, the self-shadowing transmittance, or xu's
 // per-pixel relative difference from the reference in false colour.
-enum class DebugView { Shaded, LobeR, LobeTT, LobeTRT, Transmittance, Error };
-const char* debug_view_name(DebugView v);            // "shaded", "R", "TT", "TRT", "transmittance", "error"
+enum class DebugView { Shaded, LobeR, LobeTT, LobeTRT, Transmittance, Error, MultipleScattering };
+// "shaded", "R", "TT", "TRT", "transmittance", "error", "multiple scattering" (the dual-scattering term alone)
+const char* debug_view_name(DebugView v);
 DebugView parse_debug_view(const std::string& name); // InputError for anything else
 
 // Thrown by a ProgressFn to stop a long render (the reference); the editor keeps its last image.

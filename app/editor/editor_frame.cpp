@@ -41,6 +41,7 @@ RenderSettings Editor::frame_settings(int width, int height) const {
     if (view_ == DebugView::LobeR) gains = {live_.lobe_gains.x, 0.0f, 0.0f};
     if (view_ == DebugView::LobeTT) gains = {0.0f, live_.lobe_gains.y, 0.0f};
     if (view_ == DebugView::LobeTRT) gains = {0.0f, 0.0f, live_.lobe_gains.z};
+    if (view_ == DebugView::MultipleScattering) gains = glm::vec3(0.0f), s.multiple_scattering = true; // its term alone
     s.lobe_gains = gains;
     s.shadows = shadows_in_use();
     s.view = view_ == DebugView::Transmittance && s.shadows ? RenderView::Transmittance : RenderView::Shaded;

@@ -15,7 +15,7 @@ namespace hairshade {
 namespace {
 
 const char* kStyles[] = {"head", "straight", "wavy", "curly", "sheet"};
-const char* kViews[] = {"shaded", "R", "TT", "TRT", "transmittance", "error"};
+const char* kViews[] = {"shaded", "R", "TT", "TRT", "transmittance", "error", "multiple scattering"};
 
 // What a colour of absorption looks like: light through one fibre diameter (2 radii), sRGB-encoded roughly.
 ImVec4 swatch_of(const std::array<double, 3>& sigma_a) {
@@ -199,10 +199,19 @@ void Panel::lobes_and_views_section() {
             edit([&](Appearance& a) { a.lobe_gains[k] = gain; });
         ImGui::PopID();
     }
+    bool multiple = editor_.settings().multiple_scattering;
+    if (ImGui::Checkbox("multiple scattering", &multiple))
+        guarded([&] {
+            editor_.settings().multiple_scattering = multiple;
+            editor_.settings_changed();
+        });
+    help_marker("dual scattering (Zinke et al. 2008) per SRBF light, xu and table: light forward-scattered through "
+                "the hair (its depth from the self-shadowing) and back-scattered by the fibres nearby");
     int view = int(editor_.view());
-    if (ImGui::Combo("view", &view, kViews, 6)) guarded([&] { editor_.set_view(DebugView(view)); });
+    if (ImGui::Combo("view", &view, kViews, 7)) guarded([&] { editor_.set_view(DebugView(view)); });
     help_marker("R / TT / TRT: one lobe alone. transmittance: the self-shadowing alone. error: xu's relative "
-                "difference from the reference per pixel (the reference is rendered once for each state)");
+                "difference from the reference per pixel (the reference is rendered once for each state). "
+                "multiple scattering: the dual-scattering term alone");
     if (editor_.view() == DebugView::Error) {
         float full = editor_.error_full_scale() * 100.0f;
         if (ImGui::SliderFloat("ramp top %", &full, 1.0f, 100.0f, "%.0f%%"))

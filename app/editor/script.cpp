@@ -72,10 +72,11 @@ const std::map<std::string, ActionRule>& rules() {
         {"view",
          {{},
           [](const json& a) {
-              static const std::set<std::string> views = {"shaded", "R", "TT", "TRT", "transmittance", "error"};
+              static const std::set<std::string> views = {
+                  "shaded", "R", "TT", "TRT", "transmittance", "error", "multiple scattering"};
               return a["view"].is_string() && views.count(a["view"].get<std::string>())
                          ? ""
-                         : "needs shaded, R, TT, TRT, transmittance or error";
+                         : "needs shaded, R, TT, TRT, transmittance, error or multiple scattering";
           }}},
         {"method",
          {{},

@@ -12,7 +12,7 @@ namespace hairshade {
 //   {"orbit": [yaw_deg, pitch_deg]}           turn the camera;  {"zoom": 1.25} (> 1 moves away)
 //   {"pan": [dx, dy]}  window pixels;         {"frame": true}  frame the hair again
 //   {"shadows": true}                         self-shadowing on or off (waits for it)
-//   {"view": "shaded"|"R"|"TT"|"TRT"|"transmittance"|"error"}
+//   {"view": "shaded"|"R"|"TT"|"TRT"|"transmittance"|"error"|"multiple scattering"}
 //   {"method": "xu"|"table"|"reference"}
 //   {"lobe": "R"|"TT"|"TRT", "on": false, "gain": 1.0}   ("on" and "gain" each optional)
 //   {"exposure": stops}   {"melanin": [eumelanin, pheomelanin]}

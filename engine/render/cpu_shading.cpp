@@ -25,6 +25,16 @@ glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, c
     return sum;
 }
 
+glm::vec3 shade_dual_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
+                         const std::vector<float>& direct, const std::vector<float>& n) {
+    sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);
+    sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
+    glm::vec3 sum(0.0f);
+    for (size_t j = 0; j < lights.size(); ++j)
+        sum += sl::hs_shade_srbf_dual(f, fr, g.wo, lights[j].xi, lights[j].lambda, lights[j].L, direct.at(j), n.at(j));
+    return sum;
+}
+
 glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
                               const glm::vec3& gains) {
     sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);

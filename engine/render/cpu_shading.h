@@ -30,6 +30,12 @@ glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std:
 glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, const SampleGeometry& g,
                           const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m);
 
+// Dual scattering (glsl/hs_dual_scattering.glsl) of methods xu and table: sum over the lights of
+// hs_shade_srbf_dual, light j with direct fraction (effective transmittance) direct[j] and n[j] fibres
+// crossed towards it.
+glm::vec3 shade_dual_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
+                         const std::vector<float>& direct, const std::vector<float>& n);
+
 // Method reference: sum over the directions of L dw S cos theta_i.
 glm::vec3 shade_reference_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<EnvDirection>& dirs,
                               const glm::vec3& gains);

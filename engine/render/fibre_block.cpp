@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "approx/dual_scattering_tables.h"
 #include "approx/xu_fit_tables.h"
 #include "glsl_mirror.h"
 #include "gpu/gl_buffers.h"
@@ -46,6 +47,10 @@ void FibreBlock::rebuild_fits() {
                                 {GL_RGBA, GL_FLOAT, t.trt.data()});
     fit_split_ = t.split;
     fit_axes_ = glm::vec3(float(t.sigma_first), float(t.sigma_size), float(t.cos2_size));
+    auto dual_start = std::chrono::steady_clock::now();
+    DualScatteringTables d = build_dual_scattering_tables(params_, scale_min_, scale_max_); // the same sigma_a nodes
+    dual_ = texture_2d_array(GL_RGBA32F, sl::HS_DS_THETA_SIZE, d.sigma_size, 2, {GL_RGBA, GL_FLOAT, d.texels.data()});
+    dual_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - dual_start).count();
     fit_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -1,5 +1,6 @@
 // The fibre parameters as the shaders read them: one std140 uniform block (HsFiberBlock at HS_BINDING_FIBER,
-// glsl/hair_radiance.glsl) and the per-edit tables of Xu's light-independent fits (glsl/hs_xu_fits.glsl).
+// glsl/hair_radiance.glsl), the per-edit tables of Xu's light-independent fits (glsl/hs_xu_fits.glsl) and of
+// dual scattering (glsl/hs_dual_scattering.glsl), which share their sigma_a nodes.
 #pragma once
 #include <vector>
 
@@ -24,20 +25,22 @@ public:
     GLuint buffer() const { return buffer_.get(); }
     GLuint fit_tt() const { return fit_tt_.get(); }
     GLuint fit_trt() const { return fit_trt_.get(); }
-    glm::vec3 fit_axes() const { return fit_axes_; } // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
+    GLuint dual_scattering() const { return dual_.get(); } // 2D array, RGBA, 2 layers
+    glm::vec3 fit_axes() const { return fit_axes_; }       // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
     const std::vector<glm::vec2>& fit_split() const { return fit_split_; } // u_xu_fit_split
     double fit_build_ms() const { return fit_build_ms_; }                  // the last rebuild, CPU and upload
+    double dual_build_ms() const { return dual_build_ms_; }                // the dual-scattering table's part of it
 
 private:
     void rebuild_fits();
 
     GlBuffer buffer_;
-    GlTexture fit_tt_, fit_trt_;
+    GlTexture fit_tt_, fit_trt_, dual_;
     FiberParams params_;
     glm::vec3 scale_min_{1.0f}, scale_max_{1.0f};
     glm::vec3 fit_axes_{0.0f};
     std::vector<glm::vec2> fit_split_;
-    double fit_build_ms_ = 0.0;
+    double fit_build_ms_ = 0.0, dual_build_ms_ = 0.0;
 };
 
 } // namespace hairshade

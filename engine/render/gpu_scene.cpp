@@ -38,6 +38,7 @@ void GpuScene::bind(const FrameTargets& targets) const {
                           {HS_UNIT_XU_FIT_TT, GL_TEXTURE_2D, fibre.fit_tt()},
                           {HS_UNIT_XU_FIT_TRT, GL_TEXTURE_2D_ARRAY, fibre.fit_trt()},
                           {HS_UNIT_TABLE_C4, GL_TEXTURE_2D_ARRAY, textures.table_C4.get()},
+                          {HS_UNIT_DUAL_SCATTERING, GL_TEXTURE_2D_ARRAY, fibre.dual_scattering()},
 
                           {HS_UNIT_CONV_TABLE, GL_TEXTURE_3D, conv_table.get()}};
     for (const Unit& u : units) {

@@ -109,6 +109,16 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec() {
     return specs;
 }
 
+const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec() {
+    using R = RenderSettings;
+    static const std::vector<SettingSpec<R>> specs = {
+        {"multiple_scattering", &R::multiple_scattering, any_value(), "",
+         "dual scattering (Zinke et al. 2008) per SRBF light, methods xu and table: the light forward-scattered "
+         "through the hair (needs shadows.enabled for its depth) and back-scattered by the fibres nearby"},
+    };
+    return specs;
+}
+
 void validate(const RenderSettings& s) {
     check_ranges(s, render_settings_spec(), "render");
     if (s.view == RenderView::Transmittance && !s.shadows)

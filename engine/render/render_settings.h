@@ -59,6 +59,9 @@ struct RenderSettings {
     float lod_min_fraction = 0.05f;
     int pass_items = 0;   // lights or directions a shading pass; 0: loop_budget_items (tests/bench/loop_budget.cpp)
     bool shadows = false; // self-shadowing: needs HairRenderer::set_shadowing for the current lights
+    // Zinke et al. 2008's dual scattering per SRBF light (glsl/hs_dual_scattering.glsl), methods xu and
+    // table; the scene's shading.multiple_scattering
+    bool multiple_scattering = false;
     RenderView view = RenderView::Shaded;
     bool time_passes = false; // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
@@ -66,6 +69,9 @@ struct RenderSettings {
 // The scene's render keys (render.*): every RenderSettings member but pass_items, shadows (shadows.enabled
 // sets it) and time_passes, which no scene sets.
 const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
+
+// The scene's shading keys (shading.*): multiple_scattering.
+const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec();
 
 // Throws InputError naming the first render key out of its range ("render.samples must be 1 .. 32 (got
 // 0)"), or a combination the renderer cannot draw: the transmittance view without shadows, the reference

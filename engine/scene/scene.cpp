@@ -21,7 +21,8 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kTopKeys = {"description", "hair", "lights", "params", "camera", "render", "shadows"};
+const std::set<std::string> kTopKeys = {"description", "hair",   "lights",  "params",
+                                        "camera",      "render", "shading", "shadows"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
@@ -30,6 +31,7 @@ const std::set<std::string> kLightKeys = {"preset",       "count", "file",      
 const std::set<std::string> kCameraKeys = setting_keys(camera_settings_spec());
 const std::set<std::string> kRenderKeys = setting_keys(render_settings_spec());
 const std::set<std::string> kShadowKeys = setting_keys(shadow_settings_spec());
+const std::set<std::string> kShadingKeys = setting_keys(shading_settings_spec());
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -52,6 +54,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
     if (path == "shadows") return &kShadowKeys;
+    if (path == "shading") return &kShadingKeys;
     return nullptr;
 }
 
@@ -199,6 +202,12 @@ void build_render(Scene& s, const json& j) {
     settings_from_json(j, render_settings_spec(), "render", s.render);
 }
 
+// Zinke et al. 2008's dual scattering (shading.multiple_scattering), kept in the render settings.
+void build_shading(Scene& s, const json& j) {
+    check_keys(j, kShadingKeys, "shading");
+    settings_from_json(j, shading_settings_spec(), "shading", s.render);
+}
+
 // seed §2 / Ren et al. 2010 §4: self-shadowing by the effective transmittance of each light. Validates the
 // render settings too, once render.shadows follows shadows.enabled.
 void build_shadows(Scene& s, const json& j) {
@@ -302,6 +311,7 @@ Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& 
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));
+    build_shading(s, j.value("shading", json::object()));
     build_shadows(s, j.value("shadows", json::object()));
     if (s.frame_camera) frame_bounds(s.camera, bounds_of(s.hair), float(s.render.width) / float(s.render.height));
     return s;

@@ -320,5 +320,68 @@ TEST_F(GpuMirror, BackgroundIsTheEnvironmentBehind) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(linear.at(32, 0, c), want[c], 0.01f * want[c]) << "channel " << c;
 }
 
+// Dual scattering alone (lobe gains 0, shading.multiple_scattering on; no self-shadowing, so the direct
+// fraction is 1, no fibre lies towards a light and only the local term remains) against the mirror, with the
+// strands' painted sigma_a and beta_R scales.
+TEST_F(GpuMirror, DualScatteringMatchesCpuPerPixel) {
+    FiberParams p;
+    p.sigma_a = {0.126, 0.209, 0.411}; // eumelanin 0.3: blond
+    std::vector<SrbfLight> lights = studio_lights(6);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    settings_.multiple_scattering = true;
+    settings_.lobe_gains = glm::vec3(0.0f);
+    renderer_->render(front_orthographic(), settings_);
+    Image gpu = renderer_->read_linear();
+    std::vector<float> direct(lights.size(), 1.0f), crossed(lights.size(), 0.0f);
+    std::vector<glm::vec3> want;
+    float peak = 0.0f;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(shade_dual_cpu(p, geometry(k), lights, direct, crossed));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    }
+    ASSERT_GT(peak, 1e-3f);
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+    EXPECT_LT(c.worst, 1e-3);
+    // each painted strand's own multiple scattering: the strands' sigma_a scales differ, and so do their values
+    EXPECT_GT(std::abs(want[0].x - want[7].x), 0.05f * want[0].x);
+}
+
+// Multiple scattering off leaves the image as it was (the programs without HS_DUAL); on, it adds its own
+// term to the lobes: shaded = lobes + dual within float noise, and blond hair is brighter.
+TEST_F(GpuMirror, MultipleScatteringAddsToTheLobesAndOffIsUnchanged) {
+    FiberParams p;
+    p.sigma_a = {0.126, 0.209, 0.411};
+    std::vector<SrbfLight> lights = studio_lights(6);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    renderer_->render(front_orthographic(), settings_);
+    Image before = renderer_->read_linear();
+    settings_.multiple_scattering = true;
+    renderer_->render(front_orthographic(), settings_);
+    Image both = renderer_->read_linear();
+    settings_.lobe_gains = glm::vec3(0.0f);
+    renderer_->render(front_orthographic(), settings_);
+    Image dual = renderer_->read_linear();
+    settings_.multiple_scattering = false;
+    settings_.lobe_gains = glm::vec3(1.0f);
+    renderer_->render(front_orthographic(), settings_);
+    Image after = renderer_->read_linear();
+    EXPECT_EQ(after.pixels, before.pixels); // off again: bit for bit
+    double sum_before = 0.0, sum_dual = 0.0, worst = 0.0;
+    for (size_t i = 0; i < both.pixels.size(); ++i) {
+        double expect = double(before.pixels[i]) + double(dual.pixels[i]);
+        worst = std::max(worst, std::abs(double(both.pixels[i]) - expect) / std::max(expect, 1e-3));
+        sum_before += before.pixels[i];
+        sum_dual += dual.pixels[i];
+    }
+    std::printf("[ mirror   ] dual adds %.1f%% to the blond sheet (no shadows: the local term); sum worst %.1e\n",
+                100.0 * sum_dual / sum_before, worst);
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_GT(sum_dual, 0.01 * sum_before);
+}
+
 } // namespace
 } // namespace hairshade

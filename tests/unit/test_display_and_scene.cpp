@@ -131,6 +131,7 @@ TEST(Scene, OverridesReachTheirKeysAndUnknownKeysAreNamed) {
     EXPECT_FLOAT_EQ(s.camera.yaw_deg, 40.0f);
     EXPECT_EQ(s.hair.strand_count(), 200u);
     EXPECT_EQ(s.render.tone_curve, ToneCurve::Reinhard);
+    EXPECT_TRUE(s.render.multiple_scattering);                    // the default scene's shading.multiple_scattering
     EXPECT_EQ(int(s.render.tone_curve), sl::HS_TONEMAP_REINHARD); // the value the shader receives
     auto message = [&](const std::string& a) {
         nlohmann::json k = j;

@@ -134,6 +134,7 @@ TEST(SettingsSpec, EveryKeyRoundTripsThroughJsonAndSet) {
     expect_round_trips("render", render_settings_spec());
     expect_round_trips("camera", camera_settings_spec());
     expect_round_trips("shadows", shadow_settings_spec());
+    expect_round_trips("shading", shading_settings_spec());
 }
 
 template <class S>
@@ -167,6 +168,7 @@ TEST(SettingsSpec, ValuesOutOfRangeAreRefusedNamingTheirKey) {
     expect_out_of_range_refused("render", render_settings_spec());
     expect_out_of_range_refused("camera", camera_settings_spec());
     expect_out_of_range_refused("shadows", shadow_settings_spec());
+    expect_out_of_range_refused("shading", shading_settings_spec());
 }
 
 // The ranges as they were before the tables (scene files depend on them): both ends of each accepted.
@@ -287,7 +289,7 @@ TEST(SettingsSpec, SliderRangesLieInsideTheValidRanges) {
 // Every table key is a key the scene takes, and nothing else is.
 TEST(SettingsSpec, KnownKeysAreTheTables) {
     json j = tiny_scene();
-    for (const char* section : {"render", "camera", "shadows"}) {
+    for (const char* section : {"render", "camera", "shadows", "shading"}) {
         const std::string m = input_error_of([&] { apply_override(j, std::string(section) + ".nosuch=1"); });
         EXPECT_NE(m.find("known under " + std::string(section)), std::string::npos) << m;
     }

@@ -11,7 +11,8 @@ namespace {
 GlProgram& prepare(MethodPrograms& programs, FrameContext& f, const FrameTargets& targets, const GpuScene& scene) {
     glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
     glDisable(GL_DEPTH_TEST);
-    GlProgram& shade = programs.get(f.settings.method, f.settings.quadrature_intervals, scene.table_needs_xu());
+    GlProgram& shade = programs.get(f.settings.method, f.settings.quadrature_intervals, scene.table_needs_xu(),
+                                    f.settings.multiple_scattering);
     shade.use();
     f.set_view_uniforms(shade);
     set_method_uniforms(shade, f, scene);

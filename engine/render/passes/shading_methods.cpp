@@ -9,15 +9,23 @@
 
 namespace hairshade {
 
-GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu) {
+GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu, bool dual) {
     if (m == ShadingMethod::Reference) return reference_.get();
-    if (m == ShadingMethod::Table && !table_needs_xu) return table_.get();
+    const size_t d = dual ? 1 : 0;
+    if (m == ShadingMethod::Table && !table_needs_xu) {
+        if (!table_[d])
+            table_[d] = std::make_unique<LazyProgram>(vertex_, fragment_,
+                                                      dual ? std::vector<std::string>{"HS_TABLE", "HS_DUAL"}
+                                                           : std::vector<std::string>{"HS_TABLE"});
+        return table_[d]->get();
+    }
     bool table = m == ShadingMethod::Table;
     int i = std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
-    std::unique_ptr<LazyProgram>& program = (table ? table_xu_ : xu_)[size_t(i)];
+    std::unique_ptr<LazyProgram>& program = (table ? table_xu_ : xu_)[d][size_t(i)];
     if (!program) {
         std::vector<std::string> defines{"HS_XU_M " + std::to_string(i)};
         if (table) defines.insert(defines.begin(), {"HS_TABLE", "HS_TABLE_XU"});
+        if (dual) defines.push_back("HS_DUAL");
         program = std::make_unique<LazyProgram>(vertex_, fragment_, defines);
     }
     return program->get();

@@ -18,18 +18,19 @@ namespace hairshade {
 // One program of a pass's shaders for each method, each compiled on first use: the reference's built with
 // HS_REFERENCE; xu's one for each m (HS_XU_M, so that its loops unroll); the table's with HS_TABLE, and with
 // HS_TABLE_XU and HS_XU_M too where the scene has strands the table does not hold (GpuScene::table_needs_xu:
-// painted strands, eccentric fibres), which that variant shades by xu.
+// painted strands, eccentric fibres), which that variant shades by xu. Each of xu's and the table's also with
+// HS_DUAL (shading.multiple_scattering: dual scattering after the lobes); without it that code is compiled out.
 class MethodPrograms {
 public:
     MethodPrograms(const std::string& vertex_file, const std::string& fragment_file)
-        : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}),
-          table_(vertex_file, fragment_file, {"HS_TABLE"}) {}
-    GlProgram& get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu = false);
+        : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
+    GlProgram& get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu = false, bool dual = false);
 
 private:
     std::string vertex_, fragment_;
-    std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1> xu_, table_xu_;
-    LazyProgram reference_, table_;
+    std::array<std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1>, 2> xu_, table_xu_; // [dual][m]
+    LazyProgram reference_;
+    std::array<std::unique_ptr<LazyProgram>, 2> table_; // [dual]
 };
 
 // The uniforms of glsl/hair_radiance.glsl besides the view's and the slice's: lobe gains, m, shadows,
