@@ -55,6 +55,9 @@ TEST(Bindings, ProgramsUseTheSharedBindingPoints) {
             EXPECT_EQ(storage_binding(deferred, "HsLights"), HS_BINDING_LIGHTS);
         }
     }
+    // dual scattering's table, in the programs built with it
+    GlProgram dual("fullscreen.vert", "hair_deferred.frag", {"HS_DUAL"});
+    EXPECT_EQ(sampler_unit(dual, "hs_tex_dual"), HS_UNIT_DUAL_SCATTERING);
     GlProgram visibility("hair_ribbon.vert", "hair_visibility.frag");
     EXPECT_EQ(storage_binding(visibility, "HsPoints"), HS_BINDING_POINTS);
     GlProgram display("fullscreen.vert", "display.frag");
