@@ -47,10 +47,21 @@ void FibreBlock::rebuild_fits() {
                                 {GL_RGBA, GL_FLOAT, t.trt.data()});
     fit_split_ = t.split;
     fit_axes_ = glm::vec3(float(t.sigma_first), float(t.sigma_size), float(t.cos2_size));
-    auto dual_start = std::chrono::steady_clock::now();
-    DualScatteringTables d = build_dual_scattering_tables(params_, scale_min_, scale_max_); // the same sigma_a nodes
-    dual_ = texture_2d_array(GL_RGBA32F, sl::HS_DS_THETA_SIZE, d.sigma_size, 2, {GL_RGBA, GL_FLOAT, d.texels.data()});
-    dual_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - dual_start).count();
+    // the dual-scattering table, on the same sigma_a nodes; it does not depend on alpha_R, beta_R or the
+    // eccentricity, whose edits keep it
+    const FiberParams& d0 = dual_params_;
+    bool same = dual_built_ && d0.eta == params_.eta && d0.sigma_a == params_.sigma_a &&
+                d0.w_c_deg == params_.w_c_deg && d0.delta_eta == params_.delta_eta && d0.k_G == params_.k_G &&
+                d0.delta_h_M == params_.delta_h_M && dual_sigma_nodes_ == glm::ivec2(t.sigma_first, t.sigma_size);
+    if (!same) {
+        auto dual_start = std::chrono::steady_clock::now();
+        DualScatteringTables d = build_dual_scattering_tables(params_, scale_min_, scale_max_);
+        dual_ =
+            texture_2d_array(GL_RGBA32F, sl::HS_DS_THETA_SIZE, d.sigma_size, 2, {GL_RGBA, GL_FLOAT, d.texels.data()});
+        dual_built_ = true, dual_params_ = params_, dual_sigma_nodes_ = glm::ivec2(t.sigma_first, t.sigma_size);
+        dual_build_ms_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - dual_start).count();
+    }
     fit_build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -41,6 +41,10 @@ private:
     glm::vec3 fit_axes_{0.0f};
     std::vector<glm::vec2> fit_split_;
     double fit_build_ms_ = 0.0, dual_build_ms_ = 0.0;
+    // what the dual-scattering table was built for (its parameters and sigma_a nodes), to keep it otherwise
+    bool dual_built_ = false;
+    FiberParams dual_params_;
+    glm::ivec2 dual_sigma_nodes_{-1};
 };
 
 } // namespace hairshade

@@ -383,5 +383,35 @@ TEST_F(GpuMirror, MultipleScatteringAddsToTheLobesAndOffIsUnchanged) {
     EXPECT_GT(sum_dual, 0.01 * sum_before);
 }
 
+// Method table adds the same dual-scattering term after its lobes, for the strands it holds and for the
+// painted ones it shades by xu.
+TEST_F(GpuMirror, TableAddsTheSameDualScattering) {
+    FiberParams p;
+    p.sigma_a = {0.126, 0.209, 0.411};
+    std::vector<SrbfLight> lights = studio_lights(5);
+    for (int k = 0; k < kStrands; ++k)
+        if (k != 2 && k != 5) sheet_.hair.modifiers[size_t(k)] = glm::vec4(1.0f);
+    renderer_->set_hair(sheet_.hair);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    settings_.method = ShadingMethod::Table;
+    settings_.multiple_scattering = true;
+    settings_.lobe_gains = glm::vec3(0.0f);
+    renderer_->render(front_orthographic(), settings_);
+    Image gpu = renderer_->read_linear();
+    std::vector<float> direct(lights.size(), 1.0f), crossed(lights.size(), 0.0f);
+    std::vector<glm::vec3> want;
+    float peak = 0.0f;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(shade_dual_cpu(p, geometry(k), lights, direct, crossed));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    }
+    ASSERT_GT(peak, 1e-3f);
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+    EXPECT_LT(c.worst, 1e-3);
+}
+
 } // namespace
 } // namespace hairshade
