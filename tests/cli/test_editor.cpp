@@ -241,6 +241,8 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
       {"screenshot": "error.png"},
       {"view": "R"},
       {"screenshot": "r_only.png"},
+      {"view": "multiple scattering"},
+      {"screenshot": "ms_only.png"},
       {"view": "shaded"},
       {"method": "reference"},
       {"screenshot": "reference.png"},
@@ -260,6 +262,15 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
             coloured += std::abs(error.at(x, y, 0) - error.at(x, y, 2)) > 0.2f || error.at(x, y, 1) > 0.5f;
     EXPECT_GT(coloured, size_t(0.9 * 48 * 36));
     EXPECT_GT(differing(xu, r_only, 40, 30, 88, 66), 1000u);
+    // the multiple-scattering view: the dual-scattering term alone, dimmer than the shaded hair, the same background
+    Image ms_only = load(dir / "ms_only.png");
+    EXPECT_GT(differing(xu, ms_only, 40, 30, 88, 66), 1000u);
+    EXPECT_EQ(differing(xu, ms_only, 0, 0, 12, 12), 0u);
+    double sum_xu = 0.0, sum_ms = 0.0;
+    for (int y = 30; y < 66; ++y)
+        for (int x = 40; x < 88; ++x) sum_xu += xu.at(x, y, 1), sum_ms += ms_only.at(x, y, 1);
+    EXPECT_LT(sum_ms, sum_xu);
+    EXPECT_GT(sum_ms, 0.0);
     // the reference sees the same hair: same background, different shading
     EXPECT_EQ(differing(xu, reference, 0, 0, 12, 12), 0u);
     EXPECT_GT(differing(xu, reference, 40, 30, 88, 66), 100u);
