@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kPreviewBudgetMs = 60.0; // the coarse first frame's shading
 constexpr double kPreviewPixels = 16000.0;
-constexpr double kFirstSliceMs = 1500.0; // the first slice over the whole image, at most (when it can)
+constexpr double kFirstSliceMs = 6000.0; // a slice over the whole image, at most (when it can): fewer slices, fewer display passes
 
 double ms_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
