@@ -14,7 +14,6 @@ layout(binding = HS_UNIT_VISIBILITY_POSITION) uniform sampler2DMS u_visibility_p
 uniform int u_samples;
 uniform int u_max_shades;                  // 1 .. u_samples
 uniform int u_background;                  // add the environment behind uncovered samples
-uniform int u_adding;                      // 1: a slice after the first, blended onto the image (GL_ONE, GL_ONE)
 layout(binding = HS_UNIT_ENVIRONMENT) uniform sampler2D u_environment;
 uniform mat4 u_inverse_view_projection;
 uniform vec2 u_viewport;
@@ -35,8 +34,6 @@ void main() {
     // the distinct strands of the samples (the head counts as one), then one shade each, in a loop of its own
     // so that the pixels of a SIMD block shade together however their samples are ordered
     HsPixelShades p = hs_pixel_shades(u_visibility_tangent, pixel, u_samples, u_max_shades);
-    // nothing to add where no hair is: no blend of a float target (on llvmpipe it costs as much as a shade)
-    if (p.shades == 0 && u_adding == 1) discard;
     vec3 sum = vec3(0.0);
     int shaded_samples = 0;
     for (int k = 0; k < p.shades; ++k) {

@@ -79,6 +79,9 @@ def main():
     ap.add_argument("--spp1", type=int, default=2048, help="path tracer samples at depth 1")
     ap.add_argument("--sppd", type=int, default=512, help="path tracer samples at the full depth")
     ap.add_argument("--depth", type=int, default=4)
+    ap.add_argument("--pixel-filter", default="msaa4",
+                    help="the path tracer's: msaa4 (the raster's four sample points, so that sub-pixel fibres are "
+                         "covered as the raster covers them and the differences are the integrators') or box")
     ap.add_argument("--maps", default="forest", help="Blender maps besides the default scene's studio map")
     ap.add_argument("--work", default=str(ROOT / "build" / "ground_truth"))
     args = ap.parse_args()
@@ -103,9 +106,11 @@ def main():
             tag = f"{scene_name.split()[0]}_{colour}"
             sets = base + scene_sets + [f"sigma_a={sigma_a(eu)}"]
             runs = {
-                "pathtrace depth 1": (sets, ["--method", "pathtrace", "--spp", str(args.spp1), "--max-depth", "1"]),
+                "pathtrace depth 1": (sets, ["--method", "pathtrace", "--spp", str(args.spp1), "--max-depth", "1",
+                                              "--pixel-filter", args.pixel_filter]),
                 f"pathtrace depth {args.depth}": (
-                    sets, ["--method", "pathtrace", "--spp", str(args.sppd), "--max-depth", str(args.depth)]),
+                    sets, ["--method", "pathtrace", "--spp", str(args.sppd), "--max-depth", str(args.depth),
+                           "--pixel-filter", args.pixel_filter]),
                 "reference": (sets + ["render.method=reference"], []),
                 "xu": (sets + (["shading.multiple_scattering=false"] if has_dual else []), []),
             }
@@ -166,7 +171,8 @@ def main():
         "# Ground truth: the path tracer against the reference and xu (issue 13)",
         "",
         f"Generated {datetime.date.today()} by `/usr/bin/python3 scripts/ground_truth_report.py --size {args.size} "
-        f"--spp1 {args.spp1} --sppd {args.sppd} --depth {args.depth} --maps {args.maps}` on a 2-core machine "
+        f"--spp1 {args.spp1} --sppd {args.sppd} --depth {args.depth} --maps {args.maps} --pixel-filter {args.pixel_filter}` "
+        "on a 2-core machine "
         "(llvmpipe, no GPU). Images without the background, so that the relative L1 is over the hair and the head. "
         f"The truth is `pathtrace --max-depth {args.depth}`; its own error estimate (half the relative L1 between "
         "its even- and odd-sample images) is given beside it. ![images and differences](ground_truth.png)",

@@ -323,18 +323,6 @@ RefinementLine Editor::refinement_line() const {
         l.done = renderer_.table_build_rows_done();
         return l;
     }
-    if (st.kind == StageKind::Visibility) {
-        l.what = "visibility: segments";
-        l.total = int(scene_.hair.segment_count());
-        l.done = int(renderer_.visibility_segments_done());
-        return l;
-    }
-    if (st.kind == StageKind::TableBuild) {
-        l.what = "building the table: rows";
-        l.total = HairRenderer::table_build_rows();
-        l.done = renderer_.table_build_rows_done();
-        return l;
-    }
     if (st.kind == StageKind::ErrorXu)
         l.what = "error view: xu " + items;
     else if (st.kind == StageKind::ErrorReference)

@@ -30,7 +30,6 @@ void DeferredShadingPass::run_step(FrameContext& f, const FrameTargets& targets,
     GlProgram& shade = prepare(programs_, f, targets, scene);
     ShadingSlices::set_range(shade, plan, first, count);
     shade.set("u_background", !add && s.background && s.view == RenderView::Shaded ? 1 : 0);
-    shade.set("u_adding", add ? 1 : 0);
     if (add) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE);
@@ -47,7 +46,6 @@ void DeferredShadingPass::run(FrameContext& f, const FrameTargets& targets, cons
     int shades = std::clamp(s.max_shades, 1, f.stats.samples);
     slices.run(shade, f, scene, shades, [&](int slice) {
         shade.set("u_background", slice == 0 && s.background && s.view == RenderView::Shaded ? 1 : 0);
-        shade.set("u_adding", slice > 0 ? 1 : 0);
         f.draw_fullscreen();
     });
     f.stats.shading_wall_ms = f.wall_mark();
