@@ -184,7 +184,7 @@ void Editor::finish_stage() {
     if (stages_.empty() && !report_.preview) refined_pending_ = true;
 }
 
-// One step of the first stage. True when the first frame of an edit is ready: the caller swaps it at once.
+// A part of method table's convolution table, sized by the measured cost of a row.
 bool Editor::run_table_build_step() {
     auto t0 = std::chrono::steady_clock::now();
     int rows = std::max(1, int(kBandBudgetMs / std::max(table_ms_per_row_, 1e-3)));
@@ -203,6 +203,7 @@ bool Editor::run_table_build_step() {
     return false;
 }
 
+// A part of the frame's visibility pass, sized by the measured cost of a segment.
 bool Editor::run_visibility_step(const Stage& st) {
     auto t0 = std::chrono::steady_clock::now();
     size_t segments = size_t(std::max(1000.0, kBandBudgetMs / std::max(visibility_ms_per_segment_, 1e-6)));
@@ -220,6 +221,7 @@ bool Editor::run_visibility_step(const Stage& st) {
     return false;
 }
 
+// One step of the first stage. True when the first frame of an edit is ready: the caller swaps it at once.
 bool Editor::run_stage_step() {
     Stage& st = stages_.front();
     if (st.kind == StageKind::TableBuild) return run_table_build_step();
