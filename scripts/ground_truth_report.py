@@ -68,6 +68,15 @@ def hair_l1(a, b):
     return float(np.abs(a - b)[mask].sum() / max(b[mask].sum(), 1e-30))
 
 
+def block_l1(a, b, n=8):
+    """Relative L1 of n x n block means: the shading's difference with the pixels' coverage averaged out
+    (sub-pixel fibres flip the raster's four samples and the path tracer's alike, but not in the same pixels)."""
+    h, w = (b.shape[0] // n) * n, (b.shape[1] // n) * n
+    A = a[:h, :w].reshape(h // n, n, w // n, n, 3).mean(axis=(1, 3))
+    B = b[:h, :w].reshape(h // n, n, w // n, n, 3).mean(axis=(1, 3))
+    return float(np.abs(A - B).sum() / max(B.sum(), 1e-30))
+
+
 def tonemap(img, exposure):
     x = np.clip(img * exposure, 0, None)
     return np.clip(x / (1.0 + x), 0, 1) ** (1 / 2.2)
@@ -133,6 +142,9 @@ def main():
                 if name != truth:
                     row["l1"][name] = hair_l1(imgs[name], imgs[truth])
             row["shadowing"] = hair_l1(imgs["reference"], imgs["pathtrace depth 1"])
+            row["shadowing_blocks"] = block_l1(imgs["reference"], imgs["pathtrace depth 1"])
+            row["sum_ratio"] = float(imgs["reference"].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
+            row["blocks"] = {name: block_l1(imgs[name], imgs[truth]) for name in imgs if name != truth}
             row["xu_vs_pt1"] = hair_l1(imgs["xu"], imgs["pathtrace depth 1"])
             row["ms_gain"] = float(imgs[truth].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
             rows.append(row)
@@ -191,6 +203,15 @@ def main():
             cells.append(f"{r['l1']['xu + dual']:.3f}")
         cells += [f"{r['shadowing']:.3f}", f"{r['xu_vs_pt1']:.3f}", f"{r['ms_gain']:.2f}"]
         md.append("| " + " | ".join(cells) + " |")
+    md += ["", "The same differences over 8 x 8 pixel blocks (block means compared: the shading's difference with the "
+           "coverage of sub-pixel fibres averaged out), and the reference's total over depth 1's:", ""]
+    bn = [n for n in rows[0]["blocks"]]
+    md.append("| scene | hair | " + " | ".join(f"{n} vs truth" for n in bn) + " | reference vs pathtrace d1 | "
+              "reference / pathtrace d1 total |")
+    md.append("|---|---|" + "---:|" * (len(bn) + 2))
+    for r in rows:
+        md.append(f"| {r['scene']} | {r['colour']} | " + " | ".join(f"{r['blocks'][n]:.3f}" for n in bn)
+                  + f" | {r['shadowing_blocks']:.3f} | {r['sum_ratio']:.3f} |")
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame):", ""]
     names = list(rows[0]["times"].keys())
     md.append("| scene | hair | " + " | ".join(names) + " |")
