@@ -133,7 +133,6 @@ void Editor::begin_stage(Stage& st) {
     const RefinementState& rs = renderer_.refinement();
     int wanted = st.options.items_per_step > 0 ? std::min(st.options.items_per_step, rs.item_count) : 0;
     bool again = rs.active && wanted > 0 && wanted != rs.items_per_step;
-    if (!again && rs.active && wanted == 0 && st.kind == StageKind::Preview) again = true;
     if (again && !(forced_options_ && st.kind != StageKind::Preview))
         renderer_.begin_refinement(camera_, s, st.options);
     if (st.kind != StageKind::Preview && !forced_options_) plan_next_slice(st);
