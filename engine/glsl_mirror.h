@@ -32,8 +32,8 @@ struct XuFitKey {
 // TRT (b1, e2, width_c, phi*) at node (j, i, cos 2 phi_h layer l of cos2_size).
 glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i);
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size);
-// The dual-scattering table's node values (approx/dual_scattering_tables.cpp): layer 0 (a_f, a_b, shift_f,
-// shift_b), layer 1 (width_f, width_b, 0, 0) at node (|theta_d| j, sigma i).
+// The dual-scattering table's node values (approx/dual_scattering_tables.cpp): layer 0 (a_f, width_f, a_b,
+// shift_f), layer 1 (shift_b, width_b, 0, 0) at node (|theta_d| j, sigma i).
 glm::vec4 dual_scattering_node(const XuFitKey& key, int j, int i, int layer);
 // The mirror's fit tables: the whole sigma grid (nodes 0 .. kMirrorFitSigmaSize - 1), no table to build.
 constexpr int kMirrorFitSigmaSize = 4096;

@@ -7,6 +7,7 @@
 #include "hair_radiance.glsl"
 #include "hs_display.glsl"
 #include "hs_pixel_shades.glsl"
+#include "hs_view_background.glsl"
 
 layout(location = 0) out vec4 o_radiance;
 layout(binding = HS_UNIT_VISIBILITY_TANGENT) uniform sampler2DMS u_visibility_tangent;   // xyz tangent, w strand (-1: no hair)
@@ -14,21 +15,6 @@ layout(binding = HS_UNIT_VISIBILITY_POSITION) uniform sampler2DMS u_visibility_p
 uniform int u_samples;
 uniform int u_max_shades;                  // 1 .. u_samples
 uniform int u_background;                  // add the environment behind uncovered samples
-layout(binding = HS_UNIT_ENVIRONMENT) uniform sampler2D u_environment;
-uniform mat4 u_inverse_view_projection;
-uniform vec2 u_viewport;
-
-vec3 hs_background(vec2 pixel) {
-    vec3 direction = u_camera_forward;
-    if (u_orthographic == 0) {
-        vec2 ndc = 2.0 * pixel / u_viewport - 1.0;
-        vec4 far_point = u_inverse_view_projection * vec4(ndc, 1.0, 1.0);
-        vec4 near_point = u_inverse_view_projection * vec4(ndc, -1.0, 1.0);
-        direction = normalize(far_point.xyz / far_point.w - near_point.xyz / near_point.w);
-    }
-    return textureLod(u_environment, hs_equirect_uv(direction), 0.0).rgb;
-}
-
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     // the distinct strands of the samples (the head counts as one), then one shade each, in a loop of its own

@@ -89,7 +89,8 @@ HsDualNode hs_ds_node(HsFiber f, float theta_d) {
 float hs_ds_theta_at(int j) { return HS_K_THETA_MAX * float(j) / float(HS_DS_THETA_SIZE - 1); }
 
 // The host samples the table with linear filtering (a GL 2D array texture in shaders, glsl_mirror.h's node
-// values in C++): layer 0 (a_f, a_b, shift_f, shift_b), layer 1 (width_f, width_b, 0, 0) of one channel.
+// values in C++): layer 0 (a_f, width_f, a_b, shift_f), layer 1 (shift_b, width_b, 0, 0) of one channel; the
+// forward values of the fibres on a light's path are in layer 0 alone.
 vec4 hs_table_ds(HsFiber f, vec2 uv, int layer);
 
 // The node values at |theta_d| and each channel's sigma_a, from the table.
@@ -102,13 +103,33 @@ HsDualNode hs_ds_tabulated(HsFiber f, float abs_theta_d) {
         vec4 a = hs_table_ds(f, uv, 0);
         vec4 b = hs_table_ds(f, uv, 1);
         n.a_f[ch] = a.x;
-        n.a_b[ch] = a.y;
-        n.shift_f[ch] = a.z;
-        n.shift_b[ch] = a.w;
-        n.width_f[ch] = b.x;
+        n.width_f[ch] = a.y;
+        n.a_b[ch] = a.z;
+        n.shift_f[ch] = a.w;
+        n.shift_b[ch] = b.x;
         n.width_b[ch] = b.y;
     }
     return n;
+}
+
+// The forward attenuation a_f (clamped as hs_ds_channel does) and width (in units of beta_R) of the fibres
+// on a light's path at |theta_d| (T_f = a_f^n, sigma_f^2 = beta_f^2 n): layer 0 alone, half the fetches of
+// hs_ds_tabulated.
+struct HsDualPath {
+    vec3 a_f;
+    vec3 width_f;
+};
+
+HsDualPath hs_ds_tabulated_path(HsFiber f, float abs_theta_d) {
+    HsFitAxes ax = hs_xu_fit_axes(f);
+    float u = hs_node_coord(min(abs_theta_d, HS_K_THETA_MAX) / HS_K_THETA_MAX, HS_DS_THETA_SIZE);
+    HsDualPath p;
+    for (int ch = 0; ch < 3; ++ch) {
+        vec4 a = hs_table_ds(f, vec2(u, hs_fit_sigma_coord(ax, f.sigma_a[ch])), 0);
+        p.a_f[ch] = min(max(a.x, 0.0f), HS_DS_MAX_AF);
+        p.width_f[ch] = a.y;
+    }
+    return p;
 }
 
 // What one channel of one light needs: Zinke's averages in radians and his back-scattering A_b, Delta_b,
@@ -191,48 +212,68 @@ vec3 hs_ds_pointwise(HsFiber f, vec3 wi, vec3 wo, float direct, float n) {
 // One Gaussian term against the light: the integral over theta_i in [-pi/2, pi/2] of the light's
 // longitudinal Gaussian g_j(theta_i) (xu's, hs_xu_geometry) times g(theta_h - shift, sigma^2), in closed form
 // (their product is one Gaussian, its mass over the interval an erf difference), times the slowly varying
-// rest at the product's centre theta_i = mu: cos^2 theta_i / cos^2 theta_d and the light's azimuthal
-// integral of w_b and of w_f, exactly: int g^c(phi; phi_j, kappa') (1 +- cos(phi_o - phi)) / 2 dphi
-// = 2 pi e^-kappa' I_0(kappa') (1 +- (I_1 / I_0)(kappa') cos(phi_o - phi_j)) / 2, kappa' = kappa_j cos mu cos theta_j.
-// Returns (backward-weighted, forward-weighted).
-vec2 hs_ds_light_gauss(HsXuGeometry geo, float shift, float sigma) {
+// rest at the product's centre theta_i = mu (hs_ds_light_rest). Returns (the product's scale times its mass,
+// its centre mu).
+vec2 hs_ds_light_mass(HsXuGeometry geo, float shift, float sigma) {
     // g(theta_h) = 2 g^u(theta_i; 2 shift - theta_o, 2 sqrt(2) sigma); g_j = sqrt(pi) l g^u(theta_i; theta_j, l)
     HsGauss1D g = hs_gu_product(geo.theta_j, geo.width, 2.0f * shift - geo.theta_o, 2.8284271f * sigma);
     float mass = 0.5f * hs_erf_difference((-HS_HALF_PI - g.mu) / g.lambda, (HS_HALF_PI - g.mu) / g.lambda);
-    float theta_i = clamp(g.mu, -HS_HALF_PI, HS_HALF_PI);
+    return vec2(g.scale * mass, g.mu);
+}
+
+// The slowly varying rest of a term at theta_i = mu: cos^2 theta_i / cos^2 theta_d and the light's azimuthal
+// integral of w_b and of w_f, exactly: int g^c(phi; phi_j, kappa') (1 +- cos(phi_o - phi)) / 2 dphi
+// = 2 pi e^-kappa' I_0(kappa') (1 +- (I_1 / I_0)(kappa') cos(phi_o - phi_j)) / 2, kappa' = kappa_j cos mu cos theta_j,
+// with g_j's and g's constant factors. Returns (backward-weighted, forward-weighted).
+vec2 hs_ds_light_rest(HsXuGeometry geo, float mu) {
+    float theta_i = clamp(mu, -HS_HALF_PI, HS_HALF_PI);
     float cos_i = cos(theta_i);
     float cos_td = cos(0.5f * (geo.theta_o - theta_i));
     float kappa = geo.kappa_j * max(cos_i, 0.0f) * geo.cos_j;
     float i0e = hs_bessel_i0e(kappa);
     float mean_cos = i0e > 0.0f ? hs_bessel_i1e(kappa) / i0e * cos(geo.phi) : 0.0f;
-    float value = HS_SQRT_PI * geo.width * 2.0f * g.scale * mass * cos_i * cos_i / (cos_td * cos_td) * HS_TWO_PI * i0e;
+    float value = HS_SQRT_PI * geo.width * 2.0f * cos_i * cos_i / (cos_td * cos_td) * HS_TWO_PI * i0e;
     return value * vec2(0.5f * (1.0f + mean_cos), 0.5f * (1.0f - mean_cos));
 }
 
 // The dual-scattering radiance from one Gaussian SRBF light of amplitude L: the integral of
 // L G(wi; xi, lambda) F cos theta_i over the sphere, F = hs_ds_pointwise. Approximations (measured against
 // numerical integration of hs_ds_pointwise in tests/unit/test_dual_scattering.cpp): the table's values at
-// the light's centre, theta_d = (theta_o - theta_j) / 2 for this fibre and |theta_j| for T_f, sigma_f; xu's factorisation of the light
-// into a longitudinal Gaussian and a circular one in phi; each Gaussian term by hs_ds_light_gauss.
+// the light's centre, theta_d = (theta_o - theta_j) / 2 for this fibre and |theta_j| for T_f, sigma_f; xu's
+// factorisation of the light into a longitudinal Gaussian and a circular one in phi; each of the four
+// Gaussian terms by its mass (hs_ds_light_mass, per channel) times its rest (hs_ds_light_rest) at the
+// channels' mean centre: the rest varies slowly, and one evaluation a term instead of one a channel saves
+// two thirds of its Bessel functions.
 vec3 hs_shade_srbf_dual(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, float lambda, vec3 L, float direct,
                         float n) {
     HsXuGeometry geo = hs_xu_geometry(hs_to_fiber(fr, wo_world), hs_to_fiber(fr, xi_world), lambda);
     HsDualNode node = hs_ds_tabulated(f, abs(0.5f * (geo.theta_o - geo.theta_j)));
-    HsDualNode path = hs_ds_tabulated(f, abs(geo.theta_j));
-    vec3 out_ = vec3(0.0f);
+    HsDualPath path = hs_ds_tabulated_path(f, abs(geo.theta_j));
+    // per channel: the terms' masses (local; global forward, backward, back-scattered) and their weights
+    vec2 local[3], forward[3], backward[3], back[3];
+    vec4 weights[3];
+    vec4 mu = vec4(0.0f);
     for (int ch = 0; ch < 3; ++ch) {
         HsDualChannel c = hs_ds_channel(node, ch, f);
-        HsDualChannel on_path = hs_ds_channel(path, ch, f);
-        float t_f = pow(on_path.a_f, n), s2 = on_path.beta_f * on_path.beta_f * n;
-        float local = direct * HS_DS_D_B * c.A_b * hs_ds_light_gauss(geo, c.delta_b, c.sigma_b).x;
-        float scatter = max(t_f - direct, 0.0f);
-        float global = 0.0f;
-        if (scatter > 0.0f)
-            global = c.a_f * hs_ds_light_gauss(geo, c.alpha_f, sqrt(c.beta_f * c.beta_f + s2)).y +
-                     c.a_b * hs_ds_light_gauss(geo, c.alpha_b, sqrt(c.beta_b * c.beta_b + s2)).x +
-                     HS_DS_D_B * c.A_b * hs_ds_light_gauss(geo, c.delta_b, sqrt(c.sigma_b * c.sigma_b + s2)).x;
-        out_[ch] = L[ch] * (local + scatter * HS_DS_D_F * global) / HS_PI;
+        float path_beta_f = f.beta_R * path.width_f[ch];
+        float t_f = pow(path.a_f[ch], n), s2 = path_beta_f * path_beta_f * n;
+        float scatter = max(t_f - direct, 0.0f) * HS_DS_D_F;
+        local[ch] = hs_ds_light_mass(geo, c.delta_b, c.sigma_b);
+        forward[ch] = hs_ds_light_mass(geo, c.alpha_f, sqrt(c.beta_f * c.beta_f + s2));
+        backward[ch] = hs_ds_light_mass(geo, c.alpha_b, sqrt(c.beta_b * c.beta_b + s2));
+        back[ch] = hs_ds_light_mass(geo, c.delta_b, sqrt(c.sigma_b * c.sigma_b + s2));
+        weights[ch] = L[ch] / HS_PI * vec4(direct * HS_DS_D_B * c.A_b, scatter * c.a_f, scatter * c.a_b,
+                                           scatter * HS_DS_D_B * c.A_b);
+        mu += vec4(local[ch].y, forward[ch].y, backward[ch].y, back[ch].y) / 3.0f;
     }
+    float rest_local = hs_ds_light_rest(geo, mu.x).x;
+    float rest_forward = hs_ds_light_rest(geo, mu.y).y;
+    float rest_backward = hs_ds_light_rest(geo, mu.z).x;
+    float rest_back = hs_ds_light_rest(geo, mu.w).x;
+    vec3 out_ = vec3(0.0f);
+    for (int ch = 0; ch < 3; ++ch)
+        out_[ch] = dot(weights[ch], vec4(local[ch].x * rest_local, forward[ch].x * rest_forward,
+                                         backward[ch].x * rest_backward, back[ch].x * rest_back));
     return out_;
 }
 

@@ -18,11 +18,14 @@ float hs_erf(float x) {
     return x < 0.0f ? -y : y;
 }
 
-// erf(b) - erf(a) for a <= b, without cancellation when both lie in the same tail.
+// erf(b) - erf(a) for a <= b, without cancellation when both lie in the same tail. Two erfc evaluations
+// and selects, the same arithmetic as erfc(a) - erfc(b), erfc(-b) - erfc(-a) or erf(b) - erf(a) by case:
+// llvmpipe runs every side of a divergent branch, so three branches of two evaluations each cost six.
 float hs_erf_difference(float a, float b) {
-    if (a >= 0.0f) return hs_erfc_positive(a) - hs_erfc_positive(b);
-    if (b <= 0.0f) return hs_erfc_positive(-b) - hs_erfc_positive(-a);
-    return hs_erf(b) - hs_erf(a);
+    float ea = hs_erfc_positive(abs(a));
+    float eb = hs_erfc_positive(abs(b));
+    float straddling = (1.0f - eb) - (-(1.0f - ea));
+    return a >= 0.0f ? ea - eb : (b <= 0.0f ? eb - ea : straddling);
 }
 
 // e^{-x} I0(x) for x >= 0, Abramowitz & Stegun 9.8.1 / 9.8.2 (relative error below 2e-7).

@@ -259,6 +259,7 @@ private:
     std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
     bool first_frame_pending_ = false, refined_pending_ = false;
     double ui_frame_max_ms_ = 0.0;
+    double display_ms_ = 10.0; // the display pass that ends a slice, as last measured (an llvmpipe guess before)
     int refine_ui_frames_ = 0;
     std::optional<RefinementOptions> forced_options_;
     int steps_per_frame_ = 0;

@@ -113,8 +113,10 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
                         next_step_ms() >
                     budget_ms)
                 break; // the next step would overrun the UI frame: it waits for the next one
+            uint64_t uploads = texture_.uploads();
             if (run_stage_step()) break;
             if (steps_per_frame_ > 0 && steps >= steps_per_frame_) break;
+            if (steps_per_frame_ == 0 && texture_.uploads() != uploads) break; // a new image: the window shows it now
             if (steps_per_frame_ == 0 &&
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >=
                     budget_ms)

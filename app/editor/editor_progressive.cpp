@@ -13,9 +13,10 @@ namespace hairshade {
 
 namespace {
 
-constexpr double kPreviewBudgetMs = 60.0; // the coarse first frame's shading
+constexpr double kPreviewBudgetMs = 25.0; // the coarse first frame's shading (with the window's draw: one UI frame)
 constexpr double kPreviewPixels = 16000.0;
-constexpr double kFirstSliceMs = 6000.0; // a slice over the whole image, at most (when it can): fewer slices, fewer display passes
+constexpr double kFirstSliceMs =
+    6000.0; // a slice over the whole image, at most (when it can): fewer slices, fewer display passes
 
 double ms_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -125,7 +126,8 @@ void Editor::begin_stage(Stage& st) {
     if (st.kind == StageKind::Preview) {
         // as many of the brightest lights as the budget allows, over one band
         double one = std::max(band_planner_.predict_slice(1), 1e-6);
-        st.options.items_per_step = std::clamp(int(kPreviewBudgetMs / one), 1, std::max(1, total));
+        double budget = std::max(kPreviewBudgetMs - band_planner_.overhead_ms(), one);
+        st.options.items_per_step = std::clamp(int(budget / one), 1, std::max(1, total));
         st.options.bands = 1;
     } else {
         st.options = forced_options_ ? *forced_options_ : options_for(s, total);
@@ -146,7 +148,7 @@ void Editor::begin_stage(Stage& st) {
 
 void Editor::show_display(bool preview, int width, int height) {
     auto t0 = std::chrono::steady_clock::now();
-    texture_.upload(renderer_.read_display());
+    texture_.copy_from(renderer_.display_framebuffer(), renderer_.display_width(), renderer_.display_height());
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
         std::fprintf(stderr, "shown %dx%d: %.1f ms\n", width, height, ms_since(t0));
     report_.width = width, report_.height = height;
@@ -237,7 +239,9 @@ bool Editor::run_stage_step() {
     int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
     int row_begin = rs.band_starts.empty() ? 0 : rs.band_starts[size_t(band)];
     int row_end = rs.band_starts.empty() ? st.settings.height : rs.band_starts[size_t(band) + 1];
-    band_planner_.learn(row_begin, row_end, items, step_ms);
+    // a slice's last step ends with the display pass, timed apart: the bands' cost without it
+    band_planner_.learn(row_begin, row_end, items, shown ? std::max(0.0, step_ms - rs.display_ms) : step_ms);
+    if (shown) display_ms_ = rs.display_ms;
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
         std::fprintf(stderr, "step: stage %d %dx%d, %d items x rows %d-%d: %.1f ms (predicted %.1f)%s\n", int(st.kind),
                      st.settings.width, st.settings.height, items, row_begin, row_end, step_ms, predicted,
@@ -282,7 +286,9 @@ double Editor::next_step_ms() const {
     const std::vector<int>& starts =
         band == 0 && !renderer_.pending_band_starts().empty() ? renderer_.pending_band_starts() : rs.band_starts;
     if (size_t(band) + 1 >= starts.size()) return 0.0;
-    return band_planner_.predict(starts[size_t(band)], starts[size_t(band) + 1], items);
+    // a slice's last band ends with the display pass
+    double display = size_t(band) + 2 == starts.size() ? display_ms_ : 0.0;
+    return band_planner_.predict(starts[size_t(band)], starts[size_t(band) + 1], items) + display;
 }
 
 bool Editor::cancel_refinement() {

@@ -204,7 +204,9 @@ int EditorWindow::run() {
                          editor_.messages().empty() ? "the frame failed" : editor_.messages().back().c_str());
             return script_error_;
         }
+        auto draw_start = std::chrono::steady_clock::now();
         draw_ui();
+        double draw_ms = ms_since(draw_start);
         if (requests_.window_screenshot) {
             std::string path = *requests_.window_screenshot;
             requests_.window_screenshot.reset();
@@ -221,9 +223,14 @@ int EditorWindow::run() {
                 }
             }
         }
+        auto swap_start = std::chrono::steady_clock::now();
         glfwSwapBuffers(window_);
+        double swap_ms = ms_since(swap_start);
         glFinish();
         auto shown = std::chrono::steady_clock::now();
+        if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+            std::fprintf(stderr, "drawn: ui %.1f ms, swap %.1f ms, finish %.1f ms, frame %.1f ms\n", draw_ms, swap_ms,
+                         ms_since(swap_start) - swap_ms, ms_since(iteration_start));
         // the UI frame's time without the wait for events (a refinement never waits)
         if (work_now) editor_.ui_frame_took(ms_since(iteration_start));
         editor_.frame_shown(shown);

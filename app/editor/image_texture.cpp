@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gpu/gl_framebuffers.h"
 #include "gpu/gl_textures.h"
 
 namespace hairshade {
@@ -24,12 +25,44 @@ void ImageTexture::upload(const Image& display) {
         update_texture_2d(texture_, display.width, display.height, pixels);
     else
         texture_ = texture_2d(GL_RGBA8, display.width, display.height, pixels);
+    if (display.width != width_ || display.height != height_) target_ = GlFramebuffer{};
+    set_filters();
+    glBindTexture(GL_TEXTURE_2D, GLuint(previous));
+    width_ = display.width, height_ = display.height;
+    ++uploads_;
+}
+
+void ImageTexture::set_filters() {
     // magnified (a viewport scale below 1, the coarse first frame) without hard pixel edges
     glBindTexture(GL_TEXTURE_2D, texture_.get());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+}
+
+void ImageTexture::copy_from(unsigned framebuffer, int width, int height) {
+    if (width < 1 || height < 1 || !framebuffer) return;
+    // ImGui's bindings and the scissor test, restored
+    GLint previous = 0, read = 0, draw = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+    GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    if (!texture_ || width != width_ || height != height_) {
+        texture_ = texture_2d(GL_RGBA8, width, height, PixelData{GL_RGBA, GL_UNSIGNED_BYTE, nullptr});
+        target_ = GlFramebuffer{};
+        set_filters();
+    }
+    if (!target_) target_ = framebuffer_of(texture_, "viewport image");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(framebuffer));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_.get());
+    glDisable(GL_SCISSOR_TEST);
+    // row 0 of the texture the image's top, as upload() stores it
+    glBlitFramebuffer(0, 0, width, height, 0, height, width, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
     glBindTexture(GL_TEXTURE_2D, GLuint(previous));
-    width_ = display.width, height_ = display.height;
+    width_ = width, height_ = height;
     ++uploads_;
 }
 

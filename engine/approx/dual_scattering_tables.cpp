@@ -30,8 +30,8 @@ sl::HsFiber fibre_of(const sl::XuFitKey& k, const glm::vec3& sigma_a) {
 void nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm::vec4 out[3][2]) {
     sl::HsDualNode n = sl::hs_ds_node(fibre_of(k, sigma), sl::hs_ds_theta_at(j));
     for (int c = 0; c < 3; ++c) {
-        out[c][0] = glm::vec4(n.a_f[c], n.a_b[c], n.shift_f[c], n.shift_b[c]);
-        out[c][1] = glm::vec4(n.width_f[c], n.width_b[c], 0.0f, 0.0f);
+        out[c][0] = glm::vec4(n.a_f[c], n.width_f[c], n.a_b[c], n.shift_f[c]);
+        out[c][1] = glm::vec4(n.shift_b[c], n.width_b[c], 0.0f, 0.0f);
     }
 }
 

@@ -47,12 +47,12 @@ struct SavedState {
 } // namespace
 
 void ConvolutionTableTexture::set_params(const FiberParams& p) {
-    if (!same_table_params(p, params_)) stale_ = true, rows_done_ = 0, parts_ms_ = 0.0;
+    if (!same_table_params(p, params_)) stale_ = true, rows_done_ = 0, lobes_done_ = 0, parts_ms_ = 0.0;
     params_ = p;
 }
 
 void ConvolutionTableTexture::set_build(TableBuild b) {
-    if (b != build_) stale_ = true, rows_done_ = 0, parts_ms_ = 0.0;
+    if (b != build_) stale_ = true, rows_done_ = 0, lobes_done_ = 0, parts_ms_ = 0.0;
     build_ = b;
 }
 
@@ -113,29 +113,31 @@ void ConvolutionTableTexture::draw_rows(const ShadingTextures& xu_tables, const 
     glBindVertexArray(GLuint(vao));
 }
 
-std::vector<float> ConvolutionTableTexture::read_build_target() const {
+void ConvolutionTableTexture::upload_lobe(int lobe) const {
     const ConvolutionTableSize s = shader_convolution_table_size();
     const int width = s.h * s.phi, height = s.d * s.nodes;
     SavedState saved;
-    // the three targets back, into the table's layout (x fastest, then y, then z = block x phi + k)
-    std::vector<float> rgba(size_t(width) * size_t(height) * 4), texels(s.texels() * 3);
+    if (lobe ==
+        0) // the storage, its texels to come (the texture's layout: x fastest, then y, then z = block x phi + k)
+        pending_ = texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, nullptr});
+    std::vector<float> rgba(size_t(width) * size_t(height) * 4), texels(size_t(s.h) * size_t(s.d) * size_t(s.phi) * 3);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, build_fb_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    for (int lobe = 0; lobe < 3; ++lobe) {
-        glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + lobe));
-        glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
-        for (int node = 0; node < s.nodes; ++node)
-            for (int k = 0; k < s.phi; ++k)
-                for (int j = 0; j < s.d; ++j)
-                    for (int i = 0; i < s.h; ++i) {
-                        size_t from = (size_t(node * s.d + j) * size_t(width) + size_t(k * s.h + i)) * 4;
-                        size_t block = size_t(node * 3 + lobe);
-                        size_t to =
-                            ((block * size_t(s.phi) + size_t(k)) * size_t(s.d) + size_t(j)) * size_t(s.h) + size_t(i);
-                        for (int c = 0; c < 3; ++c) texels[3 * to + size_t(c)] = rgba[from + size_t(c)];
-                    }
+    glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + lobe));
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+    glBindTexture(GL_TEXTURE_3D, pending_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int node = 0; node < s.nodes; ++node) { // block node x 3 + lobe: phi slices, contiguous in z
+        for (int k = 0; k < s.phi; ++k)
+            for (int j = 0; j < s.d; ++j)
+                for (int i = 0; i < s.h; ++i) {
+                    size_t from = (size_t(node * s.d + j) * size_t(width) + size_t(k * s.h + i)) * 4;
+                    size_t to = (size_t(k) * size_t(s.d) + size_t(j)) * size_t(s.h) + size_t(i);
+                    for (int c = 0; c < 3; ++c) texels[3 * to + size_t(c)] = rgba[from + size_t(c)];
+                }
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, (node * 3 + lobe) * s.phi, s.h, s.d, s.phi, GL_RGB, GL_FLOAT,
+                        texels.data());
     }
-    return texels;
 }
 
 void ConvolutionTableTexture::upload(const std::vector<float>& texels) const {
@@ -156,14 +158,21 @@ bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const
     } else {
         const int total = build_rows_total();
         if (rows_done_ == 0) parts_ms_ = 0.0;
-        int end = std::min(total, rows_done_ + std::max(1, rows));
-        draw_rows(xu_tables, fibre, rows_done_, end);
-        rows_done_ = end;
-        if (rows_done_ >= total) {
-            upload(read_build_target());
+        if (rows_done_ < total) {
+            int end = std::min(total, rows_done_ + std::max(1, rows));
+            draw_rows(xu_tables, fibre, rows_done_, end);
+            rows_done_ = end;
         } else {
-            glFinish(); // the part's time is spent now, not in the next draw
+            upload_lobe(lobes_done_++);
+            if (lobes_done_ == 3) {
+                texture_ = std::move(pending_);
+                stale_ = false;
+                rows_done_ = 0;
+                lobes_done_ = 0;
+                ++builds_;
+            }
         }
+        glFinish(); // the part's time is spent now, not in the next draw
     }
     parts_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!stale_) build_ms_ = parts_ms_, parts_ms_ = 0.0;
@@ -171,7 +180,7 @@ bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const
 }
 
 void ConvolutionTableTexture::ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const {
-    build_some(xu_tables, fibre, build_rows_total());
+    while (!build_some(xu_tables, fibre, build_rows_total())) {}
 }
 
 } // namespace hairshade

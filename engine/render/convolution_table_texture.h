@@ -27,8 +27,9 @@ public:
     // fibre block (uploaded with the same parameters) and leaves the GL state as it found it.
     void ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const;
     // The GPU build in parts, so that an edit does not stall the editor: the next `rows` of the build
-    // target's rows (build_rows_total() in all) drawn; the last part reads it back and uploads. True when the
-    // table is built (at once when it is not stale). A parameter edit meanwhile starts the build again.
+    // target's rows (build_rows_total() in all) drawn; then three parts (whatever `rows`) each read back one
+    // lobe's target and upload it into the table's layout. True when the table is built (at once when it is
+    // not stale). A parameter edit meanwhile starts the build again.
     bool build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, int rows) const;
     bool stale() const { return stale_ || texture_.get() == 0; }
     static int build_rows_total(); // the GPU build target's height
@@ -40,8 +41,9 @@ public:
 
 private:
     void draw_rows(const ShadingTextures& xu_tables, const FibreBlock& fibre, int row_begin, int row_end) const;
-    std::vector<float> read_build_target() const; // the three targets, into the table's layout
-    void upload(const std::vector<float>& texels) const;
+    // One lobe's target read back and uploaded, in the table's layout, into pending_ (allocated at lobe 0).
+    void upload_lobe(int lobe) const;
+    void upload(const std::vector<float>& texels) const; // the whole table (the CPU build)
 
     FiberParams params_;
     TableBuild build_ = TableBuild::Gpu;
@@ -52,6 +54,8 @@ private:
     mutable GlFramebuffer build_fb_;
     mutable GlVertexArray empty_vao_; // the build's fullscreen triangle reads no attributes
     mutable int rows_done_ = 0;
+    mutable int lobes_done_ = 0;    // of the parts after the rows: lobes read back and uploaded
+    mutable GlTexture pending_;     // the table being uploaded, the lobes so far
     mutable double parts_ms_ = 0.0; // the parts' time so far
     mutable double build_ms_ = 0.0;
     mutable int builds_ = 0;

@@ -75,7 +75,7 @@ struct TargetSet {
     std::optional<VisibilityKey> visibility;
     std::optional<std::pair<uint64_t, RenderSettings>> shaded; // scene version, settings
     uint64_t last_used = 0;
-    std::vector<uint32_t> row_shades; // of the visibility above, at row_shades_max shades a pixel; empty: to count
+    RowWork row_work; // of the visibility above, at row_shades_max shades a pixel; empty: to count
     int row_shades_max = 0;
 };
 
@@ -170,7 +170,7 @@ struct HairRenderer::Impl {
         if (t.width != s.width || t.height != s.height || t.samples != samples || !t.msaa_fbo) {
             pick->visibility.reset();
             pick->shaded.reset();
-            pick->row_shades.clear();
+            pick->row_work = RowWork{};
             if (partial_set == pick) partial_visibility.reset(), partial_set = nullptr;
         }
         t.ensure(s.width, s.height, samples);
@@ -226,7 +226,7 @@ struct HairRenderer::Impl {
         if (!partial_visibility || !(*partial_visibility == k) || partial_set != &t) {
             t.visibility.reset();
             t.shaded.reset();
-            t.row_shades.clear();
+            t.row_work = RowWork{};
             partial_visibility = k, partial_set = &t, partial_done = 0;
         }
         reset_state(s);
@@ -247,7 +247,7 @@ struct HairRenderer::Impl {
         if (partial_set == &t) partial_visibility.reset(), partial_set = nullptr; // drawn over
         t.visibility.reset();
         t.shaded.reset();
-        t.row_shades.clear();
+        t.row_work = RowWork{};
         visibility.run(f, t.targets, scene.head);
         f.stats.visibility_ran = true;
         if (!f.warming) t.visibility = k, ++visibility_runs;
@@ -387,8 +387,9 @@ struct HairRenderer::Impl {
         if (!warmed_steps.count(key) && r.plan.total > 0) {
             f.timed = false;
             int rows = std::min(s.height, kBandRows);
-            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, false, 0, rows);
-            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, true, 0, rows);
+            std::vector<std::array<int, 4>> band{{0, 0, s.width, rows}}; // the empty pixels' program as well
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, false, 0, rows, band);
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, true, 0, rows, band);
             glFinish();
             warmed_steps.insert(key);
         }
@@ -424,11 +425,24 @@ struct HairRenderer::Impl {
         return p[size_t(std::clamp(items, 0, int(p.size()) - 1))];
     }
 
+    // The rows' work of this target set's visibility, counted once per visibility and shades a pixel.
+    const RowWork& row_work_of(TargetSet& t, int shades) {
+        if (t.row_work.empty() || t.row_shades_max != shades) {
+            t.row_work = row_work.count(t.targets, scene.hair.vertex_array(), shades);
+            t.row_shades_max = shades;
+        }
+        return t.row_work;
+    }
+
     bool refine(int steps) {
         if (!refinement || !refinement_state.active) return false;
         Refinement& r = *refinement;
         TargetSet& t = *current;
         auto start = std::chrono::steady_clock::now();
+        // a band's pixels with no hair in any sample need no shading: the first slice writes them the
+        // deferred pass's value for them (the environment or 0), the others add nothing there. Counted
+        // (its own pass, once per visibility) before the state below is set.
+        const RowWork& work = row_work_of(t, std::clamp(r.settings.max_shades, 1, std::max(1, t.targets.samples)));
         ProgressFn none;
         FrameContext f{r.settings, r.camera,
                        r.camera.projection(float(r.settings.width) / float(r.settings.height)) * r.camera.view(),
@@ -452,7 +466,8 @@ struct HairRenderer::Impl {
             int slice = st.steps_done / bands, band = st.steps_done % bands;
             int first = slice * r.plan.chunk, count = std::max(0, std::min(r.plan.chunk, r.plan.total - first));
             int row_begin = st.band_starts[size_t(band)], row_end = st.band_starts[size_t(band) + 1];
-            deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end);
+            deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end,
+                                      work.rects(t.targets.width, row_begin, row_end, kBandRows));
             ++st.steps_done;
             if (band == bands - 1) {
                 slice_completed = true;
@@ -466,7 +481,12 @@ struct HairRenderer::Impl {
             RenderSettings shown = r.settings;
             if (!done && st.power_shaded > 0.0) shown.exposure += float(std::log2(1.0 / st.power_shaded));
             FrameContext d{shown, r.camera, f.view_projection, r.stats, none};
+            glFinish();
+            auto display_start = std::chrono::steady_clock::now();
             display.run(d, t.targets);
+            glFinish();
+            st.display_ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - display_start).count();
         } else {
             glFinish();
         }
@@ -605,11 +625,14 @@ const std::vector<uint32_t>& HairRenderer::refinement_row_shades() {
     if (!m.refinement || !m.refinement_state.active) return none;
     TargetSet& t = *m.current;
     int shades = std::clamp(m.refinement->settings.max_shades, 1, std::max(1, t.targets.samples));
-    if (t.row_shades.empty() || t.row_shades_max != shades) {
-        t.row_shades = m.row_work.shades_per_row(t.targets, m.scene.hair.vertex_array(), shades);
-        t.row_shades_max = shades;
-    }
-    return t.row_shades;
+    return m.row_work_of(t, shades).shades;
+}
+std::vector<std::array<int, 4>> HairRenderer::refinement_band_rects(int row_begin, int row_end) {
+    Impl& m = *impl_;
+    TargetSet& t = *m.current;
+    if (!m.refinement || !m.refinement_state.active) return {{0, row_begin, t.targets.width, row_end - row_begin}};
+    int shades = std::clamp(m.refinement->settings.max_shades, 1, std::max(1, t.targets.samples));
+    return m.row_work_of(t, shades).rects(t.targets.width, row_begin, row_end, kRefinementBandRows);
 }
 const std::vector<int>& HairRenderer::pending_band_starts() const { return impl_->pending_band_starts; }
 const RefinementState& HairRenderer::refinement() const { return impl_->refinement_state; }
@@ -625,6 +648,9 @@ Image HairRenderer::read_display() const {
     const FrameTargets& t = impl_->current->targets;
     return t.read(t.display_fbo.get(), GL_UNSIGNED_BYTE);
 }
+unsigned HairRenderer::display_framebuffer() const { return impl_->current->targets.display_fbo.get(); }
+int HairRenderer::display_width() const { return impl_->current->targets.width; }
+int HairRenderer::display_height() const { return impl_->current->targets.height; }
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);

@@ -1,7 +1,9 @@
 // The frame: uploads (hair, lights, tables, environment) and the passes (background, depth pre-pass,
 // shading by xu or reference, MSAA resolve, display encoding), timed with GL timer queries.
 #pragma once
+#include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "hair/head_mesh.h"
@@ -66,6 +68,7 @@ struct RefinementState {
     std::vector<int> band_starts; // the slice's bands: band b covers rows [band_starts[b], band_starts[b + 1])
     bool lights = true;           // the items are lights (false: the reference's directions)
     double power_shaded = 0.0;    // the fraction of the items' luminance power in the image so far, 0 .. 1
+    double display_ms = 0.0;      // the last display pass at a slice's end (finished), part of that step's time
 };
 
 // The order a progressive frame wants: the brightest first (luminance x SRBF integral; for directions their
@@ -152,6 +155,10 @@ public:
     // deferred pass gives its pixels (distinct front strands, at most max_shades a pixel), counted by a
     // pass over the visibility target (a few ms) once per visibility; empty without a refinement.
     const std::vector<uint32_t>& refinement_row_shades();
+    // Rectangles {x, y, width, height} of the rows [row_begin, row_end) (bottom row 0) that hold every pixel
+    // with a shade, from the same count; a step shades only these, the band's other pixels having no hair
+    // in any sample. The whole band without a refinement.
+    std::vector<std::array<int, 4>> refinement_band_rects(int row_begin, int row_end);
     // The band starts the next slice takes (set_refinement_band*), empty when it keeps the current ones.
     const std::vector<int>& pending_band_starts() const;
     const RefinementState& refinement() const;
@@ -160,6 +167,11 @@ public:
     // The last frame: linear RGB radiance (resolved), and display-encoded RGB in [0, 1]; top row first.
     Image read_linear() const;
     Image read_display() const;
+    // The framebuffer holding the last frame's display-encoded RGBA8 image (GL's rows, bottom first), to copy
+    // on the GPU (ImageTexture::copy_from) rather than read back; valid until the next frame of another size.
+    unsigned display_framebuffer() const;
+    int display_width() const;
+    int display_height() const;
 
     // For the editor (issue 6): painting and picking without re-uploading the hair.
     // Replaces the per-strand modifiers (StrandSet::modifiers: sigma_a scale rgb, beta_R scale) of the hair

@@ -246,10 +246,26 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     EXPECT_LE(total, uint64_t(shades) * uint64_t(state_.settings.width) * uint64_t(height));
     EXPECT_GT(empty_rows, 0) << "the hair does not fill the frame's height";
     // the hair's rows from the linear image: a row with hair in it has shades
+    std::vector<std::array<int, 4>> rects = r.refinement_band_rects(0, height);
+    long long rect_area = 0;
+    for (const auto& q : rects) rect_area += (long long)q[2] * q[3];
     RenderSettings no_background = state_.settings;
     no_background.background = false;
     r.render(state_.camera, no_background);
     Image hair_only = r.read_linear();
+    // and a step shades only rectangles around the hair: none of it lies outside them, and they leave out
+    // part of the image
+    int outside = 0, inside = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < hair_only.width; ++x)
+            if (hair_only.at(x, height - 1 - y, 0) > 0.0f) {
+                bool in = false;
+                for (const auto& q : rects) in = in || (x >= q[0] && x < q[0] + q[2] && y >= q[1] && y < q[1] + q[3]);
+                (in ? inside : outside) += 1;
+            }
+    EXPECT_GT(inside, 0);
+    EXPECT_EQ(outside, 0) << "hair outside the rectangles a refinement step shades";
+    EXPECT_LT(rect_area, (long long)hair_only.width * height) << "the rectangles cover the whole image";
     for (int y = 0; y < height; ++y) {
         bool hair = false;
         for (int x = 0; x < hair_only.width; ++x) hair = hair || hair_only.at(x, height - 1 - y, 0) > 0.0f;
@@ -312,7 +328,7 @@ TEST_F(FrameReuse, TheTableBuiltInPartsEqualsTheTableBuiltAtOnce) {
         ++parts;
         ASSERT_LT(parts, total) << "the build ends";
     }
-    EXPECT_EQ(parts, (total + 6) / 7 - 1);
+    EXPECT_EQ(parts, (total + 6) / 7 + 2) << "parts of 7 rows, then three lobes read back, the last returning true";
     EXPECT_FALSE(r.table_stale());
     EXPECT_TRUE(r.build_table_some(1)) << "built: nothing to do";
     r.render(table.camera, table.settings);

@@ -25,18 +25,36 @@ GlProgram& prepare(MethodPrograms& programs, FrameContext& f, const FrameTargets
 
 void DeferredShadingPass::run_step(FrameContext& f, const FrameTargets& targets, const GpuScene& scene,
                                    const ShadingSlices::Plan& plan, int first, int count, bool add, int row_begin,
-                                   int row_end) {
+                                   int row_end, const std::vector<std::array<int, 4>>& rects) {
     const RenderSettings& s = f.settings;
+    int rows = std::max(0, row_end - row_begin);
+    int background = !add && s.background && s.view == RenderView::Shaded ? 1 : 0;
+    bool whole = rects.size() == 1 && rects[0] == std::array<int, 4>{0, row_begin, targets.width, rows};
+    if (!add && !whole) { // the band's pixels without hair, under the rectangles as well (they are shaded next)
+        glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
+        glDisable(GL_DEPTH_TEST);
+        GlProgram& empty = background_.get();
+        empty.use();
+        f.set_view_uniforms(empty);
+        empty.set("u_samples", f.stats.samples);
+        empty.set("u_background", background);
+        glScissor(0, row_begin, targets.width, rows);
+        glEnable(GL_SCISSOR_TEST);
+        f.draw_fullscreen(); // ends with the scissor test off
+    }
+    if (rects.empty()) return; // no hair in the band
     GlProgram& shade = prepare(programs_, f, targets, scene);
     ShadingSlices::set_range(shade, plan, first, count);
-    shade.set("u_background", !add && s.background && s.view == RenderView::Shaded ? 1 : 0);
+    shade.set("u_background", background);
     if (add) {
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE);
     }
-    glScissor(0, row_begin, targets.width, std::max(0, row_end - row_begin));
-    glEnable(GL_SCISSOR_TEST);
-    f.draw_fullscreen(); // ends with the scissor test off
+    for (const std::array<int, 4>& r : rects) {
+        glScissor(r[0], r[1], r[2], r[3]);
+        glEnable(GL_SCISSOR_TEST);
+        f.draw_fullscreen(); // ends with the scissor test off
+    }
     glDisable(GL_BLEND);
 }
 

@@ -1,14 +1,50 @@
 // RowWorkPass: a pixel's shades drawn into an R32F target, read back once and summed row by row.
 #include "render/passes/row_work_pass.h"
 
+#include <algorithm>
+
 #include "gpu/gl_framebuffers.h"
 #include "gpu/gl_textures.h"
 #include "hs_bindings.glsl"
 
 namespace hairshade {
 
-std::vector<uint32_t> RowWorkPass::shades_per_row(const FrameTargets& t, GLuint vertex_array, int max_shades) {
-    std::vector<uint32_t> rows;
+std::vector<std::array<int, 4>> RowWork::rects(int width, int row_begin, int row_end, int unit_rows) const {
+    std::vector<std::array<int, 4>> out;
+    if (empty()) {
+        if (row_end > row_begin) out.push_back({0, row_begin, width, row_end - row_begin});
+        return out;
+    }
+    unit_rows = std::max(1, unit_rows);
+    row_begin = std::max(row_begin, 0), row_end = std::min(row_end, int(shades.size()));
+    long long area = 0; // of the units in the rectangle being grown
+    for (int y = row_begin; y < row_end; y += unit_rows) {
+        int end = std::min(y + unit_rows, row_end), x0 = width, x1 = 0;
+        for (int r = y; r < end; ++r)
+            if (x_end[size_t(r)] > x_begin[size_t(r)])
+                x0 = std::min(x0, x_begin[size_t(r)]), x1 = std::max(x1, x_end[size_t(r)]);
+        if (x1 <= x0) continue;
+        long long unit = (long long)(x1 - x0) * (end - y);
+        if (!out.empty()) {
+            std::array<int, 4>& last = out.back();
+            if (last[1] + last[3] == y) { // adjacent rows: merged if it adds little area
+                int m0 = std::min(last[0], x0), m1 = std::max(last[0] + last[2], x1);
+                long long merged = (long long)(m1 - m0) * (end - last[1]);
+                if (4 * merged <= 5 * (area + unit)) {
+                    last = {m0, last[1], m1 - m0, end - last[1]};
+                    area += unit;
+                    continue;
+                }
+            }
+        }
+        out.push_back({x0, y, x1 - x0, end - y});
+        area = unit;
+    }
+    return out;
+}
+
+RowWork RowWorkPass::count(const FrameTargets& t, GLuint vertex_array, int max_shades) {
+    RowWork rows;
     if (!t.vis_tangent || t.width < 1 || t.height < 1) return rows;
     if (width_ != t.width || height_ != t.height || !shades_fbo_) {
         shades_tex_ = render_target_texture(GL_R32F, t.width, t.height);
@@ -33,9 +69,17 @@ std::vector<uint32_t> RowWorkPass::shades_per_row(const FrameTargets& t, GLuint 
     glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, shades.data());
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    rows.assign(size_t(t.height), 0u);
+    rows.shades.assign(size_t(t.height), 0u);
+    rows.x_begin.assign(size_t(t.height), t.width);
+    rows.x_end.assign(size_t(t.height), 0);
     for (int y = 0; y < t.height; ++y) // GL's rows, bottom-up as the read gives them
-        for (int x = 0; x < t.width; ++x) rows[size_t(y)] += uint32_t(shades[size_t(y) * size_t(t.width) + size_t(x)]);
+        for (int x = 0; x < t.width; ++x) {
+            uint32_t n = uint32_t(shades[size_t(y) * size_t(t.width) + size_t(x)]);
+            if (n == 0u) continue;
+            rows.shades[size_t(y)] += n;
+            rows.x_begin[size_t(y)] = std::min(rows.x_begin[size_t(y)], x);
+            rows.x_end[size_t(y)] = x + 1;
+        }
     return rows;
 }
 

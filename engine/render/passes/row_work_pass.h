@@ -1,5 +1,6 @@
 // Row-work pass (fullscreen.vert + row_work.frag): the shades per image row of the last deferred frame's visibility target, what a progressive step over a band of rows costs.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -8,11 +9,24 @@
 
 namespace hairshade {
 
+// Per row, bottom row first (GL's rows, as glScissor and the refinement's bands count them): the sum over its
+// pixels of the distinct front strands the deferred pass shades (at most max_shades a pixel), and the columns
+// [x_begin, x_end) between its first and last pixel with a shade (x_end <= x_begin: none; the other pixels
+// have no hair in any sample).
+struct RowWork {
+    std::vector<uint32_t> shades;
+    std::vector<int> x_begin, x_end;
+    bool empty() const { return shades.empty(); }
+    // Rectangles {x, y, width, height} that hold every pixel with a shade of the rows [row_begin, row_end):
+    // each run of `unit_rows` rows from row_begin its columns' extent, neighbours merged while the merge
+    // adds at most a quarter to their area. The whole band when the work is not counted.
+    std::vector<std::array<int, 4>> rects(int width, int row_begin, int row_end, int unit_rows) const;
+};
+
 class RowWorkPass {
 public:
-    // Per row, bottom row first (GL's rows, as glScissor and the refinement's bands count them): the sum over its pixels of the distinct front strands the deferred pass
-    // shades (at most max_shades a pixel). `vertex_array`: any (the draw reads no attributes).
-    std::vector<uint32_t> shades_per_row(const FrameTargets& targets, GLuint vertex_array, int max_shades);
+    // `vertex_array`: any (the draw reads no attributes).
+    RowWork count(const FrameTargets& targets, GLuint vertex_array, int max_shades);
 
 private:
     LazyProgram program_{"fullscreen.vert", "row_work.frag"};
