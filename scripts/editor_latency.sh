@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The editor's latencies on the bundled default scene in a 1280x800 window under Xvfb: for each method
-# (xu, table) and viewport scale (1, 0.5), a parameter edit's first frame, refined frame and longest UI
-# frame while refining, as the script action `report` prints them (first_frame_ms, refined_ms,
-# ui_frame_max_ms). Needs a build (scripts/build.sh) and xvfb-run. Part of scripts/render_speed_report.sh.
+# (xu, table) and viewport scale (1, 0.5), two parameter edits, a camera orbit of 10 degrees and an exposure
+# edit: each one's first frame, refined frame and longest UI frame while refining, as the script action
+# `report` prints them (first_frame_ms, refined_ms, ui_frame_max_ms). Needs a build (scripts/build.sh) and
+# xvfb-run. Part of scripts/render_speed_report.sh.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 work="$(mktemp -d)"
@@ -13,6 +14,7 @@ for method in xu table; do
 [{"panel": true}, {"method": "$method"}, {"wait_ms": 500},
  {"set": "eta=1.6"}, {"report": "$method scale $scale: eta edit"},
  {"set": "eta=1.55"}, {"report": "$method scale $scale: eta edit again"},
+ {"orbit": [10, 0]}, {"report": "$method scale $scale: orbit"},
  {"exposure": 1.0}, {"report": "$method scale $scale: exposure edit"}]
 JSON
     xvfb-run -a -s "-screen 0 1280x800x24" "$root/build/bin/hairshade" edit --scene "$root/data/scenes/default.json" \
