@@ -1,0 +1,123 @@
+// No NaN or Inf from xu or table anywhere in a 10^4-sample sweep that includes every extreme: theta at
+// +-90 degrees, lambda 0.01 and 2, sigma_a 0 and 20, eta' across 2, eccentricity 0.85 / 1.15, beta_R 1 / 20
+// degrees (scripts/reports/stability.md runs the same sweep at 10^6 through hairshade eval).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "stability_test_util.h"
+
+namespace hairshade {
+namespace {
+
+using test::deg;
+
+struct SweepParams {
+    FiberParams p;
+    std::string name;
+};
+
+// eta 1.2 / 1.55 / 2.0 (eta' = 2 falls inside theta_d's range at 1.55 and 2.0) x beta_R x sigma_a x a.
+std::vector<SweepParams> extreme_params(bool circular_only) {
+    std::vector<SweepParams> out;
+    for (double eta : {1.2, 1.55, 2.0})
+        for (double beta : {1.0, 20.0})
+            for (double sigma : {0.0, 20.0})
+                for (double a : {0.85, 1.0, 1.15}) {
+                    if (circular_only && a != 1.0) continue;
+                    SweepParams s;
+                    s.p.eta = eta;
+                    s.p.beta_R_deg = beta;
+                    s.p.sigma_a = {sigma, sigma, sigma};
+                    s.p.eccentricity = a;
+                    s.name = "eta " + std::to_string(eta) + " beta_R " + std::to_string(beta) + " sigma_a " +
+                             std::to_string(sigma) + " a " + std::to_string(a);
+                    out.push_back(s);
+                }
+    return out;
+}
+
+struct Geometry {
+    glm::dvec3 wo, xi;
+    double lambda;
+};
+
+// n geometries: the first ones run through every combination of the extremes (theta_o, theta_xi at
+// +-90 and just inside, lambda 0.01 and 2, dphi 0 and 180), the rest are random with half their
+// angles and bandwidths at the extremes.
+std::vector<Geometry> sweep_geometries(int n, unsigned seed) {
+    const double theta_ext[] = {-90.0, -89.99, 89.99, 90.0};
+    const double lambda_ext[] = {0.01, 2.0};
+    std::vector<Geometry> out;
+    for (double to : theta_ext)
+        for (double tj : theta_ext)
+            for (double lambda : lambda_ext)
+                for (double dphi : {0.0, 180.0})
+                    out.push_back({fiber_direction(deg(to), 0.3), fiber_direction(deg(tj), 0.3 + deg(dphi)), lambda});
+    std::mt19937 rng(seed);
+    auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    auto theta = [&] { return u(0, 1) < 0.5 ? theta_ext[int(u(0, 4)) % 4] : u(-90, 90); };
+    while (int(out.size()) < n) {
+        double to = theta(), tj = theta();
+        double lambda = u(0, 1) < 0.5 ? lambda_ext[int(u(0, 2)) % 2] : std::exp(u(std::log(0.01), std::log(2.0)));
+        double po = u(-180, 180), pj = u(0, 1) < 0.2 ? po + (u(0, 1) < 0.5 ? 0.0 : 180.0) : u(-180, 180);
+        out.push_back({fiber_direction(deg(to), deg(po)), fiber_direction(deg(tj), deg(pj)), lambda});
+    }
+    return out;
+}
+
+bool finite_lobes(const Lobes& l) { return test::finite(l.R) && test::finite(l.TT) && test::finite(l.TRT); }
+bool non_negative(const Lobes& l) {
+    for (int p = 0; p < 3; ++p)
+        for (int c = 0; c < 3; ++c)
+            if (l.lobe(p)[c] < 0.0) return false;
+    return true;
+}
+
+TEST(StabilitySweep, XuFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtreme) {
+    std::vector<SweepParams> params = extreme_params(false); // 36 sets
+    const int per_set = 10000 / int(params.size()) + 1;
+    int count = 0, bad = 0, negative = 0;
+    for (size_t k = 0; k < params.size(); ++k)
+        for (const Geometry& g : sweep_geometries(per_set, 100 + unsigned(k))) {
+            Lobes l = convolve_xu(params[k].p, g.wo, g.xi, g.lambda);
+            ++count;
+            if (!finite_lobes(l)) {
+                if (++bad <= 5) ADD_FAILURE() << "xu non-finite at " << params[k].name << " lambda " << g.lambda;
+            }
+            negative += !non_negative(l);
+        }
+    EXPECT_GE(count, 10000);
+    EXPECT_EQ(bad, 0);
+    EXPECT_EQ(negative, 0);
+}
+
+// The table at the shader's size for the default parameters, and small tables (same lookup code, same
+// xu source) for the 12 circular extreme parameter sets, which the shader-size build (seconds each)
+// would make too slow for the suite.
+TEST(StabilitySweep, TableFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtreme) {
+    std::vector<SweepParams> params = extreme_params(true); // 12 sets
+    std::vector<ConvolutionTable> tables;
+    for (const SweepParams& s : params)
+        tables.push_back(build_convolution_table(s.p, ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, 2));
+    params.push_back({FiberParams{}, "defaults, shader-size table"});
+    tables.push_back(build_convolution_table(FiberParams{}, ConvolutionTableSource::Xu));
+    const int per_set = 10000 / int(params.size()) + 1;
+    int count = 0, bad = 0, negative = 0;
+    for (size_t k = 0; k < params.size(); ++k)
+        for (const Geometry& g : sweep_geometries(per_set, 200 + unsigned(k))) {
+            Lobes l = tables[k].lookup(g.wo, g.xi, g.lambda);
+            ++count;
+            if (!finite_lobes(l)) {
+                if (++bad <= 5) ADD_FAILURE() << "table non-finite at " << params[k].name << " lambda " << g.lambda;
+            }
+            negative += !non_negative(l);
+        }
+    EXPECT_GE(count, 10000);
+    EXPECT_EQ(bad, 0);
+    EXPECT_EQ(negative, 0);
+}
+
+} // namespace
+} // namespace hairshade
