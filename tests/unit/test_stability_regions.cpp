@@ -213,5 +213,70 @@ TEST(StabilityRegions, TableIsFarTooBrightInDimSteepCorners) {
     expect_in(signed_error(a.table, a.ref), 11.0, 22.0, "table total at the axis (+16.4)");
 }
 
+struct RegionErrors {
+    std::vector<double> xu, table;
+};
+
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[size_t(q * double(v.size() - 1) + 0.5)];
+}
+
+// n random cells of the report's default parameters, drawn until `inside` accepts them.
+template <class Draw>
+RegionErrors region_errors(unsigned seed, int n, Draw draw) {
+    std::mt19937 rng(seed);
+    auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    RegionErrors e;
+    while (int(e.xu.size()) < n) {
+        Cell c{};
+        if (!draw(u, c)) continue;
+        Measured m = measure(c);
+        e.xu.push_back(stability_error(m.xu, m.ref));
+        e.table.push_back(stability_error(m.table, m.ref));
+    }
+    for (auto* v : {&e.xu, &e.table})
+        std::printf("[ stability ] %s: median %.4f p90 %.4f max %.4f\n", v == &e.xu ? "xu" : "table", quantile(*v, 0.5),
+                    quantile(*v, 0.9), quantile(*v, 1.0));
+    return e;
+}
+
+// The valid region, forward half (report: "Valid region"): dphi 140..180 (outside TT's forbidden range and
+// its edge), |theta_o|, |theta_xi| <= 40 with the light within 20 degrees of the specular cone
+// (|theta_o + theta_xi| <= 20, so theta_d <= 40), the light at least 2 lambda from the poles, lambda
+// 0.01..2. Measured on these 40 cells: xu median 2.4%, p90 5.6%, max 6.6%; table median 5.0%, p90 8.9%,
+// max 27% (its interpolation, region 7).
+TEST(StabilityValidRegion, ForwardHalfNearTheSpecularConeWithinTenPercent) {
+    RegionErrors e = region_errors(21, 40, [](auto& u, Cell& c) {
+        c.theta_xi_deg = u(-40, 40), c.theta_o_deg = u(-40, 40);
+        c.lambda = std::exp(u(std::log(0.01), std::log(2.0)));
+        if (std::abs(c.theta_xi_deg) + 2.0 * c.lambda * 180 / kPi > 85 || std::abs(c.theta_o_deg + c.theta_xi_deg) > 20)
+            return false;
+        c.dphi_deg = u(140, 180);
+        return true;
+    });
+    EXPECT_LT(quantile(e.xu, 0.5), 0.04);
+    EXPECT_LT(quantile(e.xu, 1.0), 0.10);
+    EXPECT_LT(quantile(e.table, 0.5), 0.08);
+    EXPECT_LT(quantile(e.table, 0.9), 0.12);
+}
+
+// The valid region for wide lights: lambda 0.5..2, |theta_o| <= 40, |theta_xi| <= 30, any dphi (a wide
+// light averages TT's leak away). Measured on these 40 cells: xu median 2.0%, p90 4.8%, max 7.4%; table
+// median 2.0%, p90 7.3%, max 15%.
+TEST(StabilityValidRegion, WideLightsWithinTenPercent) {
+    RegionErrors e = region_errors(24, 40, [](auto& u, Cell& c) {
+        c.theta_xi_deg = u(-40, 40), c.theta_o_deg = u(-40, 40);
+        c.lambda = std::exp(u(std::log(0.5), std::log(2.0)));
+        if (std::abs(c.theta_xi_deg) > 30) return false;
+        c.dphi_deg = u(0, 180);
+        return true;
+    });
+    EXPECT_LT(quantile(e.xu, 0.5), 0.035);
+    EXPECT_LT(quantile(e.xu, 1.0), 0.10);
+    EXPECT_LT(quantile(e.table, 0.5), 0.035);
+    EXPECT_LT(quantile(e.table, 0.9), 0.12);
+}
+
 } // namespace
 } // namespace hairshade
