@@ -26,6 +26,7 @@ FLOOR = 5.849e-06
 REFERENCE_TOLERANCE = 1e-4  # the reference's relative quadrature tolerance (1e-4 of I, far below the errors mapped)
 DEFAULT_PARAMS = {}  # hairshade's defaults: eta 1.55, beta_R 7.5 deg, brown sigma_a (0.54, 0.91, 1.78), a = 1
 SWEEP_BATCH = 50000
+BRIGHT_FRACTION = 0.01  # the summary's second measure: floor at 1% of the map's brightest reference total
 
 
 def parse_args():
@@ -35,6 +36,8 @@ def parse_args():
     p.add_argument("--threads", type=int, default=2, help="threads of each hairshade eval")
     p.add_argument("--sweep", type=int, default=1000000, help="samples of the NaN/Inf sweep (xu and table)")
     p.add_argument("--coarse", action="store_true", help="every grid at about half its resolution (a quick check)")
+    p.add_argument("--replot", action="store_true",
+                   help="rewrite stability.md and .png from the stability.json of an earlier run (no evaluation)")
     return p.parse_args()
 
 
@@ -242,11 +245,14 @@ def map_summary_rows(maps):
                 continue
             e = m.error(method)
             j, i = np.unravel_index(np.nanargmax(e), e.shape)
+            ref = m.values["reference"][..., 3]
+            bright = np.abs(m.values[method][..., 3] - ref) / np.maximum(ref, BRIGHT_FRACTION * np.nanmax(ref))
             rows.append(f"| {m.title} | {method} | {pct(np.nanmedian(e))} | {pct(np.nanmax(e))} at "
                         f"{m.xlabel.split(' ')[0]} = {fmt_axis(m.xs[i])}, {m.ylabel.split(' ')[0]} = "
                         f"{fmt_axis(m.ys[j])} ({dominant_lobe(m, method, j, i)}, signed "
-                        f"{pct(m.signed(method)[j, i])}) | {100 * np.mean(e < 0.05):.0f}% | "
-                        f"{100 * np.mean(e < 0.10):.0f}% |")
+                        f"{pct(m.signed(method)[j, i])}; Y_ref {ref[j, i] / np.nanmax(ref):.2g} of the map's "
+                        f"brightest) | {100 * np.mean(e < 0.05):.0f}% | {100 * np.mean(e < 0.10):.0f}% | "
+                        f"{pct(np.nanmax(bright))} |")
     return rows
 
 
@@ -287,14 +293,22 @@ def write_markdown(maps, sweep, path, info):
         "median reference total over Marschner's Table 1 ranges (fixed, so the numbers compare with that "
         "report's). A lobe's error is measured against the cell's reference *total*.",
         "- Figure: `stability.png`, one heatmap per map and method, log colour scale 0.1 %–100 %, "
-        "contours at 5 % (white) and 10 % (black).",
+        "contours at 5 % (white) and 10 % (black). `stability.json`: every cell's luminances per lobe and method.",
+        "- Time: the maps' reference quadratures take most of it; the machine was shared with other sessions' "
+        "renders (load about 4 on 2 cores). `--coarse` halves every grid, `--sweep N` sizes the NaN sweep "
+        "(10⁶ by default, about 10 minutes of this run), `--replot` rewrites md and png from `stability.json`.",
+        "- Where each method fails, with causes and pinned tests, and the valid region: the section "
+        "[Where each method fails, and why](#where-each-method-fails-and-why) below the summary.",
         "",
         "## Summary per map",
         "",
         "Worst cell: its lobe with the largest error, and the signed error of the total (fast − ref) / ref.",
         "",
-        "| map | method | median | worst (lobe, signed) | cells < 5% | cells < 10% |",
-        "|---|---|---:|---|---:|---:|",
+        "The last column is the worst error again with the floor raised to 1% of the map's brightest reference "
+        "total (so it leaves out cells that are dim next to the same hair lit elsewhere in the map).",
+        "",
+        "| map | method | median | worst (lobe, signed; its Y_ref) | cells < 5% | cells < 10% | worst, 1% floor |",
+        "|---|---|---:|---|---:|---:|---:|",
         *map_summary_rows(maps),
         "",
         "## No NaN or Inf",
@@ -372,13 +386,23 @@ def write_figure(maps, path):
     plt.close(fig)
 
 
-def write_raw(maps, path):
-    out = {}
+def write_raw(maps, sweep, info, path):
+    out = {"_run": {"sweep": sweep, "info": info}}
     for m in maps:
         out[m.key] = {"title": m.title, "x": m.xs.tolist(), "y": m.ys.tolist(),
                       **{method: np.where(np.isfinite(m.values[method]), m.values[method], -1).tolist()
                          for method in m.values}}
     path.write_text(json.dumps(out))
+
+
+def read_raw(maps, path):
+    """Fills the maps' values from an earlier run's stability.json; returns its (sweep, info)."""
+    raw = json.loads(path.read_text())
+    for m in maps:
+        for method in ("xu", "table", "reference"):
+            v = np.array(raw[m.key][method], float)
+            m.values[method] = np.where(v == -1, np.nan, v)
+    return raw["_run"]["sweep"], raw["_run"]["info"]
 
 
 def provenance(binary):
@@ -397,6 +421,12 @@ def main():
     start = time.time()
     date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     maps = make_maps(args.coarse)
+    if args.replot:
+        sweep, info = read_raw(maps, args.out / "stability.json")
+        write_figure(maps, args.out / "stability.png")
+        write_markdown(maps, sweep, args.out / "stability.md", info)
+        print(f"rewrote {args.out}/stability.{{md,png}} from stability.json")
+        return
     evaluate_maps(args.bin, maps, args.threads)
     map_seconds = time.time() - start
     sweep = nan_sweep(args.bin, args.sweep, args.threads) if args.sweep > 0 else {}
@@ -405,7 +435,7 @@ def main():
             "sweep_seconds": time.time() - start - map_seconds, "provenance": provenance(args.bin),
             "threads": args.threads,
             "groups": len({json.dumps(m.cell(x, y)[0], sort_keys=True) for m in maps for x in m.xs for y in m.ys})}
-    write_raw(maps, args.out / "stability.json")
+    write_raw(maps, sweep, info, args.out / "stability.json")
     write_figure(maps, args.out / "stability.png")
     write_markdown(maps, sweep, args.out / "stability.md", info)
     print(f"wrote {args.out}/stability.{{md,png,json}} in {time.time() - start:.0f} s")
