@@ -349,10 +349,10 @@ def plot_map(ax, m, method, fig):
         ax.contour(xs, ys, e, levels=[0.05], colors="w", linewidths=0.8)
     if np.nanmax(e) > 0.10 and np.nanmin(e) < 0.10:
         ax.contour(xs, ys, e, levels=[0.10], colors="k", linewidths=0.8)
-    step_x = max(1, len(m.xs) // 7)
+    step_x = max(1, -(-len(m.xs) // 7))
     ax.set_xticks(xs[::step_x])
     ax.set_xticklabels([fmt_axis(v) for v in m.xs[::step_x]], fontsize=6)
-    step_y = max(1, len(m.ys) // 7)
+    step_y = max(1, -(-len(m.ys) // 7))
     ax.set_yticks(ys[::step_y])
     ax.set_yticklabels([fmt_axis(v) for v in m.ys[::step_y]], fontsize=6)
     if m.key.startswith("eta_td"):  # eta'(theta_d) = sqrt(eta^2 - sin^2) / cos = 2: 3 cos^2 = eta^2 - 1

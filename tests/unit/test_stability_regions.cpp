@@ -94,7 +94,7 @@ TEST(StabilityRegions, TTOvershootsAtTheEdgeOfItsRange) {
 // [-90, 90] degrees only (glsl/hs_gaussian.glsl hs_quadrature_points), so the part of the light beyond
 // the pole is dropped; a light centred on the pole loses about half. Measured (theta_o, theta_xi, lambda):
 // (0, 90, 0.5) xu -43% with R and TT at 0.44 and 0.49 of the exact; (-20, 90, 0.316) -24%;
-// (-20, 80, 0.316) -11%. The table there is far too bright instead (+175%, +374%: region 6).
+// (-20, 80, 0.316) -11%. The table there is far too bright instead (+175%, +374%: region 7).
 TEST(StabilityRegions, LightCrossingAPoleLosesWhatLiesBeyondIt) {
     Measured m = measure(cell(0, 90, 0, 0.5));
     print("pole", m);
@@ -113,10 +113,12 @@ TEST(StabilityRegions, LightCrossingAPoleLosesWhatLiesBeyondIt) {
     expect_in(near_pole, -0.14, -0.07, "xu at theta_xi 80 (-0.11)");
 }
 
-// Region 3 (report: "viewer on the fibre axis"): R's longitudinal lobe is centred on theta_i = 2 alpha_R -
-// theta_o, beyond -90 degrees when theta_o > 90 + 2 alpha_R (75 degrees at alpha_R = -7.5): the same
-// truncation at the pole drops its far half. Measured at (theta_o 89.5, theta_xi -80, dphi 90, lambda 0.3):
-// xu's R 0.42 of the exact, TT within 0.2%, total -56% (xu) / -53% (table).
+// Region 3 (report: "viewer near the fibre axis"): with theta_o near 90 and the light on the other side,
+// theta_d is near 85 degrees. Two causes: R's longitudinal lobe is centred on theta_i = 2 alpha_R -
+// theta_o = -104.5 degrees, so its product with the light (theta_xi -80) is centred near -90 and the
+// truncation at the pole (region 2) drops about half; and Schlick's N_R is about 0.75-0.8 of the exact
+// at theta_d 85 (region 4). Measured at (theta_o 89.5, theta_xi -80, dphi 90, lambda 0.3): xu's R 0.42 of
+// the exact (m = 8 changes it by 3%), TT within 0.2%, total -56% (xu) / -53% (table).
 TEST(StabilityRegions, ViewerOnTheFibreAxisLosesHalfOfR) {
     Measured m = measure(cell(89.5, -80, 90, 0.3));
     print("fibre axis", m);
