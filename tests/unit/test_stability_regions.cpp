@@ -63,7 +63,7 @@ double lobe_ratio(const Lobes& a, const Lobes& b, int p) {
 // eta' = 1.55) the exact TT is zero, but xu's TT is one circular Gaussian about phi = pi whose tail reaches
 // there (scripts/xu_accuracy_analysis.md §1). Measured at theta_o 20, theta_xi -10, dphi 60, lambda 0.1:
 // exact TT 5e-12, xu's TT 0.85 of the reference total, total +78% (xu) / +80% (table); with sigma_a = 0
-// and lambda 0.3, +76%.
+// and lambda 0.3, +76%; with beta_R = 1 at (15, -10, dphi 20, lambda 0.105), +1370% (a dim total).
 TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
     Measured m = measure(cell(20, -10, 60, 0.1));
     print("TT leak", m);
@@ -77,6 +77,13 @@ TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
     double e = signed_error(convolve_xu(c.p, c.wo(), c.xi(), c.lambda), reference_at(c));
     std::printf("[ stability ] TT leak, sigma_a 0, lambda 0.3: xu %+.4f\n", e);
     expect_in(e, 0.60, 0.92, "xu total, sigma_a 0 (+0.76)");
+    // beta_R 1 degree: the narrow R and TRT lobes miss the cell, and TT's leak is 14x the dim exact total
+    FiberParams narrow;
+    narrow.beta_R_deg = 1.0;
+    Cell n = cell(15, -10, 20, 0.105361, narrow);
+    double en = signed_error(convolve_xu(n.p, n.wo(), n.xi(), n.lambda), reference_at(n));
+    std::printf("[ stability ] TT leak, beta_R 1: xu %+.4f\n", en);
+    expect_in(en, 11.0, 17.0, "xu total, beta_R 1 (+13.7)");
 }
 
 // Region 1b (same cause, the lobe's shape): just outside the forbidden range the exact TT rises from zero
