@@ -114,9 +114,10 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     if (std::isnan(r.half_difference))
         std::printf("error estimate: needs --spp 2 or more\n");
     else
-        std::printf("error estimate: %.3g%% relative L1 over the hair (the half-sample images differ by %.3g%%; "
-                    "the image's error is about half that)\n",
-                    100.0 * r.error_estimate(), 100.0 * r.half_difference);
+        std::printf("error estimate: %.3g%% relative L1 over the hair per pixel, %.3g%% over %dx%d pixel blocks' means "
+                    "(the half-sample images differ by %.3g%% and %.3g%%; the image's error is about half that)\n",
+                    100.0 * r.error_estimate(), 100.0 * r.block_error_estimate(), kErrorBlock, kErrorBlock,
+                    100.0 * r.half_difference, 100.0 * r.block_half_difference);
     if (pt.occlusion && pt.max_depth > 1) {
         double top = 0.0, top_theta = 0.0;
         for (double deg = -60.0; deg <= 60.0; deg += 30.0) {

@@ -6,15 +6,19 @@ background so that the relative L1 is over the hair (and the head):
   pathtrace at depth 1 (single scattering, ray-traced shadows) and at depth D (multiple scattering),
   the reference (the exact S against the map, shadows through the density volume), and xu with and
   without dual scattering (shading.multiple_scattering, when the build has it),
-then writes scripts/reports/ground_truth.md (the errors, the path tracer's own error estimate, the times)
-and ground_truth.png (the images and false-colour differences from the deepest path-traced image).
+then writes scripts/reports/ground_truth.md (the errors, the path tracer's own error estimates per pixel and
+over 8x8 blocks, the times) and ground_truth.png (the images and false-colour differences from the deepest
+path-traced image). Each render's image, time and printed log are kept in --work; --reuse takes them from
+there instead of rendering again (same options only: the log records the command).
 
 Needs a build (scripts/build.sh), python3-numpy, python3-matplotlib and python3-openimageio (Debian; the
 script runs under /usr/bin/python3), and for the Blender maps scripts/extract_blender_hdris.sh.
 Usage: /usr/bin/python3 scripts/ground_truth_report.py [--size 96x72] [--spp1 2048] [--sppd 512] [--depth 4]
+       [--maps forest,courtyard] [--pixel-filter msaa4] [--reuse]
 """
 import argparse
 import datetime
+import json
 import os
 import re
 import subprocess
@@ -50,16 +54,41 @@ def read(path):
     return np.asarray(px)[:, :, :3]
 
 
-def render(out, scene, sets, extra=()):
+def render(out, scene, sets, extra=(), reuse=False):
     cmd = [str(BIN), "render", "--scene", str(scene), "--out", str(out)] + list(extra)
     for s in sets:
         cmd += ["--set", s]
+    side = Path(str(out) + ".json")  # the run's command, time and log, for --reuse
+    if reuse and side.exists() and Path(out).exists():
+        kept = json.loads(side.read_text())
+        if kept.get("cmd") == cmd:
+            return out, kept["ms"], kept["log"]
     t0 = time.time()
     r = subprocess.run(cmd, capture_output=True, text=True)
     ms = (time.time() - t0) * 1000.0
     if r.returncode != 0:
         return None, ms, r.stderr.strip()
+    side.write_text(json.dumps({"cmd": cmd, "ms": ms, "log": r.stdout + r.stderr}))
     return out, ms, r.stdout + r.stderr
+
+
+def estimates(log):
+    """The path tracer's printed error estimates (per pixel, over its 8x8 blocks), in %, or None."""
+    m = re.search(r"error estimate: ([0-9.e+-]+)% relative L1 over the hair per pixel, ([0-9.e+-]+)% over", log)
+    return (float(m.group(1)), float(m.group(2))) if m else None
+
+
+def concentration(path):
+    """How narrow a map's light is: the share of its power (luminance x solid angle) in its brightest 1% of
+    the sphere (a sun or a studio's key lights near 1, an overcast sky near 0.01)."""
+    p = read(path)
+    h, w = p.shape[:2]
+    sa = np.repeat(np.sin((np.arange(h) + 0.5) / h * np.pi)[:, None], w, axis=1).ravel()
+    lum = (p * np.array([0.2126, 0.7152, 0.0722])).sum(axis=2).ravel()
+    order = np.argsort(-lum)
+    power = np.cumsum((lum * sa)[order]) / max((lum * sa).sum(), 1e-30)
+    area = np.cumsum(sa[order]) / sa.sum()
+    return float(power[np.searchsorted(area, 0.01)])
 
 
 def hair_l1(a, b):
@@ -91,17 +120,20 @@ def main():
     ap.add_argument("--pixel-filter", default="msaa4",
                     help="the path tracer's: msaa4 (the raster's four sample points, so that sub-pixel fibres are "
                          "covered as the raster covers them and the differences are the integrators') or box")
-    ap.add_argument("--maps", default="forest", help="Blender maps besides the default scene's studio map")
+    ap.add_argument("--maps", default="forest,courtyard", help="Blender maps besides the default scene's studio map")
     ap.add_argument("--work", default=str(ROOT / "build" / "ground_truth"))
+    ap.add_argument("--reuse", action="store_true", help="take renders already in --work made by the same command")
     args = ap.parse_args()
     w, h = args.size.split("x")
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
     hdri = Path(os.environ.get("HAIRSHADE_HDRI_DIR", Path.home() / ".cache" / "hairshade" / "hdri"))
     scenes = [("studio (default scene)", [])]
+    maps = {"studio (default scene)": ROOT / "data" / "envmaps" / "studio.exr"}
     for m in [x for x in args.maps.split(",") if x]:
         if (hdri / f"{m}.exr").exists():
             scenes.append((f"{m} (Blender)", [f"lights.env={hdri / (m + '.exr')}"]))
+            maps[f"{m} (Blender)"] = hdri / f"{m}.exr"
         else:
             print(f"ground_truth_report: {hdri / (m + '.exr')} missing (scripts/extract_blender_hdris.sh); skipped")
     default = ROOT / "data" / "scenes" / "default.json"
@@ -129,15 +161,17 @@ def main():
             for name, (s, extra) in runs.items():
                 out = work / f"{tag}_{name.replace(' ', '_').replace('+', 'and')}.exr"
                 print(f"ground_truth_report: {tag}: {name} ...", flush=True)
-                path, ms, log = render(out, default, s, extra)
+                path, ms, log = render(out, default, s, extra, args.reuse)
                 if path is None:
                     sys.exit(f"ground_truth_report: {tag} {name} failed: {log}")
                 imgs[name], times[name] = read(path), ms
-                m = re.search(r"error estimate: ([0-9.]+)%", log)
-                if m:
-                    notes[name] = float(m.group(1))
+                if estimates(log):
+                    notes[name] = estimates(log)
+                    print(f"ground_truth_report:   {ms / 1000:.0f} s, error estimate {notes[name][0]:.2f}% per pixel, "
+                          f"{notes[name][1]:.2f}% over 8x8 blocks", flush=True)
             truth = f"pathtrace depth {args.depth}"
-            row = {"scene": scene_name, "colour": colour, "times": times, "estimates": notes, "l1": {}}
+            row = {"scene": scene_name, "colour": colour, "times": times, "estimates": notes, "l1": {},
+                   "concentration": concentration(maps[scene_name])}
             for name in imgs:
                 if name != truth:
                     row["l1"][name] = hair_l1(imgs[name], imgs[truth])
@@ -147,6 +181,8 @@ def main():
             row["blocks"] = {name: block_l1(imgs[name], imgs[truth]) for name in imgs if name != truth}
             row["xu_vs_pt1"] = hair_l1(imgs["xu"], imgs["pathtrace depth 1"])
             row["ms_gain"] = float(imgs[truth].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
+            if "xu + dual" in imgs:
+                row["dual_gain"] = float(imgs["xu + dual"].sum() / max(imgs["xu"].sum(), 1e-30))
             rows.append(row)
             figures.append((tag, imgs, truth))
 
@@ -179,39 +215,111 @@ def main():
     fig.savefig(out_png, dpi=110)
 
     truth = f"pathtrace depth {args.depth}"
+    d = args.depth
+    dual = any("xu + dual" in r["l1"] for r in rows)
+    pt1 = "pathtrace depth 1"
+    command = (f"nice -n 19 /usr/bin/python3 scripts/ground_truth_report.py --size {args.size} --spp1 {args.spp1} "
+               f"--sppd {args.sppd} --depth {d} --maps {args.maps} --pixel-filter {args.pixel_filter}")
     md = [
         "# Ground truth: the path tracer against the reference and xu (issue 13)",
         "",
-        f"Generated {datetime.date.today()} by `/usr/bin/python3 scripts/ground_truth_report.py --size {args.size} "
-        f"--spp1 {args.spp1} --sppd {args.sppd} --depth {args.depth} --maps {args.maps} --pixel-filter {args.pixel_filter}` "
-        "on a 2-core machine "
-        "(llvmpipe, no GPU). Images without the background, so that the relative L1 is over the hair and the head. "
-        f"The truth is `pathtrace --max-depth {args.depth}`; its own error estimate (half the relative L1 between "
-        "its even- and odd-sample images) is given beside it. ![images and differences](ground_truth.png)",
+        f"Generated {datetime.date.today()} by `{command}` on a 2-core machine shared with other work "
+        "(llvmpipe, no GPU; times indicative). Each scene is the default scene (its hair, head, camera and "
+        "shadows) under a map, blond, brown and black (eumelanin 0.3, 1.3, 8). Images without the background, "
+        "so that the relative L1 is over the hair and the head (the pixels the truth covers). "
+        "![images and differences](ground_truth.png)",
         "",
-        f"| scene | hair | pathtrace d1 estimate | pathtrace d{args.depth} estimate | reference vs truth | xu vs truth "
-        + ("| xu + dual vs truth " if any("xu + dual" in r["l1"] for r in rows) else "")
-        + f"| shadowing: reference vs pathtrace d1 | xu vs pathtrace d1 | d{args.depth} / d1 brightness |",
-        "|---|---|---:|---:|---:|---:|" + ("---:|" if any("xu + dual" in r["l1"] for r in rows) else "")
-        + "---:|---:|---:|",
+        f"**The truth is `pathtrace --max-depth {d}`, not the limit of deep paths.** The seed's Marschner model is "
+        "not energy conserving: M_p has unit area in theta_h, so over theta_i its area is 2, and the fibre's "
+        "albedo without absorption is 1.6-2.0 (docs/rendering.md). In lightly absorbing (blond) hair a path "
+        "gains energy at each scattering and the image grows with the depth instead of converging "
+        "(the d/d1 brightness column below); the report takes depth "
+        f"{d} as the truth, so its multiple scattering is a choice of depth, not a limit.",
+        "",
+        "**Error estimates** are the path tracer's own, printed by `render --method pathtrace`: half the relative L1 "
+        "between the images of its even and of its odd samples over the hair (pixels a camera sample of which hit "
+        "a fibre; the head is not in them), per pixel and over 8 x 8 pixel blocks' means (each block's sums over its "
+        "hair pixels). The comparisons below that matter are the block ones (block means: the shading with the "
+        "coverage of sub-pixel fibres averaged out), so the samples are chosen for the block estimate; per-pixel "
+        "1% would need (e/1%)^2 times the samples (1/sqrt(spp)).",
+        "",
+        "Light width: the share of the map's power in its brightest 1% of the sphere (near 1 for a few small "
+        "bright lights, near 0.01 for a uniform sky).",
+        "",
+        f"| scene | light in brightest 1% | hair | d1 spp | d1 estimate, pixel | d1 estimate, 8x8 blocks | d{d} spp "
+        f"| d{d} estimate, pixel | d{d} estimate, 8x8 blocks |",
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|",
     ]
+    nan = (float("nan"), float("nan"))
     for r in rows:
-        e = r["estimates"]
-        cells = [r["scene"], r["colour"], f"{e.get('pathtrace depth 1', float('nan')):.1f}%",
-                 f"{e.get(truth, float('nan')):.1f}%", f"{r['l1']['reference']:.3f}", f"{r['l1']['xu']:.3f}"]
-        if "xu + dual" in r["l1"]:
+        e1, ed = r["estimates"].get(pt1, nan), r["estimates"].get(truth, nan)
+        md.append(f"| {r['scene']} | {r['concentration']:.2f} | {r['colour']} | {args.spp1} | {e1[0]:.2f}% | "
+                  f"{e1[1]:.2f}% | {args.sppd} | {ed[0]:.2f}% | {ed[1]:.2f}% |")
+    md += ["", "Relative L1 per pixel against the truth, the shadowing part (the reference, which shadows through "
+           "the density volume, against depth 1, which traces its shadow rays through the real fibres) and the "
+           f"multiple-scattering part (the truth's brightness over depth 1's"
+           + (", and xu + dual's over xu's" if dual else "") + "):", ""]
+    md.append(f"| scene | hair | {pt1} vs truth | reference vs truth | xu vs truth "
+              + ("| xu + dual vs truth " if dual else "")
+              + f"| shadowing: reference vs d1 | xu vs d1 | d{d} / d1 brightness "
+              + ("| xu + dual / xu brightness " if dual else "") + "|")
+    md.append("|---|---|" + "---:|" * (8 + 2 * dual - 2))
+    for r in rows:
+        cells = [r["scene"], r["colour"], f"{r['l1'][pt1]:.3f}", f"{r['l1']['reference']:.3f}", f"{r['l1']['xu']:.3f}"]
+        if dual:
             cells.append(f"{r['l1']['xu + dual']:.3f}")
         cells += [f"{r['shadowing']:.3f}", f"{r['xu_vs_pt1']:.3f}", f"{r['ms_gain']:.2f}"]
+        if dual:
+            cells.append(f"{r['dual_gain']:.2f}")
         md.append("| " + " | ".join(cells) + " |")
-    md += ["", "The same differences over 8 x 8 pixel blocks (block means compared: the shading's difference with the "
-           "coverage of sub-pixel fibres averaged out), and the reference's total over depth 1's:", ""]
+    md += ["", "The same differences over 8 x 8 pixel blocks (block means compared), and the reference's total over "
+           "depth 1's:", ""]
     bn = [n for n in rows[0]["blocks"]]
-    md.append("| scene | hair | " + " | ".join(f"{n} vs truth" for n in bn) + " | reference vs pathtrace d1 | "
-              "reference / pathtrace d1 total |")
+    md.append("| scene | hair | " + " | ".join(f"{n} vs truth" for n in bn) + " | shadowing: reference vs d1 | "
+              "reference / d1 total |")
     md.append("|---|---|" + "---:|" * (len(bn) + 2))
     for r in rows:
         md.append(f"| {r['scene']} | {r['colour']} | " + " | ".join(f"{r['blocks'][n]:.3f}" for n in bn)
                   + f" | {r['shadowing_blocks']:.3f} | {r['sum_ratio']:.3f} |")
+
+    # what the numbers say, computed from them
+    def span(vals):
+        return f"{min(vals):.3f}-{max(vals):.3f}" if len(vals) > 1 else f"{vals[0]:.3f}"
+    md += ["", "## Reading", ""]
+    shadow = [(r["concentration"], r["scene"], r["shadowing_blocks"], r["sum_ratio"]) for r in rows]
+    by_scene = {}
+    for c, sc, v, q in shadow:
+        by_scene.setdefault((c, sc), []).append((v, q))
+    md.append("- **Shadowing** (reference against depth 1, 8 x 8 blocks, by light width): " + "; ".join(
+        f"{sc} ({c:.2f} of the light in 1%): {span([v for v, _ in vs])}, the reference "
+        f"{100 * (np.mean([q for _, q in vs]) - 1):+.0f}% in total" for (c, sc), vs in sorted(by_scene.items(), reverse=True))
+        + ". " + ("The density volume's shadows let more light through than the real fibres on every map"
+                  if all(q > 1 for _, _, _, q in shadow) else
+                  "The density volume's shadows let less light through than the real fibres on every map"
+                  if all(q < 1 for _, _, _, q in shadow) else "The density volume's shadows are neither always "
+                  "brighter nor always darker than the real fibres'")
+        + ": this part of xu's error is its effective transmittance's, and no scattering model removes it.")
+    for colour in COLOURS:
+        rs = [r for r in rows if r["colour"] == colour]
+        line = (f"- **{colour}**: depth {d} is {span([r['ms_gain'] for r in rs])}x depth 1's brightness; against the "
+                f"truth over blocks single scattering (depth 1) is {span([r['blocks'][pt1] for r in rs])}, xu "
+                f"{span([r['blocks']['xu'] for r in rs])}")
+        if dual:
+            line += (f", xu + dual {span([r['blocks']['xu + dual'] for r in rs])} (dual scattering adds "
+                     f"{span([r['dual_gain'] for r in rs])}x to xu)")
+        md.append(line + ".")
+    if dual:
+        blond = [r for r in rows if r["colour"] == "blond"]
+        met = all(r["blocks"]["xu + dual"] <= 0.10 for r in blond)
+        md.append(f"- **The goal** (blond with dual scattering within 10% relative L1 of the full path-traced image, "
+                  f"where single scattering alone is further off): {'met' if met else 'not met'}; blond xu + dual "
+                  f"is {span([r['l1']['xu + dual'] for r in blond])} per pixel and "
+                  f"{span([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
+                  f"{span([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
+                  f"{span([r['dual_gain'] for r in blond])}x where the truth's depth {d} adds "
+                  f"{span([r['ms_gain'] for r in blond])}x (the model's energy gain, which Zinke et al.'s averaged "
+                  "attenuations of a conserving fibre do not follow, and which grows further with the depth), "
+                  "and the shadowing above.")
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame):", ""]
     names = list(rows[0]["times"].keys())
     md.append("| scene | hair | " + " | ".join(names) + " |")

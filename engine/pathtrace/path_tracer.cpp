@@ -53,6 +53,27 @@ double relative_l1_over(const Image& a, const Image& b, const Image& reference, 
     return ref > 0.0 ? diff / ref : 0.0;
 }
 
+double relative_l1_over_blocks(const Image& a, const Image& b, const Image& reference, const std::vector<float>& mask,
+                               int block) {
+    if (block < 1)
+        throw InputError("the error estimate's block size must be 1 or more (got " + std::to_string(block) + ")");
+    double diff = 0.0, ref = 0.0;
+    const int W = reference.width, H = reference.height, C = reference.channels;
+    for (int by = 0; by < H; by += block)
+        for (int bx = 0; bx < W; bx += block)
+            for (int c = 0; c < C; ++c) {
+                double sa = 0.0, sb = 0.0, sr = 0.0;
+                for (int y = by; y < std::min(by + block, H); ++y)
+                    for (int x = bx; x < std::min(bx + block, W); ++x) {
+                        if (!(mask[size_t(y) * size_t(W) + size_t(x)] > 0.0f)) continue;
+                        sa += a.at(x, y, c), sb += b.at(x, y, c), sr += reference.at(x, y, c);
+                    }
+                diff += std::abs(sa - sb);
+                ref += std::abs(sr);
+            }
+    return ref > 0.0 ? diff / ref : 0.0;
+}
+
 namespace {
 
 constexpr float kPiF = 3.14159265358979f;
@@ -259,6 +280,8 @@ PathTraceResult path_trace(const StrandSet& hair, const HeadMesh& head, const Fi
         r.half_b.pixels[i] = n_b > 0 ? sum_b.pixels[i] / float(n_b) : 0.0f;
     }
     r.half_difference = n_b > 0 ? relative_l1_over(r.half_a, r.half_b, r.image, r.hair_coverage) : std::nan("");
+    r.block_half_difference =
+        n_b > 0 ? relative_l1_over_blocks(r.half_a, r.half_b, r.image, r.hair_coverage, kErrorBlock) : std::nan("");
     return r;
 }
 

@@ -58,12 +58,25 @@ struct PathTraceResult {
     // sum |A - B| / sum |image| over the hair (pixels with coverage > 0), all channels; the full image's
     // expected relative L1 error is half of it (A and B have twice its variance each, A - B four times).
     double half_difference = 0.0;
+    // the same over kErrorBlock x kErrorBlock pixel blocks: each block's sums of A, B and the image over its
+    // hair pixels compared (the error of block means, which comparisons over blocks see; edge blocks partial)
+    double block_half_difference = 0.0;
     double error_estimate() const { return 0.5 * half_difference; }
+    double block_error_estimate() const { return 0.5 * block_half_difference; }
     double rays_per_second() const { return seconds > 0.0 ? double(rays) / seconds : 0.0; }
 };
 
 // sum |a - b| / sum |reference| over pixels with mask > 0 and all channels (0 when the sum is 0).
 double relative_l1_over(const Image& a, const Image& b, const Image& reference, const std::vector<float>& mask);
+
+// The block size of PathTraceResult::block_half_difference.
+inline constexpr int kErrorBlock = 8;
+
+// The same over block x block pixel blocks (the last row and column of blocks partial): per block and channel
+// the sums of a, b and reference over the pixels with mask > 0, then sum |sum a - sum b| / sum |sum reference|.
+// block = 1 is relative_l1_over.
+double relative_l1_over_blocks(const Image& a, const Image& b, const Image& reference, const std::vector<float>& mask,
+                               int block);
 
 PathTraceResult path_trace(const StrandSet& hair, const HeadMesh& head, const FiberParams& params,
                            const EnvironmentLight& light, const PathTraceCamera& camera,

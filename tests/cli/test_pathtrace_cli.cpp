@@ -30,6 +30,8 @@ TEST(PathTraceCli, WritesALinearExrAndPrintsRaysPerSecondAndTheErrorEstimate) {
     EXPECT_NE(r.out.find("40x30 pathtrace, 4 spp"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("rays/s"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("error estimate:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("relative L1 over the hair per pixel"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("over 8x8 pixel blocks' means"), std::string::npos) << r.out;
     EXPECT_EQ(entries_of(dir), std::vector<std::string>{"pt.exr"});
     Image img = read_image(file.string());
     ASSERT_EQ(img.width, 40);

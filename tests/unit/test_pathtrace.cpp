@@ -198,6 +198,88 @@ TEST(PathTrace, IsDeterministicForASeedAndAnyThreadCount) {
     EXPECT_GT(a.rays, uint64_t(24 * 24 * 4));
 }
 
+// Pixel noise that cancels within each block (a checkerboard of +-e on A and -+e on B) is all of the pixels'
+// difference and none of the blocks'; a difference of whole blocks is both; block 1 is the per-pixel figure.
+TEST(ErrorEstimate, BlocksSeeTheDifferenceOfBlockMeansOverTheMaskedPixels) {
+    const int W = 16, H = 12; // two by two blocks of 8, the lower row partial (8 x 4)
+    Image ref(W, H, 3), a(W, H, 3), b(W, H, 3);
+    std::vector<float> mask(size_t(W * H), 1.0f);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const float e = ((x + y) % 2 == 0 ? 0.1f : -0.1f);
+                ref.at(x, y, c) = 1.0f, a.at(x, y, c) = 1.0f + e, b.at(x, y, c) = 1.0f - e;
+            }
+    EXPECT_NEAR(relative_l1_over(a, b, ref, mask), 0.2, 1e-6);
+    EXPECT_NEAR(relative_l1_over_blocks(a, b, ref, mask, 1), 0.2, 1e-6);
+    EXPECT_NEAR(relative_l1_over_blocks(a, b, ref, mask, kErrorBlock), 0.0, 1e-6);
+    // the top-left block 20% brighter in A: 64 of 192 pixels, so 0.2 * 64 / 192 both ways
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            for (int c = 0; c < 3; ++c) a.at(x, y, c) = b.at(x, y, c) = 1.0f;
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            for (int c = 0; c < 3; ++c) a.at(x, y, c) = 1.2f;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (x >= 8 || y >= 8) {
+                for (int c = 0; c < 3; ++c) a.at(x, y, c) = b.at(x, y, c) = 1.0f;
+            }
+    EXPECT_NEAR(relative_l1_over_blocks(a, b, ref, mask, kErrorBlock), 0.2 * 64.0 / 192.0, 1e-6);
+    EXPECT_NEAR(relative_l1_over(a, b, ref, mask), 0.2 * 64.0 / 192.0, 1e-6);
+    // pixels outside the mask count in neither sum: masking the brighter block leaves no difference
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) mask[size_t(y * W + x)] = 0.0f;
+    EXPECT_EQ(relative_l1_over_blocks(a, b, ref, mask, kErrorBlock), 0.0);
+    EXPECT_THROW(relative_l1_over_blocks(a, b, ref, mask, 0), InputError);
+}
+
+// Two layers of wavy fibres seen from above, filling the view, under a varying sky, with shadows, single
+// scattering: the block estimate is below the per-pixel one (a block averages its pixels' independent
+// noise), both fall as 1 / sqrt(spp) (4x the samples: half), and both predict the real difference between
+// two seeds' images (sqrt 2 times one image's error).
+TEST(PathTrace, TheBlockErrorEstimateIsBelowThePixelOneAndBothFallAsOneOverRootSpp) {
+    const StrandSet upper = parallel_fibres(12, -1.1f, 0.2f, 0.0f, 0.06f, -1.5f, 1.5f, 8);
+    const StrandSet lower = parallel_fibres(12, -1.0f, 0.2f, -0.15f, 0.06f, -1.5f, 1.5f, 8);
+    StrandSet hair;
+    hair.points = upper.points, hair.radius = upper.radius;
+    hair.points.insert(hair.points.end(), lower.points.begin(), lower.points.end());
+    hair.radius.insert(hair.radius.end(), lower.radius.begin(), lower.radius.end());
+    for (uint32_t k = 0; k <= 24; ++k) hair.strand_start.push_back(8 * k);
+    for (glm::vec3& p : hair.points) p.x += 0.05f * std::sin(4.0f * p.z);
+    finalize_strands(hair, "two layers");
+    const EnvironmentLight light(
+        latlong(64, [](const glm::vec3& d) { return glm::vec3(0.5f + d.y, 0.6f, 1.0f - 0.5f * d.x); }), 0.0f);
+    const PathTraceCamera cam = ortho_camera({0.0f, 5.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0, 0, -1}, 2.0f);
+    PathTraceSettings st;
+    st.width = st.height = 64; // 64 blocks of 8 x 8
+    st.max_depth = 1;
+    st.threads = 2;
+    st.spp = 8;
+    const PathTraceResult few = path_trace(hair, HeadMesh{}, FiberParams{}, light, cam, st);
+    st.spp = 32;
+    const PathTraceResult more = path_trace(hair, HeadMesh{}, FiberParams{}, light, cam, st);
+    st.seed = 2;
+    const PathTraceResult other = path_trace(hair, HeadMesh{}, FiberParams{}, light, cam, st);
+    const double seeds_blocks =
+        relative_l1_over_blocks(other.image, more.image, more.image, more.hair_coverage, kErrorBlock) / std::sqrt(2.0);
+    const double seeds_pixels =
+        relative_l1_over(other.image, more.image, more.image, more.hair_coverage) / std::sqrt(2.0);
+    double covered = 0.0;
+    for (float c : more.hair_coverage) covered += c;
+    std::printf("coverage %.3f; 8 spp: pixel %.4f block %.4f; 32 spp: pixel %.4f block %.4f; two seeds at 32 spp / "
+                "sqrt 2: pixel %.4f block %.4f\n",
+                covered / double(more.hair_coverage.size()), few.error_estimate(), few.block_error_estimate(),
+                more.error_estimate(), more.block_error_estimate(), seeds_pixels, seeds_blocks);
+    EXPECT_GT(covered, 0.5 * double(more.hair_coverage.size()));
+    EXPECT_LT(few.block_error_estimate(), 0.5 * few.error_estimate());
+    EXPECT_LT(more.block_error_estimate(), 0.5 * more.error_estimate());
+    EXPECT_NEAR(few.error_estimate() / more.error_estimate(), 2.0, 0.3);
+    EXPECT_NEAR(few.block_error_estimate() / more.block_error_estimate(), 2.0, 0.6);
+    EXPECT_NEAR(seeds_pixels / more.error_estimate(), 1.0, 0.15);
+    EXPECT_NEAR(seeds_blocks / more.block_error_estimate(), 1.0, 0.4);
+}
+
 TEST(PathTrace, BadSettingsAreInputErrors) {
     PathTraceSettings st;
     st.spp = 0;
