@@ -283,8 +283,8 @@ def main():
                   + f" | {r['shadowing_blocks']:.3f} | {r['sum_ratio']:.3f} |")
 
     # what the numbers say, computed from them
-    def span(vals):
-        return f"{min(vals):.3f}-{max(vals):.3f}" if len(vals) > 1 else f"{vals[0]:.3f}"
+    def span(vals, f=".3f"):
+        return f"{min(vals):{f}}-{max(vals):{f}}" if len(vals) > 1 else f"{vals[0]:{f}}"
     md += ["", "## Reading", ""]
     shadow = [(r["concentration"], r["scene"], r["shadowing_blocks"], r["sum_ratio"]) for r in rows]
     by_scene = {}
@@ -301,12 +301,12 @@ def main():
         + ": this part of xu's error is its effective transmittance's, and no scattering model removes it.")
     for colour in COLOURS:
         rs = [r for r in rows if r["colour"] == colour]
-        line = (f"- **{colour}**: depth {d} is {span([r['ms_gain'] for r in rs])}x depth 1's brightness; against the "
+        line = (f"- **{colour}**: depth {d} is {span([r['ms_gain'] for r in rs], '.2f')}x depth 1's brightness; against the "
                 f"truth over blocks single scattering (depth 1) is {span([r['blocks'][pt1] for r in rs])}, xu "
                 f"{span([r['blocks']['xu'] for r in rs])}")
         if dual:
             line += (f", xu + dual {span([r['blocks']['xu + dual'] for r in rs])} (dual scattering adds "
-                     f"{span([r['dual_gain'] for r in rs])}x to xu)")
+                     f"{span([r['dual_gain'] for r in rs], '.2f')}x to xu)")
         md.append(line + ".")
     if dual:
         blond = [r for r in rows if r["colour"] == "blond"]
@@ -316,10 +316,10 @@ def main():
                   f"is {span([r['l1']['xu + dual'] for r in blond])} per pixel and "
                   f"{span([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
                   f"{span([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
-                  f"{span([r['dual_gain'] for r in blond])}x where the truth's depth {d} adds "
-                  f"{span([r['ms_gain'] for r in blond])}x (the model's energy gain, which Zinke et al.'s averaged "
-                  "attenuations of a conserving fibre do not follow, and which grows further with the depth), "
-                  "and the shadowing above.")
+                  f"{span([r['dual_gain'] for r in blond], '.2f')}x to xu's brightness where the truth's depth {d} "
+                  f"adds {span([r['ms_gain'] for r in blond], '.2f')}x to depth 1's. Dual scattering's attenuations "
+                  "are N_p's energies over phi (docs/rendering.md), without M_p's area of 2 over theta_i that each "
+                  "of the path tracer's scatterings gains, and which grows with the depth; and the shadowing above.")
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame):", ""]
     names = list(rows[0]["times"].keys())
     md.append("| scene | hair | " + " | ".join(names) + " |")
