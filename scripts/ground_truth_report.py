@@ -227,6 +227,8 @@ def main():
         "(llvmpipe, no GPU; times indicative). Each scene is the default scene (its hair, head, camera and "
         "shadows) under a map, blond, brown and black (eumelanin 0.3, 1.3, 8). Images without the background, "
         "so that the relative L1 is over the hair and the head (the pixels the truth covers). "
+        "The picture: one row a scene and hair, the images tone-mapped alike (the truth's 90th percentile), then "
+        "each one's |x - truth| / truth per pixel (channels summed) in false colour, black 0 to yellow 1 or more. "
         "![images and differences](ground_truth.png)",
         "",
         f"**The truth is `pathtrace --max-depth {d}`, not the limit of deep paths.** The seed's Marschner model is "
@@ -320,7 +322,9 @@ def main():
                   f"adds {span([r['ms_gain'] for r in blond], '.2f')}x to depth 1's. Dual scattering's attenuations "
                   "are N_p's energies over phi (docs/rendering.md), without M_p's area of 2 over theta_i that each "
                   "of the path tracer's scatterings gains, and which grows with the depth; and the shadowing above.")
-    md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame):", ""]
+    md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame; "
+           "on a machine other builds and test suites shared, so a time several times its row's or column's was "
+           "slowed by them; with --reuse, the times of the runs that made the images):", ""]
     names = list(rows[0]["times"].keys())
     md.append("| scene | hair | " + " | ".join(names) + " |")
     md.append("|---|---|" + "---:|" * len(names))
