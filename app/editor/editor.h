@@ -245,6 +245,7 @@ private:
     // The next step's predicted time (0 before a stage has begun): a UI frame takes no step it cannot afford.
     double next_step_ms() const;
     void plan_next_slice(const Stage& st); // bands of kBandBudgetMs each for the slice to come
+    bool next_step_shows() const;          // the next step ends a slice and shows it (a UI frame's first step then)
     static constexpr double kBandBudgetMs = kStepBudgetMs / 2;
     bool run_table_build_step();               // a part of the table's build, of about kBandBudgetMs
     double table_ms_per_row_ = 0.8;            // measured as the parts run (llvmpipe at 2 threads: about 0.4 ms)

@@ -113,6 +113,8 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
                         next_step_ms() >
                     budget_ms)
                 break; // the next step would overrun the UI frame: it waits for the next one
+            if (steps > 1 && steps_per_frame_ == 0 && next_step_shows())
+                break; // a slice's last step, with its display pass and the window's draw after it, begins a UI frame
             uint64_t uploads = texture_.uploads();
             if (run_stage_step()) break;
             if (steps_per_frame_ > 0 && steps >= steps_per_frame_) break;

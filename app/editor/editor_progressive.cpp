@@ -273,6 +273,16 @@ void Editor::plan_next_slice(const Stage& st) {
     renderer_.set_refinement_band_starts(band_planner_.plan(items, kBandBudgetMs));
 }
 
+bool Editor::next_step_shows() const {
+    if (stages_.empty() || !stage_begun_) return false;
+    StageKind kind = stages_.front().kind;
+    if (kind != StageKind::Preview && kind != StageKind::Frame) return false;
+    const RefinementState& rs = renderer_.refinement();
+    if (!rs.active) return false;
+    int bands = std::max(1, rs.bands);
+    return rs.steps_done % bands == bands - 1;
+}
+
 double Editor::next_step_ms() const {
     if (stages_.empty()) return 0.0;
     if (stages_.front().kind == StageKind::TableBuild || stages_.front().kind == StageKind::Visibility)

@@ -49,7 +49,7 @@ private:
     bool in_progress_frame_ = false;
     int script_error_ = 0;
     static constexpr float kStatusHeight = 26.0f;
-    static constexpr int kRedrawMs = 100;
+    static constexpr int kRedrawMs = 250;
     std::chrono::steady_clock::time_point last_draw_{};
     uint64_t drawn_uploads_ = 0;
     double cursor_x_ = 0, cursor_y_ = 0;
