@@ -13,10 +13,11 @@ namespace hairshade {
 
 namespace {
 
-constexpr double kPreviewBudgetMs = 25.0; // the coarse first frame's shading (with the window's draw: one UI frame)
+// the coarse first frame's shading, so that with the window's draw it is one UI frame
+constexpr double kPreviewBudgetMs = 25.0;
 constexpr double kPreviewPixels = 16000.0;
-constexpr double kFirstSliceMs =
-    6000.0; // a slice over the whole image, at most (when it can): fewer slices, fewer display passes
+// a slice over the whole image, at most (when it can): fewer slices, fewer display passes
+constexpr double kFirstSliceMs = 6000.0;
 
 double ms_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
