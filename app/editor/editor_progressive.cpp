@@ -149,7 +149,7 @@ void Editor::begin_stage(Stage& st) {
 
 void Editor::show_display(bool preview, int width, int height) {
     auto t0 = std::chrono::steady_clock::now();
-    texture_.copy_from(renderer_.display_framebuffer(), renderer_.display_width(), renderer_.display_height());
+    texture_.copy_from(renderer_.display_framebuffer(), renderer_.frame_width(), renderer_.frame_height());
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
         std::fprintf(stderr, "shown %dx%d: %.1f ms\n", width, height, ms_since(t0));
     report_.width = width, report_.height = height;

@@ -117,9 +117,8 @@ void ConvolutionTableTexture::upload_lobe(int lobe) const {
     const ConvolutionTableSize s = shader_convolution_table_size();
     const int width = s.h * s.phi, height = s.d * s.nodes;
     SavedState saved;
-    if (lobe ==
-        0) // the storage, its texels to come (the texture's layout: x fastest, then y, then z = block x phi + k)
-        pending_ = texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, nullptr});
+    // at the first lobe the storage, its texels to come (the layout: x fastest, then y, then z = block x phi + k)
+    if (lobe == 0) pending_ = texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, nullptr});
     std::vector<float> rgba(size_t(width) * size_t(height) * 4), texels(size_t(s.h) * size_t(s.d) * size_t(s.phi) * 3);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, build_fb_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -142,9 +141,14 @@ void ConvolutionTableTexture::upload_lobe(int lobe) const {
 
 void ConvolutionTableTexture::upload(const std::vector<float>& texels) const {
     const ConvolutionTableSize s = shader_convolution_table_size();
-    texture_ = texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, texels.data()});
+    built(texture_3d(GL_RGB32F, {s.h, s.d, s.phi * s.nodes * 3}, {GL_RGB, GL_FLOAT, texels.data()}));
+}
+
+void ConvolutionTableTexture::built(GlTexture table) const {
+    texture_ = std::move(table);
     stale_ = false;
     rows_done_ = 0;
+    lobes_done_ = 0;
     ++builds_;
 }
 
@@ -164,13 +168,7 @@ bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const
             rows_done_ = end;
         } else {
             upload_lobe(lobes_done_++);
-            if (lobes_done_ == 3) {
-                texture_ = std::move(pending_);
-                stale_ = false;
-                rows_done_ = 0;
-                lobes_done_ = 0;
-                ++builds_;
-            }
+            if (lobes_done_ == 3) built(std::move(pending_));
         }
         glFinish(); // the part's time is spent now, not in the next draw
     }

@@ -44,6 +44,7 @@ private:
     // One lobe's target read back and uploaded, in the table's layout, into pending_ (allocated at lobe 0).
     void upload_lobe(int lobe) const;
     void upload(const std::vector<float>& texels) const; // the whole table (the CPU build)
+    void built(GlTexture table) const;                   // the table in use, no longer stale
 
     FiberParams params_;
     TableBuild build_ = TableBuild::Gpu;

@@ -649,8 +649,6 @@ Image HairRenderer::read_display() const {
     return t.read(t.display_fbo.get(), GL_UNSIGNED_BYTE);
 }
 unsigned HairRenderer::display_framebuffer() const { return impl_->current->targets.display_fbo.get(); }
-int HairRenderer::display_width() const { return impl_->current->targets.width; }
-int HairRenderer::display_height() const { return impl_->current->targets.height; }
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);

@@ -167,11 +167,10 @@ public:
     // The last frame: linear RGB radiance (resolved), and display-encoded RGB in [0, 1]; top row first.
     Image read_linear() const;
     Image read_display() const;
-    // The framebuffer holding the last frame's display-encoded RGBA8 image (GL's rows, bottom first), to copy
-    // on the GPU (ImageTexture::copy_from) rather than read back; valid until the next frame of another size.
+    // The framebuffer holding the last frame's display-encoded RGBA8 image (GL's rows, bottom first;
+    // frame_width() x frame_height()), to copy on the GPU (ImageTexture::copy_from) rather than read back;
+    // valid until the next frame of another size.
     unsigned display_framebuffer() const;
-    int display_width() const;
-    int display_height() const;
 
     // For the editor (issue 6): painting and picking without re-uploading the hair.
     // Replaces the per-strand modifiers (StrandSet::modifiers: sigma_a scale rgb, beta_R scale) of the hair
