@@ -38,6 +38,7 @@ struct Query {
     glm::dvec3 wi{0.0}, wo{0.0}, xi{0.0};
     double lambda = 0.0;
     int m = kDefaultQuadratureIntervals;
+    XuVariant variant = XuVariant::Seed; // "variant" with method xu
     double tolerance = ReferenceSettings{}.rel_tol;
 };
 
@@ -90,7 +91,7 @@ Query parse_query(const json& q, const std::string& where) {
         return r;
     }
     if (op != "convolve") throw InputError(where + ".op: unknown op '" + op + "' (expected \"S\" or \"convolve\")");
-    check_keys(q, where, {"op", "wo", "xi", "lambda", "method", "m", "tolerance"});
+    check_keys(q, where, {"op", "wo", "xi", "lambda", "method", "m", "tolerance", "variant"});
     r.op = Op::Convolve;
     r.wo = unit_vector(q, "wo", where);
     r.xi = unit_vector(q, "xi", where);
@@ -113,6 +114,12 @@ Query parse_query(const json& q, const std::string& where) {
             throw InputError(where + ".m: expected an integer");
         r.m = int(number_in(q, "m", where, 2, kMaxQuadratureIntervals)); // m = 1 has no interior point: always 0
     }
+    if (q.contains("variant")) {
+        if (r.method != Method::Xu) throw InputError(where + ".variant: only with \"method\": \"xu\"");
+        if (!q["variant"].is_string() || (q["variant"] != "seed" && q["variant"] != "improved"))
+            throw InputError(where + ".variant: expected \"seed\" or \"improved\"");
+        r.variant = q["variant"] == "improved" ? XuVariant::Improved : XuVariant::Seed;
+    }
     if (q.contains("tolerance")) r.tolerance = number_in(q, "tolerance", where, 1e-9, 1e-2);
     return r;
 }
@@ -132,6 +139,7 @@ const char* method_text(Method m) { return m == Method::Xu ? "xu" : (m == Method
 Lobes evaluate(const FiberParams& p, const Query& q, const ConvolutionTable* table, bool& converged) {
     converged = true;
     if (q.op == Op::S) return marschner_S(p, q.wi, q.wo);
+    if (q.method == Method::Xu && q.variant == XuVariant::Improved) return convolve_xu_improved(p, q.wo, q.xi, q.lambda);
     if (q.method == Method::Xu) return convolve_xu(p, q.wo, q.xi, q.lambda, q.m);
     if (q.method == Method::Table) return table->lookup(q.wo, q.xi, q.lambda);
     ReferenceSettings s;

@@ -17,6 +17,8 @@ float hs_table_C(int k, glm::vec2 uv);
 glm::vec4 hs_table_C4(int group, glm::vec2 uv);
 glm::vec3 hs_table_K_TT(glm::vec2 uv);
 glm::vec3 hs_table_K_TRT(glm::vec2 uv);
+glm::vec4 hs_table_R_fit(int group, glm::vec2 uv);
+float hs_table_vm_partial(glm::vec2 uv);
 // Host side of the convolution table's lookup hs_conv_table.glsl declares (approx/convolution_table.cpp).
 glm::vec3 hs_ct_fetch(int block, glm::vec3 uvw);
 
@@ -31,6 +33,7 @@ struct XuFitKey {
 // The tables' node values (approx/xu_fit_tables.cpp): TT (amplitude, width) at node (theta j, sigma i);
 // TRT (b1, e2, width_c, phi*) at node (j, i, cos 2 phi_h layer l of cos2_size).
 glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i);
+glm::vec2 xu_fit_node_TT_improved(const XuFitKey& key, int j, int i); // xu's improved variant: (a', s)
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size);
 // The dual-scattering table's node values (approx/dual_scattering_tables.cpp): layer 0 (a_f, width_f, a_b,
 // shift_f), layer 1 (shift_b, width_b, 0, 0) at node (|theta_d| j, sigma i).
@@ -46,6 +49,7 @@ using namespace glm;
 #pragma GCC diagnostic ignored "-Wunused-variable"
 #include "hs_srbf.glsl"
 #include "hs_xu.glsl"
+#include "hs_xu_improved.glsl"
 #include "hs_shading.glsl"
 #include "hs_dual_scattering.glsl"
 #include "hs_display.glsl"
@@ -82,6 +86,17 @@ vec2 hs_table_xu_TT(HsFiber f, vec2 uv) {
     XuFitKey k = hs_xu_fit_key(f);
     vec2 a = mix(xu_fit_node_TT(k, x0, y0), xu_fit_node_TT(k, x1, y0), wx);
     vec2 b = mix(xu_fit_node_TT(k, x0, y1), xu_fit_node_TT(k, x1, y1), wx);
+    return mix(a, b, wy);
+}
+
+vec2 hs_table_xu_TT_improved(HsFiber f, vec2 uv) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
+    XuFitKey k = hs_xu_fit_key(f);
+    vec2 a = mix(xu_fit_node_TT_improved(k, x0, y0), xu_fit_node_TT_improved(k, x1, y0), wx);
+    vec2 b = mix(xu_fit_node_TT_improved(k, x0, y1), xu_fit_node_TT_improved(k, x1, y1), wx);
     return mix(a, b, wy);
 }
 

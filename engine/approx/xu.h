@@ -15,4 +15,11 @@ constexpr int kMaxQuadratureIntervals = 8;     // HS_MAX_INTERVALS
 Lobes convolve_xu(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda,
                   int m = kDefaultQuadratureIntervals);
 
+// Xu's variants (issue 14 §2): the seed's (seed §3 as written, with DESIGN §4's corrections) and the improved one
+// (glsl/hs_xu_improved.glsl: least-squares R, TT with compact support, Gauss-Hermite about the exact product's peak).
+enum class XuVariant { Seed, Improved };
+
+// I(wo; xi, lambda) per lobe by the improved variant (no m: its longitudinal rule has three points).
+Lobes convolve_xu_improved(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda);
+
 } // namespace hairshade

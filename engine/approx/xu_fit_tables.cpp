@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include <boost/math/quadrature/gauss.hpp>
+
 #include "glsl_mirror.h"
 
 namespace hairshade {
@@ -36,6 +38,53 @@ void trt_nodes(const sl::XuFitKey& k, int j, const glm::vec3& sigma, int l, int 
     float eta = cos2_size > 1 ? sl::hs_eta_star(k.eta, k.eccentricity, sl::hs_fit_cos2_at(l, cos2_size)) : k.eta;
     sl::HsTrtFit t = sl::hs_xu_trt_fit(fibre_of(k, sigma), eta, sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta)));
     for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
+}
+
+// The pedestal lobe's energy over its peak, int_{-H}^{H} (g - g_H) / (1 - g_H) with g = e^{(cos psi - 1)/s^2}.
+double pedestal_ratio(double s, double half_width) {
+    double k = 1.0 / (s * s), edge = std::exp(k * (std::cos(half_width) - 1.0));
+    double area = 2.0 * boost::math::quadrature::gauss<double, 32>::integrate(
+                            [&](double psi) { return std::exp(k * (std::cos(psi) - 1.0)); }, 0.0, half_width);
+    return (area - 2.0 * half_width * edge) / std::max(1.0 - edge, 1e-300);
+}
+
+// xu's improved TT node (glsl/hs_xu_improved.glsl): a' (g^c(psi; 0, s^-2) - g^c(H; 0, s^-2)) on |psi| < H through
+// the exact peak N_TT(pi) and the exact energy (1/2) int A(1, h) dh (64-point Gauss-Legendre in h, split at the
+// Fresnel kink h = eta'' when eta'' < 1), per channel.
+void tt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm::vec2 out[3]) {
+    sl::HsFiber f = fibre_of(k, sigma);
+    float theta_d = sl::hs_fit_theta_at(j), sin_td = std::sin(theta_d);
+    float eta1 = sl::hs_bravais_eta1(f.eta, sin_td), eta2 = sl::hs_bravais_eta2(f.eta, sin_td);
+    glm::vec3 peak = sl::hs_root_contribution(1, 0.0f, eta1, eta2, f.sigma_a, f.eta, sin_td);
+    glm::dvec3 energy(0.0);
+    double kink = eta2 < 1.0f ? double(eta2) : 1.0;
+    for (double lo_hi : {0.0, 1.0}) {
+        double a = lo_hi == 0.0 ? 0.0 : kink, b = lo_hi == 0.0 ? kink : 1.0;
+        if (b <= a) continue;
+        for (int c = 0; c < 3; ++c)
+            energy[c] += boost::math::quadrature::gauss<double, 64>::integrate(
+                [&](double h) {
+                    glm::vec3 t1 = sl::hs_absorption(f.sigma_a, f.eta, sin_td, float(h), eta1);
+                    return double(sl::hs_attenuation(1, float(h), eta1, eta2, t1)[c]);
+                },
+                a, b); // (1/2) int_{-1}^{1} = int_0^1 (A is even in h)
+    }
+    double half_width = sl::hs_tt_half_range(eta1);
+    for (int c = 0; c < 3; ++c) {
+        if (!(peak[c] > 0.0f) || !(energy[c] > 0.0)) {
+            out[c] = glm::vec2(0.0f, 1.0f);
+            continue;
+        }
+        double q = energy[c] / double(peak[c]);
+        double lo = 1e-3, hi = 20.0; // the ratio grows with s; bisection in log s
+        for (int it = 0; it < 40; ++it) {
+            double mid = std::sqrt(lo * hi);
+            (pedestal_ratio(mid, half_width) < q ? lo : hi) = mid;
+        }
+        double s = std::sqrt(lo * hi);
+        double edge = std::exp((std::cos(half_width) - 1.0) / (s * s));
+        out[c] = glm::vec2(float(double(peak[c]) / std::max(1.0 - edge, 1e-12)), float(s));
+    }
 }
 
 sl::XuFitKey key_of(const FiberParams& p) { return sl::hs_xu_fit_key(sl::hs_fiber_from(p)); }
@@ -72,6 +121,17 @@ glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i) {
     if (it != values.end()) return it->second;
     glm::vec2 v[3];
     tt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), v);
+    values.emplace(node_id(j, i, 0), v[0]);
+    return v[0];
+}
+
+glm::vec2 xu_fit_node_TT_improved(const XuFitKey& key, int j, int i) {
+    thread_local NodeMemo<glm::vec2> memo;
+    auto& values = memo.for_key(key, 1);
+    auto it = values.find(node_id(j, i, 0));
+    if (it != values.end()) return it->second;
+    glm::vec2 v[3];
+    tt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), v);
     values.emplace(node_id(j, i, 0), v[0]);
     return v[0];
 }

@@ -128,6 +128,55 @@ double ck_direct(int k, double kappa, double phi) {
     return num / den;
 }
 
+void r_fit_direct(double eta, double theta_d, double c[6]) {
+    float sin_td = float(std::sin(theta_d));
+    float eta1 = sl::hs_bravais_eta1(float(eta), sin_td);
+    float eta2 = sl::hs_bravais_eta2(float(eta), sin_td);
+    // normal equations of min int (x F - x P(x))^2 dphi, 256 midpoints in phi
+    double a[6][7] = {};
+    const int n = 256;
+    for (int i = 0; i < n; ++i) {
+        double phi = (i + 0.5) * kPi / n;
+        double x = std::cos(0.5 * phi);
+        double f = sl::hs_fresnel(eta1, eta2, float(std::sin(0.5 * phi)));
+        double pw[6] = {1.0};
+        for (int j = 1; j < 6; ++j) pw[j] = pw[j - 1] * x;
+        for (int r = 0; r < 6; ++r) {
+            a[r][6] += x * x * pw[r] * f;
+            for (int q = 0; q < 6; ++q) a[r][q] += x * x * pw[r] * pw[q];
+        }
+    }
+    for (int col = 0; col < 6; ++col) { // Gaussian elimination with partial pivoting
+        int piv = col;
+        for (int r = col + 1; r < 6; ++r)
+            if (std::abs(a[r][col]) > std::abs(a[piv][col])) piv = r;
+        for (int q = 0; q < 7; ++q) std::swap(a[col][q], a[piv][q]);
+        for (int r = col + 1; r < 6; ++r) {
+            double m = a[r][col] / a[col][col];
+            for (int q = col; q < 7; ++q) a[r][q] -= m * a[col][q];
+        }
+    }
+    for (int r = 5; r >= 0; --r) {
+        double v = a[r][6];
+        for (int q = r + 1; q < 6; ++q) v -= a[r][q] * c[q];
+        c[r] = v / a[r][r];
+    }
+}
+
+double vm_partial_direct(double kappa, double x) {
+    if (std::isinf(kappa)) return x > 0.0 ? 0.5 : 0.0;
+    double total = 2.0 * kPi * double(sl::hs_bessel_i0e(float(kappa)));
+    if (kappa > 0.0) total = 2.0 * gauss32([&](double t) { return std::exp(kappa * (std::cos(t) - 1.0)); }, 0.0, kPi);
+    // the kernel is negligible beyond 12 standard deviations
+    double end = kappa > 0.0 ? std::min(x, 12.0 / std::sqrt(kappa)) : x;
+    double part = 0.0;
+    const int pieces = 8;
+    for (int s = 0; s < pieces; ++s)
+        part += gauss32([&](double t) { return std::exp(kappa * (std::cos(t) - 1.0)); }, end * s / pieces,
+                        end * (s + 1) / pieces);
+    return part / total;
+}
+
 glm::dvec3 k_tt_direct(double eta, double theta_d) { return k_direct(eta, theta_d, false); }
 glm::dvec3 k_trt_direct(double eta, double theta_d) { return k_direct(eta, theta_d, true); }
 
@@ -148,6 +197,18 @@ XuTables build_xu_tables() {
             t.k_tt[size_t(j) * ne + i] = glm::vec3(k_tt_direct(k_eta_at_node(i), k_theta_at_node(j)));
             t.k_trt[size_t(j) * ne + i] = glm::vec3(k_trt_direct(k_eta_at_node(i), k_theta_at_node(j)));
         }
+    t.r_fit.resize(2 * size_t(ne) * nt);
+    for (int j = 0; j < nt; ++j)
+        for (int i = 0; i < ne; ++i) {
+            double c[6];
+            r_fit_direct(k_eta_at_node(i), k_theta_at_node(j), c);
+            t.r_fit[size_t(j) * ne + i] = glm::vec4(c[0], c[1], c[2], c[3]);
+            t.r_fit[size_t(ne) * nt + size_t(j) * ne + i] = glm::vec4(c[4], c[5], 0.0, 0.0);
+        }
+    t.vm_partial.resize(size_t(ns) * np);
+    for (int j = 0; j < np; ++j)
+        for (int i = 0; i < ns; ++i)
+            t.vm_partial[size_t(j) * ns + i] = float(vm_partial_direct(ck_kappa_at_node(i), ck_phi_at_node(j)));
     return t;
 }
 
@@ -180,6 +241,13 @@ glm::vec4 hs_table_C4(int group, glm::vec2 uv) {
 }
 glm::vec3 hs_table_K_TT(glm::vec2 uv) { return sample_k(xu_tables().k_tt, uv); }
 glm::vec3 hs_table_K_TRT(glm::vec2 uv) { return sample_k(xu_tables().k_trt, uv); }
+glm::vec4 hs_table_R_fit(int group, glm::vec2 uv) {
+    const size_t layer = size_t(HS_K_ETA_SIZE) * HS_K_THETA_SIZE * size_t(group);
+    return bilinear(xu_tables().r_fit.data() + layer, HS_K_ETA_SIZE, HS_K_THETA_SIZE, uv);
+}
+float hs_table_vm_partial(glm::vec2 uv) {
+    return bilinear(xu_tables().vm_partial.data(), HS_CK_SIGMA_SIZE, HS_CK_PHI_SIZE, uv);
+}
 
 } // namespace sl
 

@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace hairshade {
 
@@ -19,6 +20,11 @@ struct XuTables {
     // (K_0, K_2, K_4), eta fastest, then theta_d (2D RGB textures).
     std::vector<glm::vec3> k_tt;
     std::vector<glm::vec3> k_trt;
+    // xu's improved variant (glsl/hs_xu_improved.glsl): R's least-squares coefficients on the K grid, c_0 .. c_3
+    // then c_4, c_5, 0, 0 (two layers of eta fastest, then theta_d); the von Mises partial mass V(kappa, x)
+    // on the C_k grid (sigma fastest, then x).
+    std::vector<glm::vec4> r_fit;
+    std::vector<float> vm_partial;
 };
 
 // Builds every table (about 0.11 s on one core; see the benchmark).
@@ -38,6 +44,10 @@ double k_theta_at_node(int j);
 double ck_direct(int k, double kappa, double phi);
 glm::dvec3 k_tt_direct(double eta, double theta_d);
 glm::dvec3 k_trt_direct(double eta, double theta_d);
+// R's coefficients c_0 .. c_5 of F(x) ~ sum_j c_j x^j fitted by least squares to the exact N_R = x F(x) / 4 over
+// phi in [0, pi] (x = cos(phi/2)) at (eta, theta_d); and V(kappa, x) of glsl/hs_xu_improved.glsl by quadrature.
+void r_fit_direct(double eta, double theta_d, double c[6]);
+double vm_partial_direct(double kappa, double x);
 
 // Linear filtering with texel-centred nodes and clamp-to-edge, as GL_LINEAR samples a texture.
 float sample_ck(const XuTables& t, int k, glm::vec2 uv);

@@ -1,0 +1,138 @@
+// xu's improved variant (issue 14 §2): R from least-squares C_k, TT with compact support, and a
+// Laplace-centred Gauss-Hermite longitudinal quadrature over the exact light profile (seed §3, corrected).
+#ifndef HS_XU_IMPROVED_GLSL
+#define HS_XU_IMPROVED_GLSL
+#include "hs_xu.glsl"
+
+// The host samples these tables with linear filtering (GL textures in shaders, approx/xu_tables.cpp in C++):
+// R's least-squares coefficients c_0 .. c_5 of F(x) ~ sum_j c_j x^j, x = cos(phi/2), on the K tables' (eta,
+// theta_d) grid (group 0: c_0 .. c_3, group 1: c_4, c_5); and the von Mises partial mass
+// V(kappa, x) = int_0^x e^{kappa (cos t - 1)} dt / (2 pi e^{-kappa} I0(kappa)) for x in [0, pi] on the C_k grid.
+#ifndef __cplusplus
+vec4 hs_table_R_fit(int group, vec2 uv);
+float hs_table_vm_partial(vec2 uv);
+#endif
+// TT's pedestal fit (amplitude a', width s) of hs_xu_tt_improved_node at (|theta_d|, sigma_a): the same
+// layout as hs_table_xu_TT, its improved nodes.
+vec2 hs_table_xu_TT_improved(HsFiber f, vec2 uv);
+
+// Inner integral of R with C_k(theta_d, eta) = c_{k-1} / 4 fitted by least squares to the exact N_R = x F(x) / 4
+// (Schlick's coefficients of seed §3.1 are 6-36% low; scripts/stability_analysis.md §4)
+vec3 hs_xu_azimuthal_R_improved(HsFiber f, HsAzimuthalSample a) {
+    vec2 k_uv = hs_k_coord(f.eta, a.theta_d);
+    vec4 c_a = hs_table_R_fit(0, k_uv);
+    vec4 c_b = hs_table_R_fit(1, k_uv);
+    vec2 uv = hs_ck_coord(a.kappa, a.phi);
+    vec4 light_a = hs_table_C4(0, uv); // means of x^1 .. x^4 under the light
+    vec4 light_b = hs_table_C4(1, uv); // x^5, x^6
+    float sum = dot(c_a, light_a) + c_b.x * light_b.x + c_b.y * light_b.y;
+    return vec3(0.25f * sum * hs_gc_integral(a.kappa));
+}
+
+// V(kappa, x) extended to x in [-2 pi, 2 pi]: odd, and V(x) = 1 - V(2 pi - x) past pi.
+float hs_vm_partial(float kappa, float x) {
+    float ax = min(abs(x), HS_TWO_PI);
+    float folded = ax <= HS_PI ? ax : HS_TWO_PI - ax;
+    float t = (2.0f / HS_PI) * atan(1.0f, sqrt(max(kappa, 0.0f)));
+    float v = hs_table_vm_partial(vec2(hs_node_coord(t, HS_CK_SIGMA_SIZE), hs_node_coord(folded / HS_PI, HS_CK_PHI_SIZE)));
+    v = ax <= HS_PI ? v : 1.0f - v;
+    return x < 0.0f ? -v : v;
+}
+
+// Fraction of e^{kappa (cos(psi - mu) - 1)}'s mass over one period that lies in [-H, H] (mu in [-pi, pi]).
+float hs_vm_interval(float kappa, float mu, float half_width) {
+    return clamp(hs_vm_partial(kappa, half_width - mu) - hs_vm_partial(kappa, -half_width - mu), 0.0f, 1.0f);
+}
+
+// TT's azimuthal range about phi = pi: |phi - pi| <= H = pi - 2 asin(1/eta'); the exact N_TT is zero beyond.
+float hs_tt_half_range(float eta1) { return HS_PI - 2.0f * hs_safe_asin(min(1.0f, 1.0f / eta1)); }
+
+// Inner integral of TT with a lobe of compact support: N_TT ~ a' (g^c(psi; 0, s^-2) - g^c(H; 0, s^-2)) for
+// |psi| = |phi - pi| < H, 0 beyond (a Gaussian less its value at the range's edge, so that it meets zero
+// there as the exact lobe does), a' and s fitted to the exact peak and energy (hs_xu_tt_improved_node).
+// Against the light's circular Gaussian L: a' (int_{-H}^{H} L g - g(H) int_{-H}^{H} L), each the full
+// period's closed form (hs_gc_product_integral, hs_gc_integral) times the fraction within [-H, H].
+vec3 hs_xu_azimuthal_TT_improved(HsFiber f, HsAzimuthalSample a) {
+    float sin_td = sin(a.theta_d);
+    float half_width = hs_tt_half_range(hs_bravais_eta1(f.eta, sin_td));
+    float psi = hs_wrap(a.phi - HS_PI);
+    float light_in = hs_gc_integral(a.kappa) * hs_vm_interval(a.kappa, psi, half_width);
+    HsFitAxes ax = hs_xu_fit_axes(f);
+    float abs_td = abs(a.theta_d);
+    vec3 result;
+    for (int c = 0; c < 3; ++c) {
+        vec2 v = hs_table_xu_TT_improved(f, hs_fit_coord(ax, abs_td, f.sigma_a[c]));
+        float k_lobe = 1.0f / max(v.y * v.y, 1e-8f);
+        // the product L g is a circular Gaussian of concentration |kappa e^{i psi} + k_lobe| about mu
+        vec2 z = vec2(a.kappa * cos(psi) + k_lobe, a.kappa * sin(psi));
+        float r = length(z);
+        float mu = atan(z.y, z.x);
+        float inside = hs_gc_product_integral(a.kappa, k_lobe, psi) * hs_vm_interval(r, mu, half_width);
+        float edge = exp(k_lobe * (cos(half_width) - 1.0f));
+        result[c] = v.x * max(inside - edge * light_in, 0.0f);
+    }
+    return result;
+}
+
+vec3 hs_xu_azimuthal_improved(int p, HsFiber f, HsAzimuthalSample a) {
+    if (p == 0) return hs_xu_azimuthal_R_improved(f, a);
+    if (p == 1) return hs_xu_azimuthal_TT_improved(f, a);
+    return hs_xu_azimuthal_TRT_tabulated(f, a);
+}
+
+// Gauss-Hermite nodes and weights for the weight e^{-x^2}, three points.
+const float HS_GH3_X = 1.2247448714f;
+const float HS_GH3_W_SIDE = 0.2954089752f;
+const float HS_GH3_W_CENTRE = 1.1816359006f;
+
+// M_p(xi_j, lambda_j) with the longitudinal integral of g^c(theta_i; theta_j, kappa_j) M_p(theta_h) cos^2 theta_i /
+// cos^2 theta_d N_p over theta_i in [-pi/2, pi/2] (seed §3) by a three-point Gauss-Hermite rule about the
+// exponent's maximum (Laplace): the light's exact profile kappa (cos(theta_i - theta_j) - 1) instead of
+// seed §3.2's Gaussian, whose thin tails lose far-off lights, and no erf.
+vec3 hs_xu_lobe_improved(int p, HsFiber f, HsXuGeometry geo) {
+    float mu_m = 2.0f * hs_lobe_alpha(f, p) - geo.theta_o; // M_p in theta_i: mean mu_m, variance (2 beta)^2
+    float var_m = hs_sqr(2.0f * hs_lobe_beta(f, p));
+    float kappa = geo.kappa_j;
+    float var_l = 1.0f / max(kappa, 1e-6f);
+    float t = (geo.theta_j * var_m + mu_m * var_l) / (var_l + var_m); // the Gaussian product's centre
+    float curvature = 1.0f / var_m;
+    for (int it = 0; it < 3; ++it) { // Newton on the exponent (its second derivative held below -1/var_m)
+        float slope = -kappa * sin(t - geo.theta_j) - (t - mu_m) / var_m;
+        curvature = max(kappa * cos(t - geo.theta_j) + 1.0f / var_m, 1.0f / var_m);
+        t += slope / curvature;
+    }
+    curvature = max(kappa * cos(t - geo.theta_j) + 1.0f / var_m, 1.0f / var_m);
+    float sigma = inversesqrt(curvature);
+    float log_peak = kappa * (cos(t - geo.theta_j) - 1.0f) - 0.5f * hs_sqr(t - mu_m) / var_m;
+    HsAzimuthalSample a;
+    a.phi = geo.phi;
+    a.phi_sum = geo.phi_sum;
+    vec3 sum = vec3(0.0f);
+    for (int k = 0; k < 3; ++k) {
+        float x = float(k - 1) * HS_GH3_X;
+        float theta_i = clamp(t + 1.4142136f * sigma * x, -HS_HALF_PI, HS_HALF_PI);
+        float cos_i = cos(theta_i);
+        // the exact integrand over the rule's Gaussian weight e^{-x^2}, relative to the peak
+        float log_w = kappa * (cos(theta_i - geo.theta_j) - 1.0f) - 0.5f * hs_sqr(theta_i - mu_m) / var_m - log_peak;
+        float weight = (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
+        a.kappa = geo.kappa_j * cos_i * geo.cos_j;
+        a.theta_d = 0.5f * (geo.theta_o - theta_i);
+        float cos_td = hs_cos_td(sin(a.theta_d));
+        sum += hs_xu_azimuthal_improved(p, f, a) * (weight * cos_i * cos_i / (cos_td * cos_td));
+    }
+    // M_p's normalisation 1 / (sqrt(2 pi) beta) in theta_h is 2 / (sqrt(2 pi) 2 beta) in theta_i
+    float scale = exp(log_peak) * 1.4142136f * sigma * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
+    return scale * sum;
+}
+
+// All three lobes by the improved variant (TRT as the seed variant's, through the new quadrature).
+HsLobes hs_xu_convolve_improved(HsFiber f, vec3 wo, vec3 xi, float lambda_j) {
+    HsXuGeometry geo = hs_xu_geometry(wo, xi, lambda_j);
+    HsLobes l;
+    l.R = hs_xu_lobe_improved(0, f, geo);
+    l.TT = hs_xu_lobe_improved(1, f, geo);
+    l.TRT = hs_xu_lobe_improved(2, f, geo);
+    return l;
+}
+
+#endif
