@@ -139,7 +139,8 @@ const char* method_text(Method m) { return m == Method::Xu ? "xu" : (m == Method
 Lobes evaluate(const FiberParams& p, const Query& q, const ConvolutionTable* table, bool& converged) {
     converged = true;
     if (q.op == Op::S) return marschner_S(p, q.wi, q.wo);
-    if (q.method == Method::Xu && q.variant == XuVariant::Improved) return convolve_xu_improved(p, q.wo, q.xi, q.lambda);
+    if (q.method == Method::Xu && q.variant == XuVariant::Improved)
+        return convolve_xu_improved(p, q.wo, q.xi, q.lambda);
     if (q.method == Method::Xu) return convolve_xu(p, q.wo, q.xi, q.lambda, q.m);
     if (q.method == Method::Table) return table->lookup(q.wo, q.xi, q.lambda);
     ReferenceSettings s;

@@ -85,43 +85,54 @@ const float HS_GH3_X = 1.2247448714f;
 const float HS_GH3_W_SIDE = 0.2954089752f;
 const float HS_GH3_W_CENTRE = 1.1816359006f;
 
+// The longitudinal exponent of lobe p: log of g^c(theta_i; theta_j, kappa) M_p cos^2 theta_i up to a constant, and
+// its first two derivatives in theta_i (x, y, z).
+vec3 hs_xu_exponent(float theta_i, float theta_j, float kappa, float mu_m, float var_m) {
+    float c = max(cos(theta_i), 1e-6f);
+    float t = sin(theta_i) / c;
+    return vec3(kappa * (cos(theta_i - theta_j) - 1.0f) - 0.5f * hs_sqr(theta_i - mu_m) / var_m + 2.0f * log(c),
+                -kappa * sin(theta_i - theta_j) - (theta_i - mu_m) / var_m - 2.0f * t,
+                -kappa * cos(theta_i - theta_j) - 1.0f / var_m - 2.0f / (c * c));
+}
+
 // M_p(xi_j, lambda_j) with the longitudinal integral of g^c(theta_i; theta_j, kappa_j) M_p(theta_h) cos^2 theta_i /
 // cos^2 theta_d N_p over theta_i in [-pi/2, pi/2] (seed §3) by a three-point Gauss-Hermite rule about the
-// exponent's maximum (Laplace): the light's exact profile kappa (cos(theta_i - theta_j) - 1) instead of
-// seed §3.2's Gaussian, whose thin tails lose far-off lights, and no erf.
+// maximum of the exponent of g^c M_p cos^2 theta_i (Laplace): the light's exact profile instead of seed §3.2's
+// Gaussian, whose thin tails lose far-off lights; cos^2 theta_i in the exponent keeps the rule inside the
+// poles when a lobe or the light lies beyond one; no erf.
 vec3 hs_xu_lobe_improved(int p, HsFiber f, HsXuGeometry geo) {
     float mu_m = 2.0f * hs_lobe_alpha(f, p) - geo.theta_o; // M_p in theta_i: mean mu_m, variance (2 beta)^2
     float var_m = hs_sqr(2.0f * hs_lobe_beta(f, p));
     float kappa = geo.kappa_j;
     float var_l = 1.0f / max(kappa, 1e-6f);
-    float t = (geo.theta_j * var_m + mu_m * var_l) / (var_l + var_m); // the Gaussian product's centre
-    float curvature = 1.0f / var_m;
-    for (int it = 0; it < 3; ++it) { // Newton on the exponent (its second derivative held below -1/var_m)
-        float slope = -kappa * sin(t - geo.theta_j) - (t - mu_m) / var_m;
-        curvature = max(kappa * cos(t - geo.theta_j) + 1.0f / var_m, 1.0f / var_m);
-        t += slope / curvature;
+    const float edge = HS_HALF_PI - 1e-3f;
+    float t = clamp((geo.theta_j * var_m + mu_m * var_l) / (var_l + var_m), -edge, edge); // Gaussian product
+    for (int it = 0; it < 4; ++it) { // Newton on the exponent, which is concave within the poles
+        vec3 e = hs_xu_exponent(t, geo.theta_j, kappa, mu_m, var_m);
+        t = clamp(t - e.y / min(e.z, -1e-6f), -edge, edge);
     }
-    curvature = max(kappa * cos(t - geo.theta_j) + 1.0f / var_m, 1.0f / var_m);
-    float sigma = inversesqrt(curvature);
-    float log_peak = kappa * (cos(t - geo.theta_j) - 1.0f) - 0.5f * hs_sqr(t - mu_m) / var_m;
+    vec3 e0 = hs_xu_exponent(t, geo.theta_j, kappa, mu_m, var_m);
+    float sigma = inversesqrt(max(-e0.z, 1e-6f));
     HsAzimuthalSample a;
     a.phi = geo.phi;
     a.phi_sum = geo.phi_sum;
     vec3 sum = vec3(0.0f);
     for (int k = 0; k < 3; ++k) {
         float x = float(k - 1) * HS_GH3_X;
-        float theta_i = clamp(t + 1.4142136f * sigma * x, -HS_HALF_PI, HS_HALF_PI);
+        float theta_i = t + 1.4142136f * sigma * x;
+        float inside = abs(theta_i) < HS_HALF_PI ? 1.0f : 0.0f;
+        theta_i = clamp(theta_i, -edge, edge);
         float cos_i = cos(theta_i);
         // the exact integrand over the rule's Gaussian weight e^{-x^2}, relative to the peak
-        float log_w = kappa * (cos(theta_i - geo.theta_j) - 1.0f) - 0.5f * hs_sqr(theta_i - mu_m) / var_m - log_peak;
-        float weight = (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
+        float log_w = hs_xu_exponent(theta_i, geo.theta_j, kappa, mu_m, var_m).x - e0.x;
+        float weight = inside * (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
         a.kappa = geo.kappa_j * cos_i * geo.cos_j;
         a.theta_d = 0.5f * (geo.theta_o - theta_i);
         float cos_td = hs_cos_td(sin(a.theta_d));
-        sum += hs_xu_azimuthal_improved(p, f, a) * (weight * cos_i * cos_i / (cos_td * cos_td));
+        sum += hs_xu_azimuthal_improved(p, f, a) * (weight / (cos_td * cos_td));
     }
     // M_p's normalisation 1 / (sqrt(2 pi) beta) in theta_h is 2 / (sqrt(2 pi) 2 beta) in theta_i
-    float scale = exp(log_peak) * 1.4142136f * sigma * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
+    float scale = exp(e0.x) * 1.4142136f * sigma * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
     return scale * sum;
 }
 

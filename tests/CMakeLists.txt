@@ -33,6 +33,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_xu_tables.cpp
   unit/test_xu.cpp
   unit/test_xu_fit_tables.cpp
+  unit/test_xu_improved.cpp
   unit/test_dual_scattering.cpp
   unit/test_convolution_table.cpp
   unit/test_reference.cpp

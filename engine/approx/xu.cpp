@@ -12,7 +12,8 @@ Lobes convolve_xu(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& 
 }
 
 Lobes convolve_xu_improved(const FiberParams& p, const glm::dvec3& wo, const glm::dvec3& xi, double lambda) {
-    return sl::lobes_from(sl::hs_xu_convolve_improved(sl::hs_fiber_from(p), glm::vec3(wo), glm::vec3(xi), float(lambda)));
+    return sl::lobes_from(
+        sl::hs_xu_convolve_improved(sl::hs_fiber_from(p), glm::vec3(wo), glm::vec3(xi), float(lambda)));
 }
 
 } // namespace hairshade
