@@ -56,6 +56,7 @@ int list_settings() {
     print_settings("camera", hairshade::camera_settings_spec());
     print_settings("shadows", hairshade::shadow_settings_spec());
     print_settings("shading", hairshade::shading_settings_spec());
+    print_settings("xu", hairshade::xu_settings_spec());
     return 0;
 }
 

@@ -157,7 +157,11 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
         if (u_view == 1)
             sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
         else {
+#ifdef HS_XU_IMPROVED
+            sum += t * hs_shade_srbf_xu_improved(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains);
+#else
             sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains, HS_XU_M);
+#endif
 #ifdef HS_DUAL
             sum += hs_dual_light(f, fr, wo, l, t);
 #endif

@@ -3,6 +3,7 @@
 #ifndef HS_SHADING_GLSL
 #define HS_SHADING_GLSL
 #include "hs_xu.glsl"
+#include "hs_xu_improved.glsl"
 
 // World axes of the fibre frame of DESIGN §3: u the tangent (+x), v the cross-section's major axis
 // (phi = 0, +y) and w = u x v (+z).
@@ -49,6 +50,16 @@ vec3 hs_shade_srbf_xu(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, float
     if (gains.x > 0.0f) sum += gains.x * hs_xu_lobe(0, f, geo, m);
     if (gains.y > 0.0f) sum += gains.y * hs_xu_lobe(1, f, geo, m);
     if (gains.z > 0.0f) sum += gains.z * hs_xu_lobe(2, f, geo, m);
+    return L * sum;
+}
+
+// The same by xu's improved variant (glsl/hs_xu_improved.glsl; issue 14 §2), which has no m.
+vec3 hs_shade_srbf_xu_improved(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, float lambda, vec3 L, vec3 gains) {
+    HsXuGeometry geo = hs_xu_geometry(hs_to_fiber(fr, wo_world), hs_to_fiber(fr, xi_world), lambda);
+    vec3 sum = vec3(0.0f);
+    if (gains.x > 0.0f) sum += gains.x * hs_xu_lobe_improved(0, f, geo);
+    if (gains.y > 0.0f) sum += gains.y * hs_xu_lobe_improved(1, f, geo);
+    if (gains.z > 0.0f) sum += gains.z * hs_xu_lobe_improved(2, f, geo);
     return L * sum;
 }
 

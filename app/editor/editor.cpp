@@ -155,6 +155,7 @@ nlohmann::json Editor::json_now() const {
     settings_to_json(r, render_settings_spec(), j["render"]);
     settings_to_json(shadows_, shadow_settings_spec(), j["shadows"]);
     settings_to_json(settings_, shading_settings_spec(), j["shading"]);
+    settings_to_json(settings_, xu_settings_spec(), j["xu"]);
     j["camera"] = nlohmann::json::object(); // placed where it is now: no framing
     settings_to_json(camera_, camera_settings_spec(), j["camera"]);
     if (scene_.environment && j["lights"].is_object()) j["lights"]["rotation_deg"] = rotation_deg_;

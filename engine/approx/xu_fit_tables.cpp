@@ -77,7 +77,7 @@ void tt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm
         }
         double q = energy[c] / double(peak[c]);
         double lo = 1e-3, hi = 20.0; // the ratio grows with s; bisection in log s
-        for (int it = 0; it < 40; ++it) {
+        for (int it = 0; it < 30; ++it) {
             double mid = std::sqrt(lo * hi);
             (pedestal_ratio(mid, half_width) < q ? lo : hi) = mid;
         }
@@ -173,6 +173,7 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
     sl::XuFitKey key = key_of(p);
     const int nt = sl::HS_FIT_THETA_SIZE, ns = t.sigma_size;
     t.tt.resize(size_t(nt) * ns);
+    t.tt_improved.resize(size_t(nt) * ns);
     t.trt.resize(size_t(nt) * ns * t.cos2_size);
     for (int i = 0; i < ns; i += 3) {
         int count = std::min(3, ns - i);
@@ -182,6 +183,8 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
             glm::vec2 tt[3];
             tt_nodes(key, j, sigma, tt);
             for (int c = 0; c < count; ++c) t.tt[size_t(i + c) * nt + j] = tt[c];
+            tt_nodes_improved(key, j, sigma, tt);
+            for (int c = 0; c < count; ++c) t.tt_improved[size_t(i + c) * nt + j] = tt[c];
             for (int l = 0; l < t.cos2_size; ++l) {
                 glm::vec4 trt[3];
                 trt_nodes(key, j, sigma, l, t.cos2_size, trt);

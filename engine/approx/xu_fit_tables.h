@@ -18,6 +18,7 @@ struct XuFitTables {
     std::vector<glm::vec2> split; // TRT's theta_d split per layer (hs_fit_trt_split), u_xu_fit_split
     // theta_d fastest, then sigma_a, then cos 2 phi_h (TRT): texture layout (TT 2D RG, TRT 2D array RGBA)
     std::vector<glm::vec2> tt;
+    std::vector<glm::vec2> tt_improved; // xu's improved variant: (a', s), the same layout
     std::vector<glm::vec4> trt;
 };
 

@@ -6,11 +6,13 @@
 namespace hairshade {
 
 glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
-                       const glm::vec3& gains, int m) {
+                       const glm::vec3& gains, int m, XuVariant variant) {
     sl::HsFiber f = sl::hs_strand_fiber(sl::hs_fiber_from(p), g.modifiers);
     sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
     glm::vec3 sum(0.0f);
-    for (const SrbfLight& l : lights) sum += sl::hs_shade_srbf_xu(f, fr, g.wo, l.xi, l.lambda, l.L, gains, m);
+    for (const SrbfLight& l : lights)
+        sum += variant == XuVariant::Improved ? sl::hs_shade_srbf_xu_improved(f, fr, g.wo, l.xi, l.lambda, l.L, gains)
+                                              : sl::hs_shade_srbf_xu(f, fr, g.wo, l.xi, l.lambda, l.L, gains, m);
     return sum;
 }
 

@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include "approx/convolution_table.h"
+#include "approx/xu.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"
 #include "scattering/fiber_params.h"
@@ -21,9 +22,10 @@ struct SampleGeometry {
     glm::vec3 wo{0.0f, 0.0f, 1.0f};
 };
 
-// Method xu: sum over the lights of L_j I(wo; xi_j, lambda_j), lobes weighted by gains.
+// Method xu: sum over the lights of L_j I(wo; xi_j, lambda_j), lobes weighted by gains; by the variant's
+// convolution (the improved one has no m).
 glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std::vector<SrbfLight>& lights,
-                       const glm::vec3& gains, int m);
+                       const glm::vec3& gains, int m, XuVariant variant = XuVariant::Seed);
 
 // Method table: the convolution table of p for a strand it holds (modifiers 1, circular fibres), else xu
 // at m intervals, as glsl/hair_radiance.glsl's HS_TABLE branch.

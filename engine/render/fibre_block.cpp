@@ -43,6 +43,8 @@ void FibreBlock::rebuild_fits() {
     auto start = std::chrono::steady_clock::now();
     XuFitTables t = build_xu_fit_tables(params_, scale_min_, scale_max_);
     fit_tt_ = texture_2d(GL_RG32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, {GL_RG, GL_FLOAT, t.tt.data()});
+    fit_tt_improved_ =
+        texture_2d(GL_RG32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, {GL_RG, GL_FLOAT, t.tt_improved.data()});
     fit_trt_ = texture_2d_array(GL_RGBA32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, t.cos2_size,
                                 {GL_RGBA, GL_FLOAT, t.trt.data()});
     fit_split_ = t.split;

@@ -119,6 +119,19 @@ const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec() {
     return specs;
 }
 
+const char* xu_variant_name(XuVariant v) { return v == XuVariant::Improved ? "improved" : "seed"; }
+
+const std::vector<SettingSpec<RenderSettings>>& xu_settings_spec() {
+    using R = RenderSettings;
+    static const std::vector<SettingSpec<R>> specs = {
+        {"variant", choice_field<&R::xu_variant, xu_variant_name, 2>(), any_value(), "",
+         "seed: Xu et al. 2011 as the seed writes it (Schlick's R, one Gaussian TT, m-interval quadrature); improved: "
+         "least-squares R, TT with compact support, Gauss-Hermite about the exact product's peak "
+         "(glsl/hs_xu_improved.glsl, scripts/reports/xu_accuracy.md)"},
+    };
+    return specs;
+}
+
 void validate(const RenderSettings& s) {
     check_ranges(s, render_settings_spec(), "render");
     if (s.view == RenderView::Transmittance && !s.shadows)

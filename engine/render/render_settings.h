@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "approx/xu.h"
 #include "render/setting_spec.h"
 
 namespace hairshade {
@@ -62,6 +63,8 @@ struct RenderSettings {
     // Zinke et al. 2008's dual scattering per SRBF light (glsl/hs_dual_scattering.glsl), methods xu and
     // table; the scene's shading.multiple_scattering
     bool multiple_scattering = false;
+    // Xu's variant (engine/approx/xu.h): methods xu and table (its xu-shaded strands); the scene's xu.variant
+    XuVariant xu_variant = XuVariant::Seed;
     RenderView view = RenderView::Shaded;
     bool time_passes = false; // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };
@@ -72,6 +75,10 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
 
 // The scene's shading keys (shading.*): multiple_scattering.
 const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec();
+
+// The scene's xu keys (xu.*): variant ("seed" | "improved").
+const std::vector<SettingSpec<RenderSettings>>& xu_settings_spec();
+const char* xu_variant_name(XuVariant v);
 
 // Throws InputError naming the first render key out of its range ("render.samples must be 1 .. 32 (got
 // 0)"), or a combination the renderer cannot draw: the transmittance view without shadows, the reference

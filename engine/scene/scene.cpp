@@ -22,8 +22,8 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kTopKeys = {"description", "hair",   "lights",  "params",
-                                        "camera",      "render", "shading", "shadows", "head"};
+const std::set<std::string> kTopKeys = {"description", "hair",    "lights",  "params", "camera",
+                                        "render",      "shading", "shadows", "head",   "xu"};
 const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
@@ -34,6 +34,7 @@ const std::set<std::string> kRenderKeys = setting_keys(render_settings_spec());
 const std::set<std::string> kShadowKeys = setting_keys(shadow_settings_spec());
 const std::set<std::string> kHeadKeys = {"enabled", "file", "albedo"};
 const std::set<std::string> kShadingKeys = setting_keys(shading_settings_spec());
+const std::set<std::string> kXuKeys = setting_keys(xu_settings_spec());
 
 std::string joined(const std::set<std::string>& keys) {
     std::string s;
@@ -58,6 +59,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "shadows") return &kShadowKeys;
     if (path == "head") return &kHeadKeys;
     if (path == "shading") return &kShadingKeys;
+    if (path == "xu") return &kXuKeys;
     return nullptr;
 }
 
@@ -263,6 +265,12 @@ void build_shading(Scene& s, const json& j) {
     settings_from_json(j, shading_settings_spec(), "shading", s.render);
 }
 
+// Xu's variant (xu.variant), kept in the render settings.
+void build_xu(Scene& s, const json& j) {
+    check_keys(j, kXuKeys, "xu");
+    settings_from_json(j, xu_settings_spec(), "xu", s.render);
+}
+
 // seed §2 / Ren et al. 2010 §4: self-shadowing by the effective transmittance of each light. Validates the
 // render settings too, once render.shadows follows shadows.enabled.
 void build_shadows(Scene& s, const json& j) {
@@ -369,6 +377,7 @@ Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& 
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));
     build_shading(s, j.value("shading", json::object()));
+    build_xu(s, j.value("xu", json::object()));
     build_shadows(s, j.value("shadows", json::object()));
     if (s.frame_camera) frame_bounds(s.camera, bounds_of(s.hair), float(s.render.width) / float(s.render.height));
     return s;

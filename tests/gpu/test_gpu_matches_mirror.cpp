@@ -130,6 +130,33 @@ TEST_F(GpuMirror, XuMatchesCpuPerPixel) {
     EXPECT_EQ(gpu.at(32, 0, 0), 0.0f);
 }
 
+// xu's improved variant (xu.variant "improved": HS_XU_IMPROVED, its three tables) against its mirror, on
+// painted strands (the fit tables' sigma_a range) and eccentric fibres.
+TEST_F(GpuMirror, XuImprovedMatchesCpuPerPixel) {
+    FiberParams p;
+    p.eccentricity = 0.9;
+    std::vector<SrbfLight> lights = studio_lights(8);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    settings_.xu_variant = XuVariant::Improved;
+    renderer_->render(front_orthographic(), settings_);
+    Image gpu = renderer_->read_linear();
+    float peak = 0.0f;
+    std::vector<glm::vec3> want;
+    for (int k = 0; k < kStrands; ++k) {
+        want.push_back(shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, 0, XuVariant::Improved));
+        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+        // and it is not the seed variant's image
+        glm::vec3 seed = shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals);
+        EXPECT_GT(glm::length(want.back() - seed), 1e-3f * glm::length(seed)) << "strand " << k;
+    }
+    ASSERT_GT(peak, 0.01f);
+    Comparison c = compare_rows(
+        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+    EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
+}
+
 TEST_F(GpuMirror, EachLobeAloneMatchesCpu) {
     FiberParams p;
     std::vector<SrbfLight> lights = studio_lights(5);

@@ -12,7 +12,7 @@ GlProgram& prepare(MethodPrograms& programs, FrameContext& f, const FrameTargets
     glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
     glDisable(GL_DEPTH_TEST);
     GlProgram& shade = programs.get(f.settings.method, f.settings.quadrature_intervals, scene.table_needs_xu(),
-                                    f.settings.multiple_scattering);
+                                    f.settings.multiple_scattering, f.settings.xu_variant);
     shade.use();
     f.set_view_uniforms(shade);
     set_method_uniforms(shade, f, scene);

@@ -21,7 +21,8 @@ void ForwardShadingPass::run(FrameContext& f, const FrameTargets& targets, const
 
     glDepthFunc(s.depth_prepass ? GL_EQUAL : GL_LESS);
     glDepthMask(s.depth_prepass ? GL_FALSE : GL_TRUE);
-    GlProgram& shade = programs_.get(s.method, s.quadrature_intervals, scene.table_needs_xu(), s.multiple_scattering);
+    GlProgram& shade =
+        programs_.get(s.method, s.quadrature_intervals, scene.table_needs_xu(), s.multiple_scattering, s.xu_variant);
     shade.use();
     f.set_view_uniforms(shade);
     set_method_uniforms(shade, f, scene);

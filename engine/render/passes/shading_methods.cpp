@@ -9,7 +9,8 @@
 
 namespace hairshade {
 
-GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu, bool dual) {
+GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu, bool dual,
+                               XuVariant variant) {
     if (m == ShadingMethod::Reference) return reference_.get();
     const size_t d = dual ? 1 : 0;
     if (m == ShadingMethod::Table && !table_needs_xu) {
@@ -20,10 +21,11 @@ GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool t
         return table_[d]->get();
     }
     bool table = m == ShadingMethod::Table;
-    int i = std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
+    bool improved = variant == XuVariant::Improved;
+    int i = improved ? 0 : std::min(std::max(quadrature_intervals, 1), kMaxQuadratureIntervals);
     std::unique_ptr<LazyProgram>& program = (table ? table_xu_ : xu_)[d][size_t(i)];
     if (!program) {
-        std::vector<std::string> defines{"HS_XU_M " + std::to_string(i)};
+        std::vector<std::string> defines{improved ? std::string("HS_XU_IMPROVED") : "HS_XU_M " + std::to_string(i)};
         if (table) defines.insert(defines.begin(), {"HS_TABLE", "HS_TABLE_XU"});
         if (dual) defines.push_back("HS_DUAL");
         program = std::make_unique<LazyProgram>(vertex_, fragment_, defines);

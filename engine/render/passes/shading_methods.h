@@ -20,15 +20,18 @@ namespace hairshade {
 // HS_TABLE_XU and HS_XU_M too where the scene has strands the table does not hold (GpuScene::table_needs_xu:
 // painted strands, eccentric fibres), which that variant shades by xu. Each of xu's and the table's also with
 // HS_DUAL (shading.multiple_scattering: dual scattering after the lobes); without it that code is compiled out.
+// xu's improved variant (xu.variant) is HS_XU_IMPROVED instead of HS_XU_M.
 class MethodPrograms {
 public:
     MethodPrograms(const std::string& vertex_file, const std::string& fragment_file)
         : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
-    GlProgram& get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu = false, bool dual = false);
+    GlProgram& get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu = false, bool dual = false,
+                   XuVariant variant = XuVariant::Seed);
 
 private:
     std::string vertex_, fragment_;
-    std::array<std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1>, 2> xu_, table_xu_; // [dual][m]
+    // [dual][m], m = 0 for the improved variant (HS_XU_IMPROVED), which has no m
+    std::array<std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1>, 2> xu_, table_xu_;
     LazyProgram reference_;
     std::array<std::unique_ptr<LazyProgram>, 2> table_; // [dual]
 };
