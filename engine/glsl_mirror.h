@@ -34,6 +34,7 @@ struct XuFitKey {
 // TRT (b1, e2, width_c, phi*) at node (j, i, cos 2 phi_h layer l of cos2_size).
 glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i);
 glm::vec2 xu_fit_node_TT_improved(const XuFitKey& key, int j, int i); // xu's improved variant: (a', s)
+glm::vec4 xu_fit_node_TRT_improved(const XuFitKey& key, int j, int i, int l, int cos2_size);
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size);
 // The dual-scattering table's node values (approx/dual_scattering_tables.cpp): layer 0 (a_f, width_f, a_b,
 // shift_f), layer 1 (shift_b, width_b, 0, 0) at node (|theta_d| j, sigma i).
@@ -109,6 +110,18 @@ vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) {
     int n = int(hs_xu_fit_axes(f).cos2_size);
     vec4 a = mix(xu_fit_node_TRT(k, x0, y0, layer, n), xu_fit_node_TRT(k, x1, y0, layer, n), wx);
     vec4 b = mix(xu_fit_node_TRT(k, x0, y1, layer, n), xu_fit_node_TRT(k, x1, y1, layer, n), wx);
+    return mix(a, b, wy);
+}
+
+vec4 hs_table_xu_TRT_improved(HsFiber f, vec2 uv, int layer) {
+    int x0, x1, y0, y1;
+    float wx, wy;
+    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
+    XuFitKey k = hs_xu_fit_key(f);
+    int n = int(hs_xu_fit_axes(f).cos2_size);
+    vec4 a = mix(xu_fit_node_TRT_improved(k, x0, y0, layer, n), xu_fit_node_TRT_improved(k, x1, y0, layer, n), wx);
+    vec4 b = mix(xu_fit_node_TRT_improved(k, x0, y1, layer, n), xu_fit_node_TRT_improved(k, x1, y1, layer, n), wx);
     return mix(a, b, wy);
 }
 

@@ -29,7 +29,7 @@
 #define HS_UNIT_TABLE_C4 14
 #define HS_UNIT_XU_FIT_TT_IMPROVED 11
 #define HS_UNIT_TABLE_R_FIT 15
-#define HS_UNIT_TABLE_VM_PARTIAL 16
+#define HS_UNIT_XU_FIT_TRT_IMPROVED 16
 
 // the visibility target's id channel: a strand index >= 0, else one of these
 #define HS_NO_HAIR_ID -1

@@ -18,14 +18,17 @@ vec3 hs_table_K_TRT(vec2 uv) { return texture(hs_tex_K_TRT, uv).rgb; }
 #include "hs_xu_fits.glsl"
 #include "hs_xu_improved.glsl"
 
-// xu's improved variant: R's coefficients (K grid, 2 RGBA layers), the von Mises partial mass (C_k grid) and
-// the improved TT nodes (the fit tables' layout).
+// xu's improved variant: R's coefficients (K grid, 2 RGBA layers), the von Mises partial mass (the C_k grid: the
+// third channel of hs_tex_C4's second layer) and the improved TT and TRT nodes (the fit tables' layouts).
 layout(binding = HS_UNIT_TABLE_R_FIT) uniform sampler2DArray hs_tex_R_fit;
-layout(binding = HS_UNIT_TABLE_VM_PARTIAL) uniform sampler2D hs_tex_vm_partial;
 layout(binding = HS_UNIT_XU_FIT_TT_IMPROVED) uniform sampler2D hs_tex_xu_TT_improved;
+layout(binding = HS_UNIT_XU_FIT_TRT_IMPROVED) uniform sampler2DArray hs_tex_xu_TRT_improved;
 vec4 hs_table_R_fit(int group, vec2 uv) { return texture(hs_tex_R_fit, vec3(uv, float(group))); }
-float hs_table_vm_partial(vec2 uv) { return texture(hs_tex_vm_partial, uv).r; }
+float hs_table_vm_partial(vec2 uv) { return texture(hs_tex_C4, vec3(uv, 1.0)).z; } // C4's free channel
 vec2 hs_table_xu_TT_improved(HsFiber f, vec2 uv) { return texture(hs_tex_xu_TT_improved, uv).rg; }
+vec4 hs_table_xu_TRT_improved(HsFiber f, vec2 uv, int layer) {
+    return texture(hs_tex_xu_TRT_improved, vec3(uv, float(layer)));
+}
 
 // The per-edit fit tables (engine/render/fibre_block.cpp uploads them): HS_FIT_THETA_SIZE x sigma_size texels,
 // TT as RG (amplitude, width), TRT as RGBA (b1, e2, width_c, phi*) with one layer per cos 2 phi_h node.

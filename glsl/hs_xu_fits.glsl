@@ -72,21 +72,16 @@ HsTtFit hs_xu_tt_fit(HsFiber f, float theta_d) {
     return t;
 }
 
-// TRT's three circular Gaussians when eta' < 2, one when eta' >= 2, the centre width blended across
-// 2 .. 2 + delta_eta keeping its energy, for index eta (eta* with eccentricity)   seed §3.4, §3.5
-HsTrtFit hs_xu_trt_fit(HsFiber f, float eta, float theta_d) {
+// The TRT fit's shape for a given lobe energy: three circular Gaussians when eta' < 2 (b1 carries what the
+// centre term's e2 leaves of the energy), one when eta' >= 2 through N_TRT(0) and the energy, the centre
+// width blended across 2 .. 2 + delta_eta keeping its energy, for index eta (eta* with eccentricity)
+// seed §3.4, §3.5
+HsTrtFit hs_xu_trt_fit_energy(HsFiber f, float eta, float theta_d, vec3 energy) {
     float sin_td = sin(theta_d);
     float eta1 = hs_bravais_eta1(eta, sin_td);
     float eta2 = hs_bravais_eta2(eta, sin_td);
-    // energy (1/2) sum_k c_k K^TRT_k with the Taylor coefficients of T^2
-    vec3 c0, c2, c4;
-    hs_absorption_taylor(2.0f * hs_absorption_path(f.sigma_a, eta, sin_td), eta1, c0, c2, c4);
-    vec3 k = hs_table_K_TRT(hs_k_coord(eta, theta_d));
-    vec3 energy = 0.5f * (c0 * k[0] + c2 * k[1] + c4 * k[2]);
     vec3 n0 = hs_azimuthal_trt_forward(eta1, eta2, f.sigma_a, eta, sin_td);
     HsCaustic caustic = hs_caustic(eta1, f);
-    energy = max(energy + hs_glint_energy_change(caustic, eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
-
     HsTrtFit t;
     float kappa_w = 1.0f / (f.w_c * f.w_c);
     if (eta1 < 2.0f) {
@@ -108,6 +103,22 @@ HsTrtFit hs_xu_trt_fit(HsFiber f, float eta, float theta_d) {
         t.width_c[c] = mix(f.w_c, inversesqrt(max(kappa3, 1e-8f)), blend);
     }
     return t;
+}
+
+// TRT's fit with the seed's energy: (1/2) sum_k c_k K^TRT_k (Taylor coefficients of T^2) and the glint rule's
+// asymptotic change   seed §3.4
+HsTrtFit hs_xu_trt_fit(HsFiber f, float eta, float theta_d) {
+    float sin_td = sin(theta_d);
+    float eta1 = hs_bravais_eta1(eta, sin_td);
+    float eta2 = hs_bravais_eta2(eta, sin_td);
+    vec3 c0, c2, c4;
+    hs_absorption_taylor(2.0f * hs_absorption_path(f.sigma_a, eta, sin_td), eta1, c0, c2, c4);
+    vec3 k = hs_table_K_TRT(hs_k_coord(eta, theta_d));
+    vec3 energy = 0.5f * (c0 * k[0] + c2 * k[1] + c4 * k[2]);
+    vec3 n0 = hs_azimuthal_trt_forward(eta1, eta2, f.sigma_a, eta, sin_td);
+    HsCaustic caustic = hs_caustic(eta1, f);
+    energy = max(energy + hs_glint_energy_change(caustic, eta1, eta2, eta, sin_td, n0, energy, f), vec3(0.0f));
+    return hs_xu_trt_fit_energy(f, eta, theta_d, energy);
 }
 
 // The light's azimuthal integral of the fits: concentration kappa' and Phi = phi_o - phi_j   seed §3.3, §3.4
@@ -199,6 +210,7 @@ HsFitAxes hs_xu_fit_axes(HsFiber f);
 vec2 hs_xu_fit_split(HsFiber f, int layer); // hs_fit_trt_split of the layer's eta*
 vec2 hs_table_xu_TT(HsFiber f, vec2 uv);
 vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer);
+vec4 hs_table_xu_TRT_improved(HsFiber f, vec2 uv, int layer); // the improved variant's nodes (exact energy)
 
 HsTtFit hs_xu_tt_tabulated(HsFiber f, float theta_d) {
     HsFitAxes ax = hs_xu_fit_axes(f);
@@ -212,23 +224,26 @@ HsTtFit hs_xu_tt_tabulated(HsFiber f, float theta_d) {
     return t;
 }
 
-vec4 hs_xu_trt_layer(HsFiber f, float abs_td, float v, int layer) {
-    return hs_table_xu_TRT(f, vec2(hs_fit_trt_theta_coord(abs_td, hs_xu_fit_split(f, layer)), v), layer);
+// improved: the improved variant's table (hs_table_xu_TRT_improved: the same fit through the exact energy)
+vec4 hs_xu_trt_layer(HsFiber f, float abs_td, float v, int layer, bool improved) {
+    vec2 uv = vec2(hs_fit_trt_theta_coord(abs_td, hs_xu_fit_split(f, layer)), v);
+    return improved ? hs_table_xu_TRT_improved(f, uv, layer) : hs_table_xu_TRT(f, uv, layer);
 }
 
-vec4 hs_xu_trt_node_lerp(HsFiber f, HsFitAxes ax, float abs_td, float v, float mean_cos2) {
-    if (ax.cos2_size < 1.5f) return hs_xu_trt_layer(f, abs_td, v, 0);
+vec4 hs_xu_trt_node_lerp(HsFiber f, HsFitAxes ax, float abs_td, float v, float mean_cos2, bool improved) {
+    if (ax.cos2_size < 1.5f) return hs_xu_trt_layer(f, abs_td, v, 0, improved);
     float x = clamp(0.5f * (mean_cos2 + 1.0f), 0.0f, 1.0f) * (ax.cos2_size - 1.0f);
     float l0 = min(floor(x), ax.cos2_size - 2.0f);
-    return mix(hs_xu_trt_layer(f, abs_td, v, int(l0)), hs_xu_trt_layer(f, abs_td, v, int(l0) + 1), x - l0);
+    return mix(hs_xu_trt_layer(f, abs_td, v, int(l0), improved), hs_xu_trt_layer(f, abs_td, v, int(l0) + 1, improved),
+               x - l0);
 }
 
-HsTrtFit hs_xu_trt_tabulated(HsFiber f, float theta_d, float mean_cos2) {
+HsTrtFit hs_xu_trt_tabulated(HsFiber f, float theta_d, float mean_cos2, bool improved) {
     HsFitAxes ax = hs_xu_fit_axes(f);
     float abs_td = abs(theta_d);
     HsTrtFit t;
     for (int c = 0; c < 3; ++c) {
-        vec4 v = hs_xu_trt_node_lerp(f, ax, abs_td, hs_fit_sigma_coord(ax, f.sigma_a[c]), mean_cos2);
+        vec4 v = hs_xu_trt_node_lerp(f, ax, abs_td, hs_fit_sigma_coord(ax, f.sigma_a[c]), mean_cos2, improved);
         t.b1[c] = v.x;
         t.e2[c] = v.y;
         t.width_c[c] = v.z;

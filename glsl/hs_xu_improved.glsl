@@ -74,10 +74,44 @@ vec3 hs_xu_azimuthal_TT_improved(HsFiber f, HsAzimuthalSample a) {
     return result;
 }
 
+// The concentration at which a circular Gaussian of concentration k meets the linear Gaussian e^{-k d^2 / 2} at
+// distance d from its centre, blended towards k for lights wider than the lobe: the glint rule's lobes are linear
+// Gaussians, whose tails fall off faster than e^{k (cos d - 1)} (3.5x lower at 70 degrees for w_c 15 degrees).
+float hs_linear_tail_kappa(float k, float kappa_light, float d) {
+    float s = sin(0.5f * d);
+    float ratio = abs(d) > 1e-3f ? hs_sqr(0.5f * d / s) : 1.0f; // (d^2 / 2) / (1 - cos d)
+    float narrow = kappa_light / (kappa_light + k);
+    return k * (1.0f + narrow * (ratio - 1.0f));
+}
+
+// hs_xu_trt_apply with every lobe given linear-Gaussian tails (hs_linear_tail_kappa), as the glint rule's are
+vec3 hs_xu_trt_apply_improved(HsTrtFit t, float w_c, float kappa, float phi) {
+    float kappa_w = 1.0f / (w_c * w_c);
+    float d_minus = hs_wrap(phi - t.phi_star), d_plus = hs_wrap(phi + t.phi_star);
+    float sides = hs_gc_product_integral(kappa, hs_linear_tail_kappa(kappa_w, kappa, d_minus), d_minus) +
+                  hs_gc_product_integral(kappa, hs_linear_tail_kappa(kappa_w, kappa, d_plus), d_plus);
+    float d = hs_wrap(phi);
+    vec3 result;
+    for (int c = 0; c < 3; ++c) {
+        float kappa_c = 1.0f / (t.width_c[c] * t.width_c[c]);
+        float centre = hs_gc_product_integral(kappa, hs_linear_tail_kappa(kappa_c, kappa, d), d);
+        result[c] = t.b1[c] * sides + t.e2[c] / hs_gc_integral(kappa_c) * centre;
+    }
+    return result;
+}
+
+// Inner integral of TRT: the seed's three-Gaussian fit through the lobe's exact energy, with the glint rule's
+// (hs_xu_trt_improved_node; the seed's energy is an asymptotic estimate, +8% / -3% / -18% at eta' 1.55 / 1.75 /
+// 2.15)
+vec3 hs_xu_azimuthal_TRT_improved(HsFiber f, HsAzimuthalSample a) {
+    float mean_cos2 = f.eccentricity != 1.0f ? hs_xu_mean_cos2(a) : 0.0f;
+    return hs_xu_trt_apply_improved(hs_xu_trt_tabulated(f, a.theta_d, mean_cos2, true), f.w_c, a.kappa, a.phi);
+}
+
 vec3 hs_xu_azimuthal_improved(int p, HsFiber f, HsAzimuthalSample a) {
     if (p == 0) return hs_xu_azimuthal_R_improved(f, a);
     if (p == 1) return hs_xu_azimuthal_TT_improved(f, a);
-    return hs_xu_azimuthal_TRT_tabulated(f, a);
+    return hs_xu_azimuthal_TRT_improved(f, a);
 }
 
 // Gauss-Hermite nodes and weights for the weight e^{-x^2}, three points.
@@ -85,33 +119,41 @@ const float HS_GH3_X = 1.2247448714f;
 const float HS_GH3_W_SIDE = 0.2954089752f;
 const float HS_GH3_W_CENTRE = 1.1816359006f;
 
-// The longitudinal exponent of lobe p: log of g^c(theta_i; theta_j, kappa) M_p cos^2 theta_i up to a constant, and
-// its first two derivatives in theta_i (x, y, z).
-vec3 hs_xu_exponent(float theta_i, float theta_j, float kappa, float mu_m, float var_m) {
+// The longitudinal exponent of lobe p: log of g^c(theta_i; theta_j, kappa) M_p cos^2 theta_i / cos^2 theta_d up to a
+// constant, theta_d = (theta_o - theta_i) / 2, and its first two derivatives in theta_i (x, y, z).
+vec3 hs_xu_exponent(float theta_i, float theta_j, float theta_o, float kappa, float mu_m, float var_m) {
     float c = max(cos(theta_i), 1e-6f);
     float t = sin(theta_i) / c;
-    return vec3(kappa * (cos(theta_i - theta_j) - 1.0f) - 0.5f * hs_sqr(theta_i - mu_m) / var_m + 2.0f * log(c),
-                -kappa * sin(theta_i - theta_j) - (theta_i - mu_m) / var_m - 2.0f * t,
-                -kappa * cos(theta_i - theta_j) - 1.0f / var_m - 2.0f / (c * c));
+    float half_d = 0.5f * (theta_o - theta_i);
+    float cd = max(cos(half_d), 1e-3f); // hs_cos_td's clamp
+    float td = sin(half_d) / cd;
+    return vec3(kappa * (cos(theta_i - theta_j) - 1.0f) - 0.5f * hs_sqr(theta_i - mu_m) / var_m + 2.0f * log(c) -
+                    2.0f * log(cd),
+                -kappa * sin(theta_i - theta_j) - (theta_i - mu_m) / var_m - 2.0f * t - td,
+                -kappa * cos(theta_i - theta_j) - 1.0f / var_m - 2.0f / (c * c) + 0.5f / (cd * cd));
 }
 
 // M_p(xi_j, lambda_j) with the longitudinal integral of g^c(theta_i; theta_j, kappa_j) M_p(theta_h) cos^2 theta_i /
 // cos^2 theta_d N_p over theta_i in [-pi/2, pi/2] (seed §3) by a three-point Gauss-Hermite rule about the
-// maximum of the exponent of g^c M_p cos^2 theta_i (Laplace): the light's exact profile instead of seed §3.2's
-// Gaussian, whose thin tails lose far-off lights; cos^2 theta_i in the exponent keeps the rule inside the
-// poles when a lobe or the light lies beyond one; no erf.
+// maximum of the exponent of g^c M_p cos^2 theta_i / cos^2 theta_d (Laplace): the light's exact profile instead
+// of seed §3.2's Gaussian, whose thin tails lose far-off lights; cos^2 theta_i in the exponent keeps the rule
+// inside the poles when a lobe or the light lies beyond one, 1/cos^2 theta_d moves it towards grazing theta_d;
+// no erf.
 vec3 hs_xu_lobe_improved(int p, HsFiber f, HsXuGeometry geo) {
     float mu_m = 2.0f * hs_lobe_alpha(f, p) - geo.theta_o; // M_p in theta_i: mean mu_m, variance (2 beta)^2
     float var_m = hs_sqr(2.0f * hs_lobe_beta(f, p));
     float kappa = geo.kappa_j;
     float var_l = 1.0f / max(kappa, 1e-6f);
     const float edge = HS_HALF_PI - 1e-3f;
-    float t = clamp((geo.theta_j * var_m + mu_m * var_l) / (var_l + var_m), -edge, edge); // Gaussian product
+    // start at the Gaussian product's centre, at least its width inside the poles: Newton from next to a pole
+    // crawls (the exponent's log cos theta_i is a barrier there)
+    float inner = max(HS_HALF_PI - sqrt(var_l * var_m / (var_l + var_m)), 0.0f);
+    float t = clamp((geo.theta_j * var_m + mu_m * var_l) / (var_l + var_m), -inner, inner);
     for (int it = 0; it < 4; ++it) { // Newton on the exponent, which is concave within the poles
-        vec3 e = hs_xu_exponent(t, geo.theta_j, kappa, mu_m, var_m);
+        vec3 e = hs_xu_exponent(t, geo.theta_j, geo.theta_o, kappa, mu_m, var_m);
         t = clamp(t - e.y / min(e.z, -1e-6f), -edge, edge);
     }
-    vec3 e0 = hs_xu_exponent(t, geo.theta_j, kappa, mu_m, var_m);
+    vec3 e0 = hs_xu_exponent(t, geo.theta_j, geo.theta_o, kappa, mu_m, var_m);
     float sigma = inversesqrt(max(-e0.z, 1e-6f));
     HsAzimuthalSample a;
     a.phi = geo.phi;
@@ -124,19 +166,18 @@ vec3 hs_xu_lobe_improved(int p, HsFiber f, HsXuGeometry geo) {
         theta_i = clamp(theta_i, -edge, edge);
         float cos_i = cos(theta_i);
         // the exact integrand over the rule's Gaussian weight e^{-x^2}, relative to the peak
-        float log_w = hs_xu_exponent(theta_i, geo.theta_j, kappa, mu_m, var_m).x - e0.x;
+        float log_w = hs_xu_exponent(theta_i, geo.theta_j, geo.theta_o, kappa, mu_m, var_m).x - e0.x;
         float weight = inside * (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
         a.kappa = geo.kappa_j * cos_i * geo.cos_j;
         a.theta_d = 0.5f * (geo.theta_o - theta_i);
-        float cos_td = hs_cos_td(sin(a.theta_d));
-        sum += hs_xu_azimuthal_improved(p, f, a) * (weight / (cos_td * cos_td));
+        sum += hs_xu_azimuthal_improved(p, f, a) * weight;
     }
     // M_p's normalisation 1 / (sqrt(2 pi) beta) in theta_h is 2 / (sqrt(2 pi) 2 beta) in theta_i
     float scale = exp(e0.x) * 1.4142136f * sigma * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
     return scale * sum;
 }
 
-// All three lobes by the improved variant (TRT as the seed variant's, through the new quadrature).
+// All three lobes by the improved variant.
 HsLobes hs_xu_convolve_improved(HsFiber f, vec3 wo, vec3 xi, float lambda_j) {
     HsXuGeometry geo = hs_xu_geometry(wo, xi, lambda_j);
     HsLobes l;

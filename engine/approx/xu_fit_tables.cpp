@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
 
 #include <boost/math/quadrature/gauss.hpp>
 
+#include "constants.h"
 #include "glsl_mirror.h"
 
 namespace hairshade {
@@ -87,6 +89,48 @@ void tt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm
     }
 }
 
+// The exact energy of N_TRT with Marschner's glint rule (glsl/hs_marschner.glsl hs_azimuthal_trt) for index eta:
+// (1/2) int A(2, h) keep(phi(2, h)) dh, with the caustic neighbourhood's keep factor, plus the glints' own
+// 2 t k_G A(2, h_c) dh_c (each a unit-area wrapped Gaussian of width w_c). The integrand is even in h;
+// 64-point Gauss-Legendre on [0, h_c] and [h_c, 1], each split again at the Fresnel kink h = eta''.
+glm::dvec3 trt_energy_exact(const sl::HsFiber& f, float eta, float theta_d) {
+    float sin_td = std::sin(theta_d);
+    float eta1 = sl::hs_bravais_eta1(eta, sin_td), eta2 = sl::hs_bravais_eta2(eta, sin_td);
+    sl::HsCaustic c = sl::hs_caustic(eta1, f);
+    auto integrand = [&](double h, int ch) {
+        glm::vec3 t1 = sl::hs_absorption(f.sigma_a, eta, sin_td, float(h), eta1);
+        double a = sl::hs_attenuation(2, float(h), eta1, eta2, t1)[ch];
+        double phi = sl::hs_wrap(sl::hs_psi(2, float(h), eta1));
+        double y_minus = 0.5 * std::pow(double(sl::hs_wrap(float(phi - c.phi))) / f.w_c, 2.0);
+        double y_plus = 0.5 * std::pow(double(sl::hs_wrap(float(phi + c.phi))) / f.w_c, 2.0);
+        double keep = ((1.0 - c.t) + c.t * -std::expm1(-y_minus)) * ((1.0 - c.t) + c.t * -std::expm1(-y_plus));
+        return a * keep;
+    };
+    std::vector<double> breaks = {0.0, 1.0};
+    if (eta1 < 2.0f) breaks.push_back(double(c.h));
+    if (eta2 < 1.0f) breaks.push_back(double(eta2));
+    std::sort(breaks.begin(), breaks.end());
+    glm::dvec3 e(0.0);
+    for (size_t s = 0; s + 1 < breaks.size(); ++s) {
+        if (breaks[s + 1] <= breaks[s]) continue;
+        for (int ch = 0; ch < 3; ++ch)
+            e[ch] += boost::math::quadrature::gauss<double, 64>::integrate([&](double h) { return integrand(h, ch); },
+                                                                           breaks[s], breaks[s + 1]);
+    }
+    glm::vec3 a_c = sl::hs_caustic_attenuation(c, eta1, eta2, eta, sin_td, f);
+    double glint_mass = std::erf(kPi / (std::sqrt(2.0) * f.w_c)); // each glint's Gaussian within one period
+    for (int ch = 0; ch < 3; ++ch) e[ch] += 2.0 * c.t * f.k_G * a_c[ch] * c.dh * glint_mass;
+    return e;
+}
+
+void trt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, int l, int cos2_size, glm::vec4 out[3]) {
+    float eta = cos2_size > 1 ? sl::hs_eta_star(k.eta, k.eccentricity, sl::hs_fit_cos2_at(l, cos2_size)) : k.eta;
+    float theta_d = sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta));
+    sl::HsFiber f = fibre_of(k, sigma);
+    sl::HsTrtFit t = sl::hs_xu_trt_fit_energy(f, eta, theta_d, glm::vec3(trt_energy_exact(f, eta, theta_d)));
+    for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
+}
+
 sl::XuFitKey key_of(const FiberParams& p) { return sl::hs_xu_fit_key(sl::hs_fiber_from(p)); }
 
 // The mirror's node values for one key (and cos 2 phi_h node count), computed on first use.
@@ -136,6 +180,17 @@ glm::vec2 xu_fit_node_TT_improved(const XuFitKey& key, int j, int i) {
     return v[0];
 }
 
+glm::vec4 xu_fit_node_TRT_improved(const XuFitKey& key, int j, int i, int l, int cos2_size) {
+    thread_local NodeMemo<glm::vec4> memo;
+    auto& values = memo.for_key(key, cos2_size);
+    auto it = values.find(node_id(j, i, l));
+    if (it != values.end()) return it->second;
+    glm::vec4 v[3];
+    trt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v);
+    values.emplace(node_id(j, i, l), v[0]);
+    return v[0];
+}
+
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size) {
     thread_local NodeMemo<glm::vec4> memo;
     auto& values = memo.for_key(key, cos2_size);
@@ -175,6 +230,7 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
     t.tt.resize(size_t(nt) * ns);
     t.tt_improved.resize(size_t(nt) * ns);
     t.trt.resize(size_t(nt) * ns * t.cos2_size);
+    t.trt_improved.resize(size_t(nt) * ns * t.cos2_size);
     for (int i = 0; i < ns; i += 3) {
         int count = std::min(3, ns - i);
         glm::vec3 sigma;
@@ -189,6 +245,8 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
                 glm::vec4 trt[3];
                 trt_nodes(key, j, sigma, l, t.cos2_size, trt);
                 for (int c = 0; c < count; ++c) t.trt[(size_t(l) * ns + i + c) * nt + j] = trt[c];
+                trt_nodes_improved(key, j, sigma, l, t.cos2_size, trt);
+                for (int c = 0; c < count; ++c) t.trt_improved[(size_t(l) * ns + i + c) * nt + j] = trt[c];
             }
         }
     }

@@ -20,6 +20,7 @@ struct XuFitTables {
     std::vector<glm::vec2> tt;
     std::vector<glm::vec2> tt_improved; // xu's improved variant: (a', s), the same layout
     std::vector<glm::vec4> trt;
+    std::vector<glm::vec4> trt_improved; // xu's improved variant: the same fit through the exact energy
 };
 
 // The nodes of the fixed sigma_a grid covering every channel of p.sigma_a times the strand scales in

@@ -47,6 +47,8 @@ void FibreBlock::rebuild_fits() {
         texture_2d(GL_RG32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, {GL_RG, GL_FLOAT, t.tt_improved.data()});
     fit_trt_ = texture_2d_array(GL_RGBA32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, t.cos2_size,
                                 {GL_RGBA, GL_FLOAT, t.trt.data()});
+    fit_trt_improved_ = texture_2d_array(GL_RGBA32F, sl::HS_FIT_THETA_SIZE, t.sigma_size, t.cos2_size,
+                                         {GL_RGBA, GL_FLOAT, t.trt_improved.data()});
     fit_split_ = t.split;
     fit_axes_ = glm::vec3(float(t.sigma_first), float(t.sigma_size), float(t.cos2_size));
     // the dual-scattering table, on the same sigma_a nodes; it does not depend on alpha_R, beta_R or the

@@ -25,8 +25,9 @@ public:
     GLuint buffer() const { return buffer_.get(); }
     GLuint fit_tt() const { return fit_tt_.get(); }
     GLuint fit_trt() const { return fit_trt_.get(); }
-    GLuint fit_tt_improved() const { return fit_tt_improved_.get(); } // xu's improved variant's TT nodes
-    GLuint dual_scattering() const { return dual_.get(); }            // 2D array, RGBA, 2 layers
+    GLuint fit_tt_improved() const { return fit_tt_improved_.get(); }   // xu's improved variant's TT nodes
+    GLuint fit_trt_improved() const { return fit_trt_improved_.get(); } // and TRT's
+    GLuint dual_scattering() const { return dual_.get(); }              // 2D array, RGBA, 2 layers
     glm::vec3 fit_axes() const { return fit_axes_; } // u_xu_fit_axes: sigma_first, sigma_size, cos2_size
     const std::vector<glm::vec2>& fit_split() const { return fit_split_; } // u_xu_fit_split
     double fit_build_ms() const { return fit_build_ms_; }                  // the last rebuild, CPU and upload
@@ -36,7 +37,7 @@ private:
     void rebuild_fits();
 
     GlBuffer buffer_;
-    GlTexture fit_tt_, fit_trt_, fit_tt_improved_, dual_;
+    GlTexture fit_tt_, fit_trt_, fit_tt_improved_, fit_trt_improved_, dual_;
     FiberParams params_;
     glm::vec3 scale_min_{1.0f}, scale_max_{1.0f};
     glm::vec3 fit_axes_{0.0f};

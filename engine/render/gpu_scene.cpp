@@ -40,7 +40,7 @@ void GpuScene::bind(const FrameTargets& targets) const {
                           {HS_UNIT_TABLE_C4, GL_TEXTURE_2D_ARRAY, textures.table_C4.get()},
                           {HS_UNIT_XU_FIT_TT_IMPROVED, GL_TEXTURE_2D, fibre.fit_tt_improved()},
                           {HS_UNIT_TABLE_R_FIT, GL_TEXTURE_2D_ARRAY, textures.table_R_fit.get()},
-                          {HS_UNIT_TABLE_VM_PARTIAL, GL_TEXTURE_2D, textures.table_vm_partial.get()},
+                          {HS_UNIT_XU_FIT_TRT_IMPROVED, GL_TEXTURE_2D_ARRAY, fibre.fit_trt_improved()},
                           {HS_UNIT_DUAL_SCATTERING, GL_TEXTURE_2D_ARRAY, fibre.dual_scattering()},
 
                           {HS_UNIT_CONV_TABLE, GL_TEXTURE_3D, conv_table.get()}};

@@ -21,12 +21,13 @@ ShadingTextures::ShadingTextures() {
         for (size_t texel = 0; texel < size_t(ns) * np; ++texel)
             packed[(size_t((k - 1) / 4) * ns * np + texel) * 4 + size_t((k - 1) % 4)] =
                 t.ck[size_t(k) * ns * np + texel];
+    for (size_t texel = 0; texel < size_t(ns) * np; ++texel) // xu improved's V(kappa, x): layer 1, channel 2
+        packed[(size_t(ns) * np + texel) * 4 + 2] = t.vm_partial[texel];
     table_C4 = texture_2d_array(GL_RGBA32F, ns, np, 2, {GL_RGBA, GL_FLOAT, packed.data()});
     table_K_TT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_tt.data()});
     table_K_TRT = texture_2d(GL_RGB32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, {GL_RGB, GL_FLOAT, t.k_trt.data()});
     table_R_fit =
         texture_2d_array(GL_RGBA32F, sl::HS_K_ETA_SIZE, sl::HS_K_THETA_SIZE, 2, {GL_RGBA, GL_FLOAT, t.r_fit.data()});
-    table_vm_partial = texture_2d(GL_R32F, ns, np, {GL_RED, GL_FLOAT, t.vm_partial.data()});
     set_environment(Image(2, 1, 3));
 }
 

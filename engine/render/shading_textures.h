@@ -11,7 +11,7 @@ struct ShadingTextures {
     void set_environment(const Image& equirect);
 
     GlTexture table_C, table_C4, table_K_TT, table_K_TRT, environment; // table_C4: C_1..C_6 packed in RGBA layers
-    GlTexture table_R_fit, table_vm_partial; // xu's improved variant (glsl/hs_xu_improved.glsl)
+    GlTexture table_R_fit; // xu's improved variant (glsl/hs_xu_improved.glsl); its V(kappa, x) is table_C4's
 };
 
 } // namespace hairshade

@@ -56,8 +56,8 @@ Worst lobe_errors(const FiberParams& p, int lobe) {
                                 float eta = sl::hs_eta_star(f.eta, f.eccentricity, c2);
                                 direct =
                                     sl::hs_xu_trt_apply(sl::hs_xu_trt_fit(f, eta, a.theta_d), f.w_c, a.kappa, a.phi);
-                                tab = sl::hs_xu_trt_apply(sl::hs_xu_trt_tabulated(f, a.theta_d, c2), f.w_c, a.kappa,
-                                                          a.phi);
+                                tab = sl::hs_xu_trt_apply(sl::hs_xu_trt_tabulated(f, a.theta_d, c2, false), f.w_c,
+                                                          a.kappa, a.phi);
                             } else {
                                 direct = sl::hs_xu_azimuthal_TRT(f, a);
                                 tab = sl::hs_xu_azimuthal_TRT_tabulated(f, a);

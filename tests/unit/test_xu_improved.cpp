@@ -78,9 +78,9 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
     const Case cases[] = {
         {"TT's forbidden azimuths (seed +78%)", {FiberParams{}, 20, -10, 60, 0.1}, 0.02},
         {"TT's edge (seed +35% here)", {FiberParams{}, 20, -10, 100, 0.03}, 0.32}, // the pedestal's kink: +29%
-        {"clear hair, TT's forbidden azimuths (seed +76%)", {clear, 20, -10, 60, 0.3}, 0.07}, // +5.6%
+        {"clear hair, TT's forbidden azimuths (seed +76%)", {clear, 20, -10, 60, 0.3}, 0.05}, // +3.2%
         {"light on the pole (seed -43%)", {FiberParams{}, 0, 90, 0, 0.5}, 0.03},
-        {"viewer on the fibre axis (seed -56%)", {FiberParams{}, 89.5, -80, 90, 0.3}, 0.28}, // -24%
+        {"viewer on the fibre axis (seed -56%)", {FiberParams{}, 89.5, -80, 90, 0.3}, 0.2}, // +13%
         {"far tail of a wide light (seed -90%)", {FiberParams{}, 60, 60, 180, 0.5}, 0.10},
     };
     for (const Case& k : cases) {
@@ -94,7 +94,7 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
 
 // Over Marschner's Table 1 ranges (scripts/xu_accuracy_report.py's draws, fewer of them): the improved
 // variant's median and 95th percentile of the total error, pinned to what was measured here (96 samples: median
-// 0.60%, p95 9.9%; seed 6.9%, 27%; on the report's 1,500 samples 0.72% and 15%), and well below the seed's.
+// 0.79%, p95 10.1%; seed 6.9%, 27%; on the report's 1,500 samples 0.66% and 11.7%), and well below the seed's.
 TEST(XuImproved, TableOneRangesMedianAndP95) {
     std::mt19937 rng(7);
     auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -126,7 +126,7 @@ TEST(XuImproved, TableOneRangesMedianAndP95) {
     std::printf("[ xu improved ] %zu samples: seed median %.4f p95 %.4f; improved median %.4f p95 %.4f\n", seed.size(),
                 sm, s95, im, i95);
     EXPECT_LT(im, 0.015);
-    EXPECT_LT(i95, 0.13);
+    EXPECT_LT(i95, 0.12);
     EXPECT_LT(im, 0.4 * sm);
     EXPECT_LT(i95, s95);
 }
