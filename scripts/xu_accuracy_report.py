@@ -96,13 +96,17 @@ def request_params(p):
 
 
 def query(geometry, i, method):
-    return {
+    """method: "xu" (the seed variant), "improved" (xu's improved variant) or "reference"."""
+    q = {
         "op": "convolve",
         "wo": direction(geometry["theta_o_deg"][i], geometry["phi_o_deg"][i]),
         "xi": direction(geometry["theta_j_deg"][i], geometry["phi_j_deg"][i]),
         "lambda": float(geometry["lambda"][i]),
-        "method": method,
+        "method": "xu" if method == "improved" else method,
     }
+    if method == "improved":
+        q["variant"] = "improved"
+    return q
 
 
 def luminance(rgb):
@@ -117,11 +121,11 @@ def run_eval(binary, request):
 
 
 def evaluate_set(binary, params, geometry):
-    """Returns (xu, ref) luminances, each of shape (n, 4) in LOBES order."""
+    """Returns (xu, improved, ref) luminances, each of shape (n, 4) in LOBES order."""
     n = len(geometry["lambda"])
-    queries = [query(geometry, i, m) for i in range(n) for m in ("xu", "reference")]
+    queries = [query(geometry, i, m) for i in range(n) for m in ("xu", "improved", "reference")]
     y = np.array(run_eval(binary, {"params": request_params(params), "queries": queries}))
-    return y[0::2], y[1::2]
+    return y[0::3], y[1::3], y[2::3]
 
 
 def m_sweep_errors(binary, data, floor):
@@ -141,15 +145,18 @@ def m_sweep_errors(binary, data, floor):
 
 
 def m_sweep_times(bench):
-    """Seconds per (pixel, light) of xu for each m, from hairshade_bench (one thread)."""
-    r = subprocess.run([str(bench), "--benchmark_filter=BM_XuConvolution/", "--benchmark_format=json"],
+    """Seconds per (pixel, light) of xu for each m, and of the improved variant (key "improved"), from
+    hairshade_bench (one thread)."""
+    r = subprocess.run([str(bench), "--benchmark_filter=BM_Xu(Improved)?Convolution", "--benchmark_format=json"],
                        capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"{bench} failed (exit {r.returncode}):\n{r.stderr}")
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     times = {}
     for b in json.loads(r.stdout)["benchmarks"]:
-        times[int(b["name"].split("/")[1])] = b["real_time"] * scale[b["time_unit"]]
+        name = b["name"]
+        key = "improved" if name.startswith("BM_XuImproved") else int(name.split("/")[1])
+        times[key] = b["real_time"] * scale[b["time_unit"]]
     return times
 
 
@@ -167,11 +174,12 @@ def collect(binary, samples, seed):
     for s, n in enumerate(sizes):
         params = draw_params(rng)
         geometry = draw_geometry(rng, n)
-        xu, ref = evaluate_set(binary, params, geometry)
+        xu, imp, ref = evaluate_set(binary, params, geometry)
         part = {"set": np.full(n, s)}
         part.update({k: np.full(n, v) for k, v in params.items()})
         part.update(geometry)
         part.update({f"xu_{lobe}": xu[:, j] for j, lobe in enumerate(LOBES)})
+        part.update({f"imp_{lobe}": imp[:, j] for j, lobe in enumerate(LOBES)})
         part.update({f"ref_{lobe}": ref[:, j] for j, lobe in enumerate(LOBES)})
         parts.append(part)
         done = sum(sizes[: s + 1])
@@ -188,7 +196,9 @@ def add_errors(data):
     denom = np.maximum(data["ref_total"], floor)
     for lobe in LOBES:
         data[f"err_{lobe}"] = np.abs(data[f"xu_{lobe}"] - data[f"ref_{lobe}"]) / denom
+        data[f"err_imp_{lobe}"] = np.abs(data[f"imp_{lobe}"] - data[f"ref_{lobe}"]) / denom
     data["signed_err_total"] = (data["xu_total"] - data["ref_total"]) / denom
+    data["signed_err_imp_total"] = (data["imp_total"] - data["ref_total"]) / denom
     return floor
 
 
@@ -224,12 +234,13 @@ def valid_mask(data):
             & (np.abs(data["theta_o_deg"]) <= VALID_THETA) & (np.abs(data["theta_j_deg"]) <= VALID_THETA))
 
 
-def error_table(data, first_header, rows):
-    """Markdown table: one row per (label, mask), each lobe cell 'median / p95 / max'."""
+def error_table(data, first_header, rows, prefix="err"):
+    """Markdown table: one row per (label, mask), each lobe cell 'median / p95 / max' (prefix err: the seed
+    variant, err_imp: the improved one)."""
     lines = [f"| {first_header} | n | " + " | ".join(f"{lobe} (median / p95 / max)" for lobe in LOBES) + " |",
              "|---|---:|" + "---:|" * len(LOBES)]
     for label, mask in rows:
-        cells = [" / ".join(pct(v) for v in stats(data[f"err_{lobe}"][mask])) for lobe in LOBES]
+        cells = [" / ".join(pct(v) for v in stats(data[f"{prefix}_{lobe}"][mask])) for lobe in LOBES]
         lines.append(f"| {label} | {int(mask.sum())} | " + " | ".join(cells) + " |")
     return lines
 
@@ -301,6 +312,8 @@ def write_markdown(data, path, info):
         f"λ log-uniform in [{LAMBDA_RANGE[0]:g}, {LAMBDA_RANGE[1]:g}]; "
         "ω = (sin θ, cos θ cos φ, cos θ sin φ), fibre tangent +x; xu with the default m = 4",
         "- All sampled inputs are rounded to 6 significant digits, so the CSV values are the exact inputs.",
+        "- Both of xu's variants (`\"variant\": \"seed\"`, the default, and `\"improved\"`) in the same `eval` "
+        "calls; the tables up to the speed section are the seed variant's, the improved one has its own section.",
         "- Error per sample and lobe: |Y_xu − Y_ref| / max(Y_ref,total, floor) on the luminance "
         "Y = 0.2126 r + 0.7152 g + 0.0722 b; every lobe is measured relative to the reference *total* of its "
         f"sample. floor = {FLOOR_FRACTION:g} × median(Y_ref,total) = {info['floor']:.4g}.",
@@ -345,6 +358,39 @@ def write_markdown(data, path, info):
         *[f"| {m} | {info['m_times'][m] * 1e6:.2f} µs | "
           + " | ".join(pct(v) for v in stats(info['m_errors'][m])) + " |" for m in M_VALUES],
         "",
+        "## The improved variant (`xu.variant` \"improved\")",
+        "",
+        "`glsl/hs_xu_improved.glsl` (issue 14 §2): R from least-squares C_k(θ_d, η) instead of Schlick's; TT as a "
+        "Gaussian less its value at the edge of its azimuthal range |φ − π| < π − 2 asin(1/η′), zero beyond, through "
+        "the exact peak and energy; TRT through its exact glint-rule energy with linear-Gaussian tails; a "
+        "three-point Gauss–Hermite longitudinal rule about the maximum of the exact light profile × M_p × "
+        "cos²θ_i / cos²θ_d instead of m piecewise-linear intervals. The same samples and references.",
+        "",
+        "| samples | n | seed total (median / p95 / max) | improved total (median / p95 / max) |",
+        "|---|---:|---:|---:|",
+        *[f"| {label} | {int(mask.sum())} | " + " / ".join(pct(v) for v in stats(data['err_total'][mask])) + " | "
+          + " / ".join(pct(v) for v in stats(data['err_imp_total'][mask])) + " |"
+          for label, mask in [("all", np.ones(len(signed), bool)), *band_masks(data["lambda"], LAMBDA_BANDS),
+                              ("valid regime", valid)]],
+        "",
+        "Per lobe, all samples:",
+        "",
+        *error_table(data, "samples", [("all", np.ones(len(signed), bool))], "err_imp"),
+        "",
+        signed_summary(data["signed_err_imp_total"]).replace("(xu − ref)", "(improved − ref)"),
+        "",
+        *error_table(data, "λ", band_masks(data["lambda"], LAMBDA_BANDS), "err_imp"),
+        "",
+        f"Time per (pixel, light), same benchmark run: {info['m_times']['improved'] * 1e6:.2f} µs "
+        f"({info['m_times']['improved'] / info['m_times'][4]:.2f}× the seed's m = 4) on the CPU mirror.",
+        "",
+        f"Goal (issue 14): median ≤ 1% and p95 ≤ 5% of the total over these ranges. Measured: median "
+        f"{pct(np.median(data['err_imp_total']))}, p95 {pct(np.percentile(data['err_imp_total'], 95))}; "
+        f"{int(np.sum(data['err_imp_total'] > 0.05))} samples above 5%, of which the largest lobe error is R in "
+        f"{int(np.sum((data['err_imp_total'] > 0.05) & (data['err_imp_R'] >= np.maximum(data['err_imp_TT'], data['err_imp_TRT']))))}, "
+        f"TT in {int(np.sum((data['err_imp_total'] > 0.05) & (data['err_imp_TT'] > np.maximum(data['err_imp_R'], data['err_imp_TRT']))))}, "
+        f"TRT in {int(np.sum((data['err_imp_total'] > 0.05) & (data['err_imp_TRT'] > np.maximum(data['err_imp_R'], data['err_imp_TT']))))}.",
+        "",
         f"## The {WORST_COUNT} worst samples",
         "",
         "Ranked by the largest of the four errors (R, TT, TRT, total). Y values are luminances; "
@@ -359,11 +405,16 @@ def write_markdown(data, path, info):
 
 def plot_histogram(ax, data):
     err = np.maximum(data["err_total"], 1e-6)
-    ax.hist(err, bins=np.logspace(np.log10(err.min()), np.log10(err.max()), 50), color="0.4")
+    imp = np.maximum(data["err_imp_total"], 1e-6)
+    bins = np.logspace(np.log10(min(err.min(), imp.min())), np.log10(max(err.max(), imp.max())), 50)
+    ax.hist(err, bins=bins, color="0.4", alpha=0.7, label="seed variant")
+    ax.hist(imp, bins=bins, color="C3", alpha=0.5, label="improved variant")
+    ax.axvline(0.05, color="k", lw=0.8, ls=":")
     ax.set_xscale("log")
     ax.set_xlabel("relative error of the total (below 1e-6 counted at 1e-6)")
     ax.set_ylabel("samples")
-    ax.set_title("(1) total relative error")
+    ax.set_title("(1) total relative error (dotted: 5%)")
+    ax.legend(fontsize=7)
 
 
 def binned(x, y, edges, q):
@@ -436,10 +487,13 @@ def write_speed_figure(info, path):
         ax.plot(t, e, style, label=label)
         for m, x, y in zip(M_VALUES, t, e):
             ax.annotate(f"m={m}", (x, y), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        x_imp, y_imp = info["m_times"]["improved"] * 1e6, np.percentile(info["imp_errors"], q)
+        ax.plot([x_imp], [y_imp], "*" if q == 50 else "X", color="C3", ms=11,
+                label=f"improved variant, {label}")
     ax.set_xlabel("time per (pixel, light), µs, one CPU thread")
     ax.set_ylabel("relative error of the total")
     ax.set_yscale("log")
-    ax.set_title("xu: speed against accuracy over quadrature intervals m")
+    ax.set_title("xu: speed against accuracy (seed variant over m; improved variant)")
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -459,6 +513,7 @@ def main():
     info = {"command": shlex.join([sys.executable, *sys.argv]), "date": date, "runtime": time.time() - start,
             "seed": args.seed, "sets": len(set_sizes(args.samples)), "floor": floor,
             "provenance": provenance(args.bin), "m_errors": m_errors, "m_times": m_times,
+            "imp_errors": data["err_imp_total"],
             "bench": args.bench.resolve().relative_to(REPO) if args.bench.resolve().is_relative_to(REPO) else args.bench}
     write_csv(data, args.out / "xu_accuracy.csv")
     write_figure(data, floor, args.out / "xu_accuracy.png")
