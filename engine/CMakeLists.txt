@@ -45,6 +45,8 @@ add_library(hairshade_assets STATIC
   hair/head.cpp
   hair/head_obj.cpp
   hair/head_density.cpp
+  hair/seating.cpp
+  hair/children.cpp
 )
 target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO tinyobjloader::tinyobjloader)
 

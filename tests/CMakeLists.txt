@@ -49,6 +49,8 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_fibre_sampling.cpp
   unit/test_pathtrace.cpp
   unit/test_head.cpp
+  unit/test_seating.cpp
+  unit/test_children.cpp
   unit/test_band_planner.cpp
   unit/test_stability_sweep.cpp
   unit/test_stability_regions.cpp

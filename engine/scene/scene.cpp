@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "hair/hair_file.h"
+#include "hair/children.h"
 #include "hair/head.h"
+#include "hair/seating.h"
 #include "input_error.h"
 #include "scene/params_json.h"
 #include "scene/settings_json.h"
@@ -22,9 +24,11 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::set<std::string> kTopKeys = {"description", "hair",   "lights",  "params",
-                                        "camera",      "render", "shading", "shadows", "head"};
-const std::set<std::string> kHairKeys = {"procedural", "file", "radius", "scale"};
+const std::set<std::string> kTopKeys = {"description", "hair",    "lights",  "params", "camera",
+                                        "render",      "shading", "shadows", "head"};
+const std::set<std::string> kHairKeys = {"procedural", "file",   "radius",    "scale",     "up_axis",
+                                         "rotation",   "offset", "placement", "thickness", "children"};
+const std::set<std::string> kChildrenKeys = {"count", "radius", "jitter", "clump", "length_variation", "seed"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
 const std::set<std::string> kLightKeys = {"preset",       "count", "file",      "srbf",   "env",
@@ -52,6 +56,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path.empty()) return &kTopKeys;
     if (path == "hair") return &kHairKeys;
     if (path == "hair.procedural") return &kProceduralKeys;
+    if (path == "hair.children") return &kChildrenKeys;
     if (path == "lights") return &kLightKeys;
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
@@ -82,43 +87,112 @@ std::string resolve(const std::string& path, const std::string& base_dir) {
     return base_dir + "/" + path;
 }
 
-// hair.file (with hair.radius, hair.scale) or hair.procedural; returns the procedural styles' scalp
-std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir) {
+// The ellipsoid a file's roots are seated on (hair.placement auto): the default head's scalp, or the
+// ellipsoid in head.file's mesh's bounding box.
+Ellipsoid seating_target(const std::optional<HeadMesh>& head_file) {
+    if (head_file) {
+        Bounds b = bounds_of(*head_file);
+        return Ellipsoid{b.center(), glm::max(0.5f * (b.max - b.min), glm::vec3(1e-6f))};
+    }
+    return *procedural_scalp(ProceduralHair{});
+}
+
+// hair.up_axis, rotation, scale, placement, offset, thickness (a file's seating), checked.
+HairSeating seating_of(const json& j) {
+    HairSeating s;
+    std::string axis = text(j, "up_axis", "y", "hair");
+    if (axis == "z") {
+        s.up_axis = UpAxis::Z;
+    } else if (axis != "y") {
+        throw InputError("hair.up_axis must be \"y\" or \"z\" (got '" + axis + "')");
+    }
+    std::string placement = text(j, "placement", "auto", "hair");
+    if (placement == "none") {
+        s.placement = Placement::None;
+    } else if (placement != "auto") {
+        throw InputError("hair.placement must be \"auto\" or \"none\" (got '" + placement + "')");
+    }
+    if (j.contains("rotation")) s.rotation_deg = settings_json_detail::vec3_of(j["rotation"], "hair.rotation");
+    if (j.contains("offset")) s.offset = settings_json_detail::vec3_of(j["offset"], "hair.offset");
+    s.scale = number(j, "scale", s.scale, "hair");
+    s.thickness = number(j, "thickness", s.thickness, "hair");
+    if (j.contains("thickness") && !(s.thickness > 0.0f))
+        throw InputError("hair.thickness must be a fibre diameter in (0, 2] world units");
+    check_seating(s);
+    return s;
+}
+
+// hair.children.*: none unless count > 0.
+ChildStrands children_of(const json& j) {
+    check_keys(j, kChildrenKeys, "hair.children");
+    ChildStrands c;
+    c.count = number(j, "count", c.count, "hair.children");
+    c.radius = number(j, "radius", c.radius, "hair.children");
+    c.jitter = number(j, "jitter", c.jitter, "hair.children");
+    c.clump = number(j, "clump", c.clump, "hair.children");
+    c.length_variation = number(j, "length_variation", c.length_variation, "hair.children");
+    c.seed = number<uint32_t>(j, "seed", c.seed, "hair.children");
+    check_children(c);
+    return c;
+}
+
+// hair.file (seated by hair.up_axis .. hair.thickness, or hair.radius) or hair.procedural, then
+// hair.children; returns the procedural styles' scalp
+std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir,
+                                    const std::optional<HeadMesh>& head_file) {
     check_keys(j, kHairKeys, "hair");
+    ChildStrands children = children_of(j.value("children", json::object()));
+    std::optional<Ellipsoid> scalp;
     if (j.contains("file")) {
         if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
         std::string path = resolve(text(j, "file", "", "hair"), base_dir);
-        HairFileOptions options;
-        options.scale = number(j, "scale", options.scale, "hair");
-        if (!(options.scale > 0.0f)) throw InputError("hair.scale must be positive");
-        options.radius = number(j, "radius", options.radius, "hair");
-        if (j.contains("radius") && !(options.radius > 0.0f && options.radius <= 1.0f))
+        float radius = number(j, "radius", 0.0f, "hair");
+        if (j.contains("radius") && !(radius > 0.0f && radius <= 1.0f))
             throw InputError("hair.radius must be in (0, 1] world units");
+        if (j.contains("radius") && j.contains("thickness"))
+            throw InputError("hair: give hair.radius or hair.thickness (a diameter), not both");
+        HairSeating seating = seating_of(j);
+        if (radius > 0.0f) seating.thickness = 2.0f * radius;
+        HairFileOptions options;
+        options.radius = 0.5f * seating.thickness; // a file's zero thickness is then no error
         options.warnings = &s.warnings;
         s.hair = read_hair_file(path, options);
+        glm::vec3 growth = mean_growth(s.hair);
+        Ellipsoid target = seating_target(head_file);
+        SeatingResult seated = seat_hair(s.hair, seating, target, s.warnings);
+        for (std::string& w : seating_warnings(s.hair, seating, seated, target, growth))
+            s.warnings.push_back("hair file " + path + ": " + w.substr(w.find(": ") + 2));
         s.hair_description = "hair file " + path;
-        return std::nullopt;
+    } else {
+        for (const char* key : {"radius", "scale", "up_axis", "rotation", "offset", "placement", "thickness"})
+            if (j.contains(key))
+                throw InputError(std::string("hair.") + key +
+                                 " applies to hair.file (procedural hair has hair.procedural.radius and grows on "
+                                 "the head)");
+        json p = j.value("procedural", json::object());
+        check_keys(p, kProceduralKeys, "hair.procedural");
+        ProceduralHair spec;
+        spec.style = text(p, "style", spec.style, "hair.procedural");
+        spec.strands = number(p, "strands", spec.strands, "hair.procedural");
+        spec.segments = number(p, "segments", spec.segments, "hair.procedural");
+        spec.radius = number(p, "radius", spec.radius, "hair.procedural");
+        spec.seed = number<uint32_t>(p, "seed", spec.seed, "hair.procedural");
+        spec.layers = number(p, "layers", spec.layers, "hair.procedural");
+        if (p.contains("wave")) spec.wave = number(p, "wave", 0.0f, "hair.procedural");
+        spec.wave_periods = number(p, "wave_periods", spec.wave_periods, "hair.procedural");
+        spec.curl_radius = number(p, "curl_radius", spec.curl_radius, "hair.procedural");
+        spec.curl_turns = number(p, "curl_turns", spec.curl_turns, "hair.procedural");
+        s.hair = generate_hair(spec);
+        s.hair_description = "procedural " + spec.style;
+        scalp = procedural_scalp(spec);
     }
-    for (const char* key : {"radius", "scale"})
-        if (j.contains(key))
-            throw InputError(std::string("hair.") + key +
-                             " applies to hair.file; procedural hair has hair.procedural.radius");
-    json p = j.value("procedural", json::object());
-    check_keys(p, kProceduralKeys, "hair.procedural");
-    ProceduralHair spec;
-    spec.style = text(p, "style", spec.style, "hair.procedural");
-    spec.strands = number(p, "strands", spec.strands, "hair.procedural");
-    spec.segments = number(p, "segments", spec.segments, "hair.procedural");
-    spec.radius = number(p, "radius", spec.radius, "hair.procedural");
-    spec.seed = number<uint32_t>(p, "seed", spec.seed, "hair.procedural");
-    spec.layers = number(p, "layers", spec.layers, "hair.procedural");
-    if (p.contains("wave")) spec.wave = number(p, "wave", 0.0f, "hair.procedural");
-    spec.wave_periods = number(p, "wave_periods", spec.wave_periods, "hair.procedural");
-    spec.curl_radius = number(p, "curl_radius", spec.curl_radius, "hair.procedural");
-    spec.curl_turns = number(p, "curl_turns", spec.curl_turns, "hair.procedural");
-    s.hair = generate_hair(spec);
-    s.hair_description = "procedural " + spec.style;
-    return procedural_scalp(spec);
+    if (children.count > 0) {
+        size_t guides = s.hair.strand_count();
+        s.hair = with_children(s.hair, children);
+        s.hair_description +=
+            " with " + std::to_string(children.count) + " children a guide (" + std::to_string(guides) + " guides)";
+    }
+    return scalp;
 }
 
 float mean_root_radius(const StrandSet& hair) {
@@ -130,8 +204,17 @@ float mean_root_radius(const StrandSet& hair) {
 // head.*: on by default. head.file an OBJ mesh; else the ellipsoid under the procedural scalp (its radii one
 // fibre radius inside the roots), or for a hair file one fitted to its roots (fit_roots_ellipsoid, one mean
 // root radius under the innermost root; no head, with a warning, when none fits); the sheet has none.
+// head.file's mesh, read before the hair (a file's hair is seated on it); none without one or when disabled.
+std::optional<HeadMesh> read_head_part(Scene& s, const json& j, const std::string& base_dir) {
+    check_keys(j, kHeadKeys, "head");
+    std::string file = j.contains("file") ? resolve(text(j, "file", "", "head"), base_dir) : std::string();
+    if (j.contains("file") && file.empty()) throw InputError("head.file must name an OBJ file");
+    if (file.empty() || !boolean(j, "enabled", true, "head")) return std::nullopt;
+    return read_head_obj(file, &s.warnings);
+}
+
 void build_head(Scene& s, const json& j, const std::string& base_dir, const std::optional<Ellipsoid>& scalp,
-                bool hair_from_file) {
+                bool hair_from_file, std::optional<HeadMesh> head_file) {
     check_keys(j, kHeadKeys, "head");
     bool enabled = boolean(j, "enabled", true, "head");
     glm::vec3 albedo = HeadMesh{}.albedo;
@@ -149,7 +232,7 @@ void build_head(Scene& s, const json& j, const std::string& base_dir, const std:
     }
     float clearance = mean_root_radius(s.hair);
     if (!file.empty()) {
-        s.head = read_head_obj(file, &s.warnings);
+        s.head = std::move(*head_file);
         s.head_description = "head file " + file + " (" + std::to_string(s.head.triangle_count()) + " triangles)";
     } else if (scalp) {
         Ellipsoid e = *scalp;
@@ -362,8 +445,10 @@ Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& 
     check_keys(j, kTopKeys, "scene");
     Scene s;
     json hair = j.value("hair", json::object());
-    std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir);
-    build_head(s, j.value("head", json::object()), base_dir, scalp, hair.is_object() && hair.contains("file"));
+    json head = j.value("head", json::object());
+    std::optional<HeadMesh> head_file = read_head_part(s, head, base_dir);
+    std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir, head_file);
+    build_head(s, head, base_dir, scalp, hair.is_object() && hair.contains("file"), std::move(head_file));
     s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));

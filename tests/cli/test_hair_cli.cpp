@@ -3,12 +3,15 @@
 
 #include "cli_run.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "image/image.h"
 
 namespace hairshade {
 namespace {
@@ -117,6 +120,76 @@ TEST(HairCli, BadHairFilesExitTwoNameTheFileAndWriteNothing) {
         EXPECT_NE(r.err.find(c.problem), std::string::npos) << "expected \"" << c.problem << "\" in: " << r.err;
         EXPECT_TRUE(entries_of(dir).empty()) << "the output folder should stay empty";
     }
+}
+
+// Pixels of the hair over a black background (render.background false): any channel above 0.01.
+size_t lit_pixels(const Image& img) {
+    size_t n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) n += std::max({img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)}) > 0.01f;
+    return n;
+}
+
+const std::string kNoBackground = " --set render.background=false --set lights.count=4";
+
+// data/hair/straight_zup.hair is procedural:straight (64 strands, 8 segments, seed 3, radius 0.05) made z-up,
+// ten times larger and 1500 up: seated with hair.up_axis z it renders as the style itself does.
+TEST(HairCli, AZUpFileRendersSeatedAsItsProceduralStyle) {
+    const fs::path dir = fresh_dir("zup");
+    const std::string zup = std::string(HAIRSHADE_SOURCE_DIR) + "/data/hair/straight_zup.hair";
+    CliRun seated = run_hairshade("render --hair " + zup + " --set hair.up_axis=z" + kNoBackground + " " + kSmall +
+                                      " --out " + (dir / "seated.exr").string(),
+                                  dir);
+    ASSERT_EQ(seated.code, 0) << seated.err;
+    EXPECT_EQ(seated.err.find("warning"), std::string::npos) << seated.err;
+    CliRun side = run_hairshade(
+        "render --hair " + zup + kNoBackground + " " + kSmall + " --out " + (dir / "side.exr").string(), dir);
+    ASSERT_EQ(side.code, 0) << side.err;
+    EXPECT_NE(side.err.find("set hair.up_axis z"), std::string::npos) << side.err;
+    CliRun style = run_hairshade("render --hair procedural:straight --set hair.procedural.strands=64 "
+                                 "--set hair.procedural.segments=8 --set hair.procedural.seed=3 "
+                                 "--set hair.procedural.radius=0.05" +
+                                     kNoBackground + " " + kSmall + " --out " + (dir / "style.exr").string(),
+                                 dir);
+    ASSERT_EQ(style.code, 0) << style.err;
+    Image a = read_image((dir / "seated.exr").string()), b = read_image((dir / "style.exr").string());
+    EXPECT_GT(lit_pixels(a), 300u);
+    EXPECT_LT(relative_difference(a, b).l1, 0.05) << "seated where the style grows";
+    EXPECT_GT(relative_difference(read_image((dir / "side.exr").string()), b).l1, 0.3) << "on its side";
+}
+
+TEST(HairCli, BadSeatingValuesExitTwo) {
+    const fs::path dir = fresh_dir("bad_seating");
+    for (const char* bad : {"hair.up_axis=x", "hair.scale=0", "hair.scale=NaN", "hair.placement=head",
+                            "hair.rotation=1,2", "hair.children.clump=2"}) {
+        SCOPED_TRACE(bad);
+        CliRun r = run_hairshade("render --hair " + kBundledHair + " --set " + bad + " " + kSmall + " --out " +
+                                     (dir / "x.png").string(),
+                                 dir);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(std::string(bad).substr(0, std::string(bad).find('='))), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "x.png"));
+    }
+}
+
+// data/hair/guides.hair: 48 guide curves (procedural:wavy, 16 segments); with children the hair fills in.
+TEST(HairCli, AGuidesFileRendersWithChildren) {
+    const fs::path dir = fresh_dir("children");
+    const std::string guides = std::string(HAIRSHADE_SOURCE_DIR) + "/data/hair/guides.hair";
+    CliRun bare = run_hairshade(
+        "render --hair " + guides + kNoBackground + " " + kSmall + " --out " + (dir / "guides.exr").string(), dir);
+    ASSERT_EQ(bare.code, 0) << bare.err;
+    EXPECT_NE(bare.out.find("48 strands"), std::string::npos) << bare.out;
+    CliRun full = run_hairshade("render --hair " + guides +
+                                    " --set hair.children.count=16 --set hair.children.radius=1.5 "
+                                    "--set hair.children.clump=0.3" +
+                                    kNoBackground + " " + kSmall + " --out " + (dir / "children.exr").string(),
+                                dir);
+    ASSERT_EQ(full.code, 0) << full.err;
+    EXPECT_NE(full.out.find("816 strands"), std::string::npos) << full.out;
+    size_t before = lit_pixels(read_image((dir / "guides.exr").string()));
+    size_t after = lit_pixels(read_image((dir / "children.exr").string()));
+    EXPECT_GT(after, before + before / 2) << before << " -> " << after;
 }
 
 } // namespace
