@@ -18,6 +18,7 @@ add_executable(hairshade
   editor/editor_scene.cpp
   editor/editor_window.cpp
   editor/false_colour.cpp
+  editor/hair_options.cpp
   editor/image_texture.cpp
   editor/imgui_session.cpp
   editor/melanin.cpp

@@ -51,10 +51,12 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_head.cpp
   unit/test_seating.cpp
   unit/test_children.cpp
+  unit/test_hair_options.cpp
   unit/test_band_planner.cpp
   unit/test_stability_sweep.cpp
   unit/test_stability_regions.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
+  ${PROJECT_SOURCE_DIR}/app/editor/hair_options.cpp
 )
 target_include_directories(hairshade_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
 

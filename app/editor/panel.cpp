@@ -84,6 +84,7 @@ Panel::Panel(Editor& editor) : editor_(editor) {
         strands_ = p.value("strands", strands_);
         segments_ = p.value("segments", segments_);
     }
+    hair_options_ = hair_options_of(hair);
 }
 
 void Panel::guarded(const std::function<void()>& action) {
@@ -305,9 +306,10 @@ void Panel::hair_section(std::vector<PanelCommand>& commands) {
     ImGui::SetNextItemWidth(-70.0f);
     ImGui::InputText("##hair", &hair_path_);
     ImGui::SameLine();
+    const HairOptions options = hair_options_;
     if (ImGui::Button("Load##hair")) {
         std::string path = hair_path_;
-        commands.push_back([this, path] { editor_.load_hair({{"file", path}}); });
+        commands.push_back([this, path, options] { editor_.load_hair(with_hair_options({{"file", path}}, options)); });
     }
     ImGui::Combo("style", &style_, kStyles, 5);
     ImGui::SliderInt("strands", &strands_, 100, 50000);
@@ -318,10 +320,51 @@ void Panel::hair_section(std::vector<PanelCommand>& commands) {
         p["style"] = kStyles[style_];
         p["strands"] = strands_;
         p["segments"] = segments_;
-        commands.push_back([this, p] { editor_.load_hair({{"procedural", p}}); });
+        commands.push_back([this, p, options] { editor_.load_hair(with_hair_options({{"procedural", p}}, options)); });
     }
     ImGui::SameLine();
     ImGui::TextDisabled("new strands clear the undo history");
+    const bool from_file = editor_.hair_json().contains("file");
+    hair_options_controls(from_file);
+    if (ImGui::Button("Apply##hair options")) {
+        nlohmann::json hair = editor_.hair_json();
+        commands.push_back([this, hair, options] { editor_.load_hair(with_hair_options(hair, options)); });
+    }
+    help_marker("rebuilds the current hair with the seating and children above (Load and Generate use them too)");
+}
+
+// hair.up_axis .. hair.thickness (a file's seating) and hair.children.*; values are checked when applied.
+void Panel::hair_options_controls(bool from_file) {
+    HairOptions& o = hair_options_;
+    if (ImGui::TreeNode("Seating (hair files)")) {
+        if (!from_file) ImGui::TextDisabled("procedural hair grows on the head: these apply to a file");
+        const char* axes[] = {"y", "z"};
+        ImGui::Combo("up axis", &o.up_axis, axes, 2);
+        const char* placements[] = {"auto (roots on the head)", "none (as the file gives it)"};
+        ImGui::Combo("placement", &o.placement, placements, 2);
+        help_marker("auto fits the file's roots onto the head (one uniform scale and a move); none keeps its "
+                    "coordinates, times the scale");
+        ImGui::DragFloat3("rotation (deg)", o.rotation_deg, 1.0f, -360.0f, 360.0f, "%.0f");
+        help_marker("XYZ Euler angles about the origin, x first, after the up axis");
+        ImGui::DragFloat3("offset", o.offset, 0.05f, -1000.0f, 1000.0f, "%.2f");
+        ImGui::DragFloat("scale", &o.scale, 0.01f, 0.001f, 1000.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        help_marker("with auto placement a factor on the fit about the head's centre; with none a change of units");
+        ImGui::DragFloat("thickness", &o.thickness, 0.001f, 0.0f, 2.0f, "%.3f");
+        help_marker("every fibre's diameter in world units; 0 keeps the file's (scaled with it)");
+        ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("Children")) {
+        ImGui::SliderInt("children a guide", &o.children, 0, 64);
+        ImGui::SliderFloat("spread radius", &o.child_radius, 0.01f, 5.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        help_marker("world units: children's roots lie in this disc around their guide's");
+        ImGui::SliderFloat("jitter", &o.jitter, 0.0f, 2.0f, "%.2f");
+        help_marker("world units: a child drifts from its offset by up to this at the tip");
+        ImGui::SliderFloat("clump", &o.clump, 0.0f, 1.0f, "%.2f");
+        help_marker("1: children meet their guide at the tip");
+        ImGui::SliderFloat("length variation", &o.length_variation, 0.0f, 0.9f, "%.2f");
+        ImGui::InputInt("seed##children", &o.child_seed);
+        ImGui::TreePop();
+    }
 }
 
 void Panel::paint_section() {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "editor.h"
+#include "hair_options.h"
 #include "melanin.h"
 
 namespace hairshade {
@@ -28,6 +29,7 @@ private:
     void rendering_section();
     void lights_section(std::vector<PanelCommand>& commands);
     void hair_section(std::vector<PanelCommand>& commands);
+    void hair_options_controls(bool from_file);
     void paint_section();
     void files_section(std::vector<PanelCommand>& commands, const ProgressFn& progress);
     void messages_section();
@@ -42,6 +44,7 @@ private:
     std::string env_path_, hair_path_, preset_path_ = "preset.json", screenshot_path_ = "screenshot.png";
     int screenshot_size_[2] = {1280, 960};
     int style_ = 0, strands_ = 2000, segments_ = 27;
+    HairOptions hair_options_; // seating (files) and children, applied on Load, Generate or Apply
     Melanin brush_melanin_{3.0, 0.0};
 };
 
