@@ -34,3 +34,7 @@ target_link_libraries(hairshade_transmittance_bench PRIVATE hairshade_engine CLI
 add_executable(hairshade_conv_table_study conv_table_study.cpp)
 target_link_libraries(hairshade_conv_table_study PRIVATE hairshade_engine)
 
+
+# hairshade_children_bench: build time and memory of child strands (hair.children.*) per child.
+add_executable(hairshade_children_bench children_bench.cpp)
+target_link_libraries(hairshade_children_bench PRIVATE hairshade_engine)
