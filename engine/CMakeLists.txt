@@ -47,6 +47,7 @@ add_library(hairshade_assets STATIC
   hair/head_density.cpp
   hair/seating.cpp
   hair/children.cpp
+  hair/variation.cpp
 )
 target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO tinyobjloader::tinyobjloader)
 

@@ -52,6 +52,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_seating.cpp
   unit/test_children.cpp
   unit/test_hair_options.cpp
+  unit/test_variation.cpp
   unit/test_band_planner.cpp
   unit/test_stability_sweep.cpp
   unit/test_stability_regions.cpp

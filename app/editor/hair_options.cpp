@@ -35,6 +35,10 @@ HairOptions hair_options_of(const nlohmann::json& hair) {
     o.clump = value_of(c, "clump", o.clump);
     o.length_variation = value_of(c, "length_variation", o.length_variation);
     o.child_seed = value_of(c, "seed", o.child_seed);
+    const nlohmann::json v = hair.value("variation", nlohmann::json::object());
+    o.variation_melanin = value_of(v, "melanin", o.variation_melanin);
+    o.variation_beta_R = value_of(v, "beta_R", o.variation_beta_R);
+    o.variation_seed = value_of(v, "seed", o.variation_seed);
     return o;
 }
 
@@ -66,6 +70,12 @@ nlohmann::json with_hair_options(nlohmann::json hair, const HairOptions& o) {
                             {"seed", o.child_seed}};
     } else {
         hair.erase("children");
+    }
+    if (o.variation_melanin > 0.0f || o.variation_beta_R > 0.0f) {
+        hair["variation"] = {
+            {"melanin", o.variation_melanin}, {"beta_R", o.variation_beta_R}, {"seed", o.variation_seed}};
+    } else {
+        hair.erase("variation");
     }
     return hair;
 }

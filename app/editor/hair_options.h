@@ -1,4 +1,4 @@
-// The hair panel's seating (hair.up_axis .. hair.thickness) and child-strand (hair.children.*) controls, to and from the scene's hair JSON.
+// The hair panel's seating (hair.up_axis .. hair.thickness), child-strand (hair.children.*) and variation controls, to and from the scene's hair JSON.
 #pragma once
 #include <cstdint>
 
@@ -18,13 +18,16 @@ struct HairOptions {
     int children = 0;
     float child_radius = 0.5f, jitter = 0.0f, clump = 0.0f, length_variation = 0.0f;
     int child_seed = 1;
+    // per-strand variation (hair.variation.*), for any hair
+    float variation_melanin = 0.0f, variation_beta_R = 0.0f;
+    int variation_seed = 1;
 };
 
 // The options a scene's hair JSON gives (defaults for keys it lacks or values of another type).
 HairOptions hair_options_of(const nlohmann::json& hair);
 
 // `hair` (a hair.file or hair.procedural object) with the options' keys: the seating keys only for a file
-// and only where they differ from the defaults, hair.children only with a count; keys the options do not
+// and only where they differ from the defaults, hair.children only with a count, hair.variation only with an amount; keys the options do not
 // hold (hair.radius, a file's hair.scale when unchanged) are kept.
 nlohmann::json with_hair_options(nlohmann::json hair, const HairOptions& o);
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "input_error.h"
 
@@ -365,6 +366,14 @@ void Panel::hair_options_controls(bool from_file) {
         ImGui::InputInt("seed##children", &o.child_seed);
         ImGui::TreePop();
     }
+    if (ImGui::TreeNode("Variation")) {
+        ImGui::SliderFloat("melanin +-", &o.variation_melanin, 0.0f, 0.9f, "%.2f");
+        help_marker("each strand's sigma_a times a seeded factor in [1 - amount, 1 + amount]");
+        ImGui::SliderFloat("beta_R +-", &o.variation_beta_R, 0.0f, 0.9f, "%.2f");
+        help_marker("each strand's highlight width times a seeded factor in [1 - amount, 1 + amount]");
+        ImGui::InputInt("seed##variation", &o.variation_seed);
+        ImGui::TreePop();
+    }
 }
 
 void Panel::paint_section() {
@@ -395,7 +404,10 @@ void Panel::paint_section() {
                        ImGuiSliderFlags_Logarithmic);
     ImGui::SliderFloat("strength", &b.strength, 0.0f, 1.0f, "%.2f");
     if (ImGui::Button("Clear paint")) {
-        edit([&](Appearance& a) { a.modifiers = unpainted_modifiers(editor_.scene().hair.strand_count()); });
+        // the hair's own modifiers (every scale 1, or hair.variation's factors)
+        edit([&](Appearance& a) {
+            a.modifiers = std::make_shared<const std::vector<glm::vec4>>(editor_.scene().hair.modifiers);
+        });
         editor_.commit_edit();
     }
 }

@@ -13,6 +13,7 @@
 #include "hair/children.h"
 #include "hair/head.h"
 #include "hair/seating.h"
+#include "hair/variation.h"
 #include "input_error.h"
 #include "scene/params_json.h"
 #include "scene/settings_json.h"
@@ -26,8 +27,9 @@ using json = nlohmann::json;
 
 const std::set<std::string> kTopKeys = {"description", "hair",    "lights",  "params", "camera",
                                         "render",      "shading", "shadows", "head"};
-const std::set<std::string> kHairKeys = {"procedural", "file",   "radius",    "scale",     "up_axis",
-                                         "rotation",   "offset", "placement", "thickness", "children"};
+const std::set<std::string> kHairKeys = {"procedural", "file",      "radius",    "scale",    "up_axis",  "rotation",
+                                         "offset",     "placement", "thickness", "children", "variation"};
+const std::set<std::string> kVariationKeys = {"melanin", "beta_R", "seed"};
 const std::set<std::string> kChildrenKeys = {"count", "radius", "jitter", "clump", "length_variation", "seed"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
@@ -57,6 +59,7 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "hair") return &kHairKeys;
     if (path == "hair.procedural") return &kProceduralKeys;
     if (path == "hair.children") return &kChildrenKeys;
+    if (path == "hair.variation") return &kVariationKeys;
     if (path == "lights") return &kLightKeys;
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
@@ -136,12 +139,24 @@ ChildStrands children_of(const json& j) {
     return c;
 }
 
+// hair.variation.*: none unless an amount > 0.
+StrandVariation variation_of(const json& j) {
+    check_keys(j, kVariationKeys, "hair.variation");
+    StrandVariation v;
+    v.melanin = number(j, "melanin", v.melanin, "hair.variation");
+    v.beta_R = number(j, "beta_R", v.beta_R, "hair.variation");
+    v.seed = number<uint32_t>(j, "seed", v.seed, "hair.variation");
+    check_variation(v);
+    return v;
+}
+
 // hair.file (seated by hair.up_axis .. hair.thickness, or hair.radius) or hair.procedural, then
-// hair.children; returns the procedural styles' scalp
+// hair.children and hair.variation; returns the procedural styles' scalp
 std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir,
                                     const std::optional<HeadMesh>& head_file) {
     check_keys(j, kHairKeys, "hair");
     ChildStrands children = children_of(j.value("children", json::object()));
+    StrandVariation variation = variation_of(j.value("variation", json::object()));
     std::optional<Ellipsoid> scalp;
     if (j.contains("file")) {
         if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
@@ -192,6 +207,7 @@ std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& 
         s.hair_description +=
             " with " + std::to_string(children.count) + " children a guide (" + std::to_string(guides) + " guides)";
     }
+    apply_variation(s.hair, variation); // after the children: each strand its own factors
     return scalp;
 }
 

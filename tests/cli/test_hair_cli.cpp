@@ -192,5 +192,29 @@ TEST(HairCli, AGuidesFileRendersWithChildren) {
     EXPECT_GT(after, before + before / 2) << before << " -> " << after;
 }
 
+// hair.variation: per-strand melanin and beta_R factors reach the image through the strands' modifiers.
+TEST(HairCli, PerStrandVariationChangesTheImage) {
+    const fs::path dir = fresh_dir("variation");
+    const std::string hair = "render --hair procedural:head --set hair.procedural.strands=1500 "
+                             "--set hair.procedural.segments=8" +
+                             kNoBackground + " " + kSmall;
+    CliRun plain = run_hairshade(hair + " --out " + (dir / "plain.exr").string(), dir);
+    ASSERT_EQ(plain.code, 0) << plain.err;
+    CliRun varied = run_hairshade(hair + " --set hair.variation.melanin=0.8 --set hair.variation.beta_R=0.5 --out " +
+                                      (dir / "varied.exr").string(),
+                                  dir);
+    ASSERT_EQ(varied.code, 0) << varied.err;
+    CliRun again = run_hairshade(hair + " --set hair.variation.melanin=0.8 --set hair.variation.beta_R=0.5 --out " +
+                                     (dir / "again.exr").string(),
+                                 dir);
+    ASSERT_EQ(again.code, 0) << again.err;
+    Image a = read_image((dir / "plain.exr").string()), b = read_image((dir / "varied.exr").string());
+    EXPECT_GT(relative_difference(a, b).l1, 0.02);
+    EXPECT_EQ(relative_difference(b, read_image((dir / "again.exr").string())).l1, 0.0) << "deterministic";
+    CliRun bad = run_hairshade(hair + " --set hair.variation.melanin=2 --out " + (dir / "bad.exr").string(), dir);
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("hair.variation.melanin"), std::string::npos) << bad.err;
+}
+
 } // namespace
 } // namespace hairshade

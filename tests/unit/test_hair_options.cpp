@@ -22,6 +22,8 @@ TEST(HairOptions, RoundTripThroughTheHairJson) {
     o.children = 4;
     o.clump = 0.5f;
     o.child_seed = 7;
+    o.variation_beta_R = 0.3f;
+    o.variation_seed = 4;
     nlohmann::json j = with_hair_options({{"file", "x.hair"}, {"radius", 0.1}}, o);
     EXPECT_EQ(j["up_axis"], "z");
     EXPECT_EQ(j["placement"], "none");
@@ -36,6 +38,9 @@ TEST(HairOptions, RoundTripThroughTheHairJson) {
     EXPECT_FLOAT_EQ(back.thickness, 0.04f);
     EXPECT_FLOAT_EQ(back.clump, 0.5f);
     EXPECT_EQ(back.child_seed, 7);
+    EXPECT_FLOAT_EQ(back.variation_beta_R, 0.3f);
+    EXPECT_FLOAT_EQ(back.variation_melanin, 0.0f);
+    EXPECT_EQ(back.variation_seed, 4);
     // defaults write nothing; procedural hair gets the children only
     nlohmann::json plain = with_hair_options({{"file", "x.hair"}, {"children", {{"count", 2}}}}, HairOptions{});
     EXPECT_EQ(plain, nlohmann::json({{"file", "x.hair"}}));
@@ -44,6 +49,7 @@ TEST(HairOptions, RoundTripThroughTheHairJson) {
     EXPECT_TRUE(procedural.contains("children"));
     Scene s = build_scene({{"hair", procedural}, {"lights", {{"preset", "studio"}, {"count", 1}}}}, "");
     EXPECT_EQ(s.hair.strand_count(), 30u * 5u);
+    EXPECT_NE(s.hair.modifiers[0].w, s.hair.modifiers[1].w) << "the variation applied";
 }
 
 TEST(HairOptions, TheSeatingTheyWriteIsTheScenes) {
