@@ -88,6 +88,20 @@ TEST(Seating, NonePlacementWarnsOfUnitsAndScaleFixesIt) {
     EXPECT_FALSE(warned(fixed, "hair.scale"));
 }
 
+TEST(Seating, AutoSeatsOnAHeadFilesBox) {
+    // tests/data/head_lowpoly.obj spans (-1, -1.2, -1) .. (1, 1.2, 1): the roots go onto that box's ellipsoid
+    const std::string obj = std::string(HAIRSHADE_SOURCE_DIR) + "/tests/data/head_lowpoly.obj";
+    Scene s = build(R"({"file": "straight_zup.hair", "up_axis": "z"})", R"({"file": ")" + obj + R"("})");
+    float worst = 0.0f;
+    for (size_t k = 0; k < s.hair.strand_count(); ++k) {
+        glm::vec3 q = s.hair.points[s.hair.strand_start[k]] / glm::vec3(1.0f, 1.2f, 1.0f);
+        worst = std::max(worst, std::abs(glm::length(q) - 1.0f));
+    }
+    EXPECT_LT(worst, 0.12f) << "one uniform scale onto a 1 x 1.2 x 1 ellipsoid: within its aspect";
+    EXPECT_NEAR(s.hair.radius[0], 0.05f * std::cbrt(1.2f) / 9.0f, 1e-3f);
+    EXPECT_LT(bounds_of(s.hair).radius(), 5.0f);
+}
+
 TEST(Seating, ThickFibresWarnAndThicknessOverrides) {
     Scene thick = build(R"({"file": "straight_zup.hair", "up_axis": "z", "scale": 10})");
     EXPECT_NEAR(thick.hair.radius[0], 0.5f, 1e-2f)
