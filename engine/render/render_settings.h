@@ -64,7 +64,7 @@ struct RenderSettings {
     // table; the scene's shading.multiple_scattering
     bool multiple_scattering = false;
     // Xu's variant (engine/approx/xu.h): methods xu and table (its xu-shaded strands); the scene's xu.variant
-    XuVariant xu_variant = XuVariant::Seed;
+    XuVariant xu_variant = XuVariant::Improved;
     RenderView view = RenderView::Shaded;
     bool time_passes = false; // wait for the GPU after each pass and time it on the CPU clock (benchmarks)
 };

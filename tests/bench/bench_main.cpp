@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "approx/xu.h"
+#include "approx/xu_fit_tables.h"
 #include "approx/xu_tables.h"
 #include "reference/convolution.h"
 #include "scattering/marschner.h"
@@ -51,6 +52,28 @@ void BM_XuConvolution(benchmark::State& state) {
     state.SetItemsProcessed(int64_t(state.iterations()));
 }
 BENCHMARK(BM_XuConvolution)->Arg(2)->Arg(3)->Arg(4)->Arg(6)->Arg(8);
+
+// The same (pixel, light) by xu's improved variant (glsl/hs_xu_improved.glsl), which has no m.
+void BM_XuImprovedConvolution(benchmark::State& state) {
+    FiberParams params;
+    std::vector<Geometry> g = geometries(1024);
+    xu_tables();
+    for (const Geometry& x : g) convolve_xu_improved(params, x.wo, x.xi, 0.4); // the fit tables' nodes
+    size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(convolve_xu_improved(params, g[i].wo, g[i].xi, 0.4));
+        i = (i + 1) % g.size();
+    }
+    state.SetItemsProcessed(int64_t(state.iterations()));
+}
+BENCHMARK(BM_XuImprovedConvolution);
+
+// The per-edit fit tables (both variants' nodes; what an edit of eta, sigma_a, w_c ... rebuilds).
+void BM_XuFitTablesBuild(benchmark::State& state) {
+    FiberParams params;
+    for (auto _ : state) benchmark::DoNotOptimize(build_xu_fit_tables(params));
+}
+BENCHMARK(BM_XuFitTablesBuild)->Unit(benchmark::kMillisecond);
 
 // One (pixel, light) of the brute-force reference at its default tolerance.
 void BM_ReferenceConvolution(benchmark::State& state) {

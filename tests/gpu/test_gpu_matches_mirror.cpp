@@ -92,6 +92,7 @@ protected:
         renderer_->set_hair(sheet_.hair);
         settings_.width = settings_.height = kSize;
         settings_.background = false;
+        settings_.xu_variant = XuVariant::Seed; // the seed variant's m-interval path; the improved one has its test
     }
     SampleGeometry geometry(int k) const {
         SampleGeometry g;
