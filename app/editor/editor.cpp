@@ -196,7 +196,8 @@ void Editor::set(const std::string& assignment) {
         a.params = params_from_json(j["params"]);
         edit_appearance(a);
         commit_edit();
-    } else if (section == "render" || section == "camera" || section == "shadows") {
+    } else if (section == "render" || section == "camera" || section == "shadows" || section == "shading" ||
+               section == "xu") {
         apply_view_part(build_view_part(j, base_dir_), section == "camera");
         commit_edit();
     } else if (section == "hair") {

@@ -257,7 +257,18 @@ void Panel::rendering_section() {
     changed |= int_slider("MSAA samples", s, "samples");
     changed |= int_slider("shades a pixel", s, "max_shades");
     help_marker("distinct strands shaded a pixel (render.max_shades): 1 is about 3x faster on llvmpipe");
+    int variant = s.xu_variant == XuVariant::Improved ? 0 : 1;
+    const char* variants[] = {"improved", "seed"};
+    if (ImGui::Combo("xu variant", &variant, variants, 2)) {
+        s.xu_variant = variant == 0 ? XuVariant::Improved : XuVariant::Seed;
+        changed = true;
+    }
+    help_marker("xu.variant: improved (least-squares R, TT with compact support, Gauss-Hermite about the exact "
+                "product's peak: 0.7% median error against the reference) or seed (Xu et al. 2011 as the seed writes "
+                "it: 5.2%); scripts/reports/xu_accuracy.md");
+    ImGui::BeginDisabled(s.xu_variant == XuVariant::Improved);
     changed |= int_slider("quadrature m", s, "quadrature_intervals");
+    ImGui::EndDisabled();
     changed |= ImGui::Checkbox("background", &s.background);
     changed |= float_slider("ribbon width", s.width_scale, render_settings_spec(), "width_scale", "%.2f");
     changed |= int_slider("reference directions", s, "reference_directions");

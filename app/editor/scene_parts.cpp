@@ -18,7 +18,7 @@ nlohmann::json only_parts(const nlohmann::json& scene, std::initializer_list<con
 }
 
 Scene build_view_part(const nlohmann::json& scene, const std::string& base_dir) {
-    nlohmann::json j = only_parts(scene, {"camera", "render", "shadows"});
+    nlohmann::json j = only_parts(scene, {"camera", "render", "shadows", "shading", "xu"});
     j["hair"] = kStandInHair;
     j["lights"] = kStandInLights;
     return build_scene(j, base_dir);

@@ -9,7 +9,7 @@
 
 namespace hairshade {
 
-// camera, render and shadows (the camera framed on the stand-in hair: reframe on the real one).
+// camera, render, shadows, shading and xu (the camera framed on the stand-in hair: reframe on the real one).
 Scene build_view_part(const nlohmann::json& scene, const std::string& base_dir);
 // hair: generated or read (InputError for a bad file or spec).
 Scene build_hair_part(const nlohmann::json& scene, const std::string& base_dir);

@@ -138,6 +138,29 @@ TEST(Editor, EditsChangeTheHairUndoRestoresItExactly) {
     EXPECT_TRUE(identical(base, tt_again)) << "TT back on is not the image with TT";
 }
 
+// xu.variant switches the shading (the seed's image differs from the improved one's) and comes back bit for bit;
+// a render.* edit keeps the xu and shading keys (the editor rebuilt its render settings from render alone).
+TEST(Editor, XuVariantSwitchesAndARenderEditKeepsIt) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("variant");
+    CliRun r = run_script(dir, R"([
+      {"panel": false},
+      {"screenshot": "improved.png"},
+      {"set": "xu.variant=seed"},
+      {"screenshot": "seed.png"},
+      {"set": "render.max_shades=1"},
+      {"screenshot": "seed_again.png"},
+      {"set": "xu.variant=improved"},
+      {"screenshot": "improved_again.png"}
+    ])");
+    ASSERT_EQ(r.code, 0) << r.err;
+    Image improved = load(dir / "improved.png"), seed = load(dir / "seed.png");
+    Image seed_again = load(dir / "seed_again.png"), improved_again = load(dir / "improved_again.png");
+    EXPECT_GT(differing(improved, seed), size_t(50));
+    EXPECT_TRUE(identical(seed, seed_again)) << "the render edit reset xu.variant";
+    EXPECT_TRUE(identical(improved, improved_again));
+}
+
 TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
     const fs::path dir = fresh_dir("paint");
