@@ -19,7 +19,7 @@ from matplotlib.colors import LogNorm  # noqa: E402
 REPO = Path(__file__).resolve().parent.parent
 ANALYSIS = Path(__file__).resolve().parent / "stability_analysis.md"  # hand-written, included verbatim
 LOBES = ("R", "TT", "TRT", "total")
-METHODS = ("xu", "table")
+METHODS = ("xu", "improved", "table")  # xu: the seed variant (eval's default); improved: xu.variant improved
 # issue 2's floor (scripts/reports/xu_accuracy.md): 1e-3 x the median reference total (luminance) of its 1500
 # samples over Marschner's Table 1 ranges; kept fixed so that the errors here read the same way as there.
 FLOOR = 5.849e-06
@@ -149,7 +149,9 @@ def make_maps(coarse):
 
 def query(theta_o, theta_j, dphi, lam, method):
     q = {"op": "convolve", "wo": direction(theta_o, 0.0), "xi": direction(theta_j, dphi), "lambda": float(lam),
-         "method": method}
+         "method": "xu" if method == "improved" else method}
+    if method == "improved":
+        q["variant"] = "improved"
     if method == "reference":
         q["tolerance"] = REFERENCE_TOLERANCE
     return q
@@ -159,11 +161,11 @@ def evaluate_maps(binary, maps, threads):
     """One hairshade eval per distinct parameter set (so one table build each), all maps' cells batched."""
     groups = OrderedDict()  # params json -> list of (map, j, i, method, query)
     for m in maps:
-        for method in ("xu", "table", "reference"):
+        for method in ("xu", "improved", "table", "reference"):
             m.values[method] = np.full((len(m.ys), len(m.xs), 4), np.nan)
         for j, i, (params, to, tj, dphi, lam) in m.cells():
             key = json.dumps(params, sort_keys=True)
-            for method in ("xu", "reference") + (("table",) if m.table else ()):
+            for method in ("xu", "improved", "reference") + (("table",) if m.table else ()):
                 groups.setdefault(key, []).append((m, j, i, method, query(to, tj, dphi, lam, method)))
     start = time.time()
     for g, (key, items) in enumerate(groups.items()):
@@ -197,8 +199,10 @@ def sweep_queries(rng, n, method):
     po, pj = rng.uniform(-180.0, 180.0, n), rng.uniform(-180.0, 180.0, n)
     pick = rng.random(n) < 0.2  # some lights exactly in the viewer's plane: dphi = 0 or 180 degrees
     pj[pick] = po[pick] + rng.choice((0.0, 180.0), pick.sum())
+    extra = {"variant": "improved"} if method == "improved" else {}
     return [{"op": "convolve", "wo": direction(to[k], po[k]), "xi": direction(tj[k], pj[k]),
-             "lambda": float(f"{lam[k]:.6g}"), "method": method} for k in range(n)]
+             "lambda": float(f"{lam[k]:.6g}"), "method": "xu" if method == "improved" else method, **extra}
+            for k in range(n)]
 
 
 def nan_sweep(binary, total, threads):
@@ -206,7 +210,7 @@ def nan_sweep(binary, total, threads):
     rng = np.random.default_rng(14)
     out = {}
     for method in METHODS:
-        plist = [p for p in SWEEP_PARAMS if method == "xu" or p["eccentricity"] == 1.0]
+        plist = [p for p in SWEEP_PARAMS if method != "table" or p["eccentricity"] == 1.0]
         per = total // len(plist)
         bad, count, negative, start = 0, 0, 0, time.time()
         for p in plist:
@@ -368,7 +372,7 @@ def plot_map(ax, m, method, fig):
 
 
 def write_figure(maps, path):
-    panels = [(m, method) for m in maps for method in METHODS if method == "xu" or m.table]
+    panels = [(m, method) for m in maps for method in METHODS if method != "table" or m.table]
     cols = 4
     rows = (len(panels) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.4 * rows))
@@ -399,7 +403,7 @@ def read_raw(maps, path):
     """Fills the maps' values from an earlier run's stability.json; returns its (sweep, info)."""
     raw = json.loads(path.read_text())
     for m in maps:
-        for method in ("xu", "table", "reference"):
+        for method in [k for k in ("xu", "improved", "table", "reference") if k in raw[m.key]]:
             v = np.array(raw[m.key][method], float)
             m.values[method] = np.where(v == -1, np.nan, v)
     return raw["_run"]["sweep"], raw["_run"]["info"]

@@ -93,6 +93,26 @@ TEST(StabilitySweep, XuFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtrem
     EXPECT_EQ(negative, 0);
 }
 
+// The same sweep for xu's improved variant (glsl/hs_xu_improved.glsl, the renderer's default).
+TEST(StabilitySweep, XuImprovedFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtreme) {
+    std::vector<SweepParams> params = extreme_params(false);
+    const int per_set = 10000 / int(params.size()) + 1;
+    int count = 0, bad = 0, negative = 0;
+    for (size_t k = 0; k < params.size(); ++k)
+        for (const Geometry& g : sweep_geometries(per_set, 100 + unsigned(k))) {
+            Lobes l = convolve_xu_improved(params[k].p, g.wo, g.xi, g.lambda);
+            ++count;
+            if (!finite_lobes(l)) {
+                if (++bad <= 5)
+                    ADD_FAILURE() << "xu improved non-finite at " << params[k].name << " lambda " << g.lambda;
+            }
+            negative += !non_negative(l);
+        }
+    EXPECT_GE(count, 10000);
+    EXPECT_EQ(bad, 0);
+    EXPECT_EQ(negative, 0);
+}
+
 // The table at the shader's size for the default parameters, and small tables (same lookup code, same
 // xu source) for the 12 circular extreme parameter sets, which the shader-size build (seconds each)
 // would make too slow for the suite.
