@@ -25,7 +25,8 @@ vec3 hs_xu_azimuthal_R_improved(HsFiber f, HsAzimuthalSample a) {
     vec2 uv = hs_ck_coord(a.kappa, a.phi);
     vec4 light_a = hs_table_C4(0, uv); // means of x^1 .. x^4 under the light
     vec4 light_b = hs_table_C4(1, uv); // x^5, x^6
-    float sum = dot(c_a, light_a) + c_b.x * light_b.x + c_b.y * light_b.y;
+    // the quintic can dip a little below zero where F is near zero and steep (extreme eta and theta_d)
+    float sum = max(dot(c_a, light_a) + c_b.x * light_b.x + c_b.y * light_b.y, 0.0f);
     return vec3(0.25f * sum * hs_gc_integral(a.kappa));
 }
 
