@@ -15,6 +15,7 @@ option(HAIRSHADE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HAIRSHADE_BUILD_TOOLS "Build the data-making tools (tools/)" ON)
 option(HAIRSHADE_WERROR "Treat compiler warnings as errors (the ci preset, which CI builds with)" OFF)
 option(HAIRSHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset)" OFF)
+option(HAIRSHADE_FUZZ "Build the libFuzzer targets of tests/fuzz with clang, ASan and UBSan (the fuzz preset)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -52,6 +53,13 @@ if(HAIRSHADE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(HAIRSHADE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HAIRSHADE_FUZZ needs clang with libFuzzer (the fuzz preset uses clang++-14; Debian: "
+                        "clang-14 libfuzzer-14-dev, scripts/install_deps.sh with HAIRSHADE_FUZZ_DEPS=1)")
+  endif()
+  add_link_options(-fsanitize=address,undefined) # the instrumented targets: tests/fuzz/CMakeLists.txt
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(app)
@@ -59,7 +67,9 @@ if(HAIRSHADE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 
-if(HAIRSHADE_BUILD_TESTS)
+if(HAIRSHADE_FUZZ)
+  add_subdirectory(tests/fuzz) # only the fuzz targets: `ninja -C build-fuzz fuzz_targets` (scripts/fuzz.sh)
+elseif(HAIRSHADE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

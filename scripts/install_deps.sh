@@ -19,6 +19,10 @@ fi
 if [[ "${HAIRSHADE_LINT_DEPS:-0}" == 1 ]]; then
   packages+=(clang-format clang-tidy)
 fi
+# scripts/fuzz.sh (not the tests; the suite replays the fuzz corpora without it) builds with clang's libFuzzer.
+if [[ "${HAIRSHADE_FUZZ_DEPS:-0}" == 1 ]]; then
+  packages+=(clang-14 libfuzzer-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -11,6 +11,9 @@ target_compile_definitions(hairshade_test_support PRIVATE
   HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
+# Each test's time limit: 300 s, longer in a sanitized build (the asan preset sets 1500).
+set(HAIRSHADE_TEST_TIMEOUT 300 CACHE STRING "Time limit of each test, seconds")
+
 function(hairshade_test_binary name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hairshade_engine hairshade_test_support GTest::gtest GTest::gtest_main)
@@ -19,7 +22,7 @@ function(hairshade_test_binary name label)
     HAIRSHADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HAIRSHADE_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(${name} hairshade)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${label})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${HAIRSHADE_TEST_TIMEOUT} LABELS ${label})
 endfunction()
 
 hairshade_test_binary(hairshade_unit_tests unit
@@ -52,6 +55,8 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_band_planner.cpp
   unit/test_stability_sweep.cpp
   unit/test_stability_regions.cpp
+  unit/test_extremes_sweep.cpp
+  unit/test_fuzz_findings.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
 )
 target_include_directories(hairshade_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
@@ -85,6 +90,9 @@ hairshade_test_binary(hairshade_cli_tests cli
 hairshade_test_binary(hairshade_editor_tests editor
   cli/test_editor.cpp
 )
+
+# the fuzz targets (tests/fuzz), each replaying its committed corpus
+add_subdirectory(fuzz)
 
 if(HAIRSHADE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -276,7 +276,13 @@ void build_shadows(Scene& s, const json& j) {
 json parse_value(const std::string& v) {
     try {
         return json::parse(v);
-    } catch (const json::parse_error&) {}
+    } catch (const json::exception&) {} // not JSON, or a number beyond a double: read as below
+    // JSON text must be UTF-8 (messages show values as JSON; the fuzzer found one that was not, issue 18)
+    try {
+        (void)json(v).dump();
+    } catch (const json::type_error&) {
+        throw InputError("'" + v + "' is not valid UTF-8 text");
+    }
     if (std::count(v.begin(), v.end(), ',') == 2) {
         json arr = json::array();
         std::stringstream ss(v);
@@ -299,7 +305,7 @@ json read_json_file(const std::string& path, const char* what) {
     if (!in) throw InputError("cannot open " + std::string(what) + " " + path);
     try {
         return json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse errors, and numbers beyond a double (found by fuzzing, issue 18)
         throw InputError(std::string(what) + " " + path + " is not valid JSON: " + e.what());
     }
 }

@@ -34,3 +34,9 @@ target_link_libraries(hairshade_transmittance_bench PRIVATE hairshade_engine CLI
 add_executable(hairshade_conv_table_study conv_table_study.cpp)
 target_link_libraries(hairshade_conv_table_study PRIVATE hairshade_engine)
 
+
+# hairshade_extremes_sweep: S, xu and table over 10^6 samples and the reference over 10^4, every parameter over its
+# range and edges (issue 18; README, "Reliability"); the suite's 10^4 version is tests/unit/test_extremes_sweep.cpp.
+add_executable(hairshade_extremes_sweep extremes_sweep.cpp)
+target_link_libraries(hairshade_extremes_sweep PRIVATE hairshade_engine)
+target_include_directories(hairshade_extremes_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)

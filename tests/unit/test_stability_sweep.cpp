@@ -6,12 +6,17 @@
 #include <random>
 #include <vector>
 
+#include "extremes_sampler.h"
 #include "stability_test_util.h"
 
 namespace hairshade {
 namespace {
 
 using test::deg;
+using test::finite_lobes;
+using test::Geometry;
+using test::non_negative;
+using test::sweep_geometries;
 
 struct SweepParams {
     FiberParams p;
@@ -36,43 +41,6 @@ std::vector<SweepParams> extreme_params(bool circular_only) {
                     out.push_back(s);
                 }
     return out;
-}
-
-struct Geometry {
-    glm::dvec3 wo, xi;
-    double lambda;
-};
-
-// n geometries: the first ones run through every combination of the extremes (theta_o, theta_xi at
-// +-90 and just inside, lambda 0.01 and 2, dphi 0 and 180), the rest are random with half their
-// angles and bandwidths at the extremes.
-std::vector<Geometry> sweep_geometries(int n, unsigned seed) {
-    const double theta_ext[] = {-90.0, -89.99, 89.99, 90.0};
-    const double lambda_ext[] = {0.01, 2.0};
-    std::vector<Geometry> out;
-    for (double to : theta_ext)
-        for (double tj : theta_ext)
-            for (double lambda : lambda_ext)
-                for (double dphi : {0.0, 180.0})
-                    out.push_back({fiber_direction(deg(to), 0.3), fiber_direction(deg(tj), 0.3 + deg(dphi)), lambda});
-    std::mt19937 rng(seed);
-    auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-    auto theta = [&] { return u(0, 1) < 0.5 ? theta_ext[int(u(0, 4)) % 4] : u(-90, 90); };
-    while (int(out.size()) < n) {
-        double to = theta(), tj = theta();
-        double lambda = u(0, 1) < 0.5 ? lambda_ext[int(u(0, 2)) % 2] : std::exp(u(std::log(0.01), std::log(2.0)));
-        double po = u(-180, 180), pj = u(0, 1) < 0.2 ? po + (u(0, 1) < 0.5 ? 0.0 : 180.0) : u(-180, 180);
-        out.push_back({fiber_direction(deg(to), deg(po)), fiber_direction(deg(tj), deg(pj)), lambda});
-    }
-    return out;
-}
-
-bool finite_lobes(const Lobes& l) { return test::finite(l.R) && test::finite(l.TT) && test::finite(l.TRT); }
-bool non_negative(const Lobes& l) {
-    for (int p = 0; p < 3; ++p)
-        for (int c = 0; c < 3; ++c)
-            if (l.lobe(p)[c] < 0.0) return false;
-    return true;
 }
 
 TEST(StabilitySweep, XuFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtreme) {
