@@ -25,6 +25,15 @@ bool make_fast(json& request) {
 
 } // namespace
 
+// Builds xu's tables (once a process, seconds under the sanitizers) before the first input, so that their
+// cost is not taken for a slow input.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    std::istringstream in(R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5}]})");
+    std::ostringstream out, err;
+    hairshade::run_eval(in, out, err, hairshade::EvalFormat::Json, 1);
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace hairshade;
     std::string text = fuzz::input_as_text(data, size);

@@ -8,6 +8,8 @@
 #include <random>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "approx/convolution_table.h"
 #include "approx/xu.h"
 #include "extremes_sampler.h"
