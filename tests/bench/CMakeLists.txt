@@ -38,3 +38,9 @@ target_link_libraries(hairshade_conv_table_study PRIVATE hairshade_engine)
 # hairshade_children_bench: build time and memory of child strands (hair.children.*) per child.
 add_executable(hairshade_children_bench children_bench.cpp)
 target_link_libraries(hairshade_children_bench PRIVATE hairshade_engine)
+
+# hairshade_extremes_sweep: S, xu and table over 10^6 samples and the reference over 10^4, every parameter over its
+# range and edges (issue 18; README, "Reliability"); the suite's 10^4 version is tests/unit/test_extremes_sweep.cpp.
+add_executable(hairshade_extremes_sweep extremes_sweep.cpp)
+target_link_libraries(hairshade_extremes_sweep PRIVATE hairshade_engine)
+target_include_directories(hairshade_extremes_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
