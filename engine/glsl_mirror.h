@@ -79,61 +79,47 @@ vec2 hs_xu_fit_split(HsFiber f, int layer) {
     return hs_fit_trt_split(n > 1 ? hs_eta_star(f.eta, f.eccentricity, hs_fit_cos2_at(layer, n)) : f.eta);
 }
 
-vec2 hs_table_xu_TT(HsFiber f, vec2 uv) {
+// GL_LINEAR over a table of nx x sigma nodes whose values node(x, y) computes (the memoised node functions).
+template <class V, class Node>
+V hs_mirror_bilinear(vec2 uv, int nx, Node node) {
     int x0, x1, y0, y1;
     float wx, wy;
-    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
+    hs_linear_taps(uv.x, nx, x0, x1, wx);
     hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
-    XuFitKey k = hs_xu_fit_key(f);
-    vec2 a = mix(xu_fit_node_TT(k, x0, y0), xu_fit_node_TT(k, x1, y0), wx);
-    vec2 b = mix(xu_fit_node_TT(k, x0, y1), xu_fit_node_TT(k, x1, y1), wx);
+    V a = mix(node(x0, y0), node(x1, y0), wx);
+    V b = mix(node(x0, y1), node(x1, y1), wx);
     return mix(a, b, wy);
+}
+
+vec2 hs_table_xu_TT(HsFiber f, vec2 uv) {
+    XuFitKey k = hs_xu_fit_key(f);
+    return hs_mirror_bilinear<vec2>(uv, HS_FIT_THETA_SIZE, [&](int x, int y) { return xu_fit_node_TT(k, x, y); });
 }
 
 vec2 hs_table_xu_TT_improved(HsFiber f, vec2 uv) {
-    int x0, x1, y0, y1;
-    float wx, wy;
-    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
-    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
     XuFitKey k = hs_xu_fit_key(f);
-    vec2 a = mix(xu_fit_node_TT_improved(k, x0, y0), xu_fit_node_TT_improved(k, x1, y0), wx);
-    vec2 b = mix(xu_fit_node_TT_improved(k, x0, y1), xu_fit_node_TT_improved(k, x1, y1), wx);
-    return mix(a, b, wy);
+    return hs_mirror_bilinear<vec2>(uv, HS_FIT_THETA_SIZE,
+                                    [&](int x, int y) { return xu_fit_node_TT_improved(k, x, y); });
 }
 
 vec4 hs_table_xu_TRT(HsFiber f, vec2 uv, int layer) {
-    int x0, x1, y0, y1;
-    float wx, wy;
-    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
-    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
     XuFitKey k = hs_xu_fit_key(f);
     int n = int(hs_xu_fit_axes(f).cos2_size);
-    vec4 a = mix(xu_fit_node_TRT(k, x0, y0, layer, n), xu_fit_node_TRT(k, x1, y0, layer, n), wx);
-    vec4 b = mix(xu_fit_node_TRT(k, x0, y1, layer, n), xu_fit_node_TRT(k, x1, y1, layer, n), wx);
-    return mix(a, b, wy);
+    return hs_mirror_bilinear<vec4>(uv, HS_FIT_THETA_SIZE,
+                                    [&](int x, int y) { return xu_fit_node_TRT(k, x, y, layer, n); });
 }
 
 vec4 hs_table_xu_TRT_improved(HsFiber f, vec2 uv, int layer) {
-    int x0, x1, y0, y1;
-    float wx, wy;
-    hs_linear_taps(uv.x, HS_FIT_THETA_SIZE, x0, x1, wx);
-    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
     XuFitKey k = hs_xu_fit_key(f);
     int n = int(hs_xu_fit_axes(f).cos2_size);
-    vec4 a = mix(xu_fit_node_TRT_improved(k, x0, y0, layer, n), xu_fit_node_TRT_improved(k, x1, y0, layer, n), wx);
-    vec4 b = mix(xu_fit_node_TRT_improved(k, x0, y1, layer, n), xu_fit_node_TRT_improved(k, x1, y1, layer, n), wx);
-    return mix(a, b, wy);
+    return hs_mirror_bilinear<vec4>(uv, HS_FIT_THETA_SIZE,
+                                    [&](int x, int y) { return xu_fit_node_TRT_improved(k, x, y, layer, n); });
 }
 
 vec4 hs_table_ds(HsFiber f, vec2 uv, int layer) {
-    int x0, x1, y0, y1;
-    float wx, wy;
-    hs_linear_taps(uv.x, HS_DS_THETA_SIZE, x0, x1, wx);
-    hs_linear_taps(uv.y, kMirrorFitSigmaSize, y0, y1, wy);
     XuFitKey k = hs_xu_fit_key(f);
-    vec4 a = mix(dual_scattering_node(k, x0, y0, layer), dual_scattering_node(k, x1, y0, layer), wx);
-    vec4 b = mix(dual_scattering_node(k, x0, y1, layer), dual_scattering_node(k, x1, y1, layer), wx);
-    return mix(a, b, wy);
+    return hs_mirror_bilinear<vec4>(uv, HS_DS_THETA_SIZE,
+                                    [&](int x, int y) { return dual_scattering_node(k, x, y, layer); });
 }
 
 inline float radians_of(double degrees) { return float(degrees * 0.017453292519943295); }

@@ -212,6 +212,18 @@ struct NodeMemo {
     int cos2_size = 0;
     std::unordered_map<uint64_t, V> values;
 
+    // The node's value, computed (three sigma nodes at once, the first kept) on first use.
+    template <class Compute>
+    V get(const sl::XuFitKey& k, int n, uint64_t id, Compute compute) {
+        auto& v = for_key(k, n);
+        auto it = v.find(id);
+        if (it != v.end()) return it->second;
+        V three[3];
+        compute(three);
+        v.emplace(id, three[0]);
+        return three[0];
+    }
+
     std::unordered_map<uint64_t, V>& for_key(const sl::XuFitKey& k, int n) {
         if (!valid || !(key == k) || cos2_size != n) {
             values.clear();
@@ -231,46 +243,27 @@ namespace sl {
 
 glm::vec2 xu_fit_node_TT(const XuFitKey& key, int j, int i) {
     thread_local NodeMemo<glm::vec2> memo;
-    auto& values = memo.for_key(key, 1);
-    auto it = values.find(node_id(j, i, 0));
-    if (it != values.end()) return it->second;
-    glm::vec2 v[3];
-    tt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), v);
-    values.emplace(node_id(j, i, 0), v[0]);
-    return v[0];
+    return memo.get(key, 1, node_id(j, i, 0),
+                    [&](glm::vec2 v[3]) { tt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), v); });
 }
 
 glm::vec2 xu_fit_node_TT_improved(const XuFitKey& key, int j, int i) {
     thread_local NodeMemo<glm::vec2> memo;
-    auto& values = memo.for_key(key, 1);
-    auto it = values.find(node_id(j, i, 0));
-    if (it != values.end()) return it->second;
-    glm::vec2 v[3];
-    tt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), v);
-    values.emplace(node_id(j, i, 0), v[0]);
-    return v[0];
-}
-
-glm::vec4 xu_fit_node_TRT_improved(const XuFitKey& key, int j, int i, int l, int cos2_size) {
-    thread_local NodeMemo<glm::vec4> memo;
-    auto& values = memo.for_key(key, cos2_size);
-    auto it = values.find(node_id(j, i, l));
-    if (it != values.end()) return it->second;
-    glm::vec4 v[3];
-    trt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v);
-    values.emplace(node_id(j, i, l), v[0]);
-    return v[0];
+    return memo.get(key, 1, node_id(j, i, 0),
+                    [&](glm::vec2 v[3]) { tt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), v); });
 }
 
 glm::vec4 xu_fit_node_TRT(const XuFitKey& key, int j, int i, int l, int cos2_size) {
     thread_local NodeMemo<glm::vec4> memo;
-    auto& values = memo.for_key(key, cos2_size);
-    auto it = values.find(node_id(j, i, l));
-    if (it != values.end()) return it->second;
-    glm::vec4 v[3];
-    trt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v);
-    values.emplace(node_id(j, i, l), v[0]);
-    return v[0];
+    return memo.get(key, cos2_size, node_id(j, i, l),
+                    [&](glm::vec4 v[3]) { trt_nodes(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v); });
+}
+
+glm::vec4 xu_fit_node_TRT_improved(const XuFitKey& key, int j, int i, int l, int cos2_size) {
+    thread_local NodeMemo<glm::vec4> memo;
+    return memo.get(key, cos2_size, node_id(j, i, l), [&](glm::vec4 v[3]) {
+        trt_nodes_improved(key, j, glm::vec3(hs_fit_sigma_at(i)), l, cos2_size, v);
+    });
 }
 
 } // namespace sl
