@@ -92,6 +92,25 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
     }
 }
 
+// The improved variant's own failure (scripts/reports/stability.md): the viewer within about 0.1 degree of the
+// fibre axis, where theta_d reaches 90 degrees and hs_cos_td's clamp (cos theta_d >= 1e-3) bends the Laplace
+// exponent's slope, so that Newton leaves the product's peak. Measured (eval against the reference): at theta_o
+// 89 the two cells are +0.9% and +6.6%, at 89.9 -82% and +18%, at 90 -97% and +138% (the seed: -51%, -69% at 90).
+// Pinned so that a fix shows.
+TEST(XuImproved, ViewerExactlyOnTheFibreAxisFails) {
+    const Cell on_axis{FiberParams{}, 90, -90, 0, 0.1}, across{FiberParams{}, 90, -80, 90, 0.3};
+    const Cell near_axis{FiberParams{}, 89, -80, 90, 0.3};
+    double a = signed_error(improved_at(on_axis), reference_at(on_axis));
+    double b = signed_error(improved_at(across), reference_at(across));
+    double c = signed_error(improved_at(near_axis), reference_at(near_axis));
+    std::printf("[ xu improved ] on the fibre axis: %+.4f, %+.4f; one degree off: %+.4f\n", a, b, c);
+    EXPECT_GE(a, -1.0);
+    EXPECT_LE(a, -0.9);
+    EXPECT_GE(b, 1.2);
+    EXPECT_LE(b, 1.6);
+    EXPECT_LT(std::abs(c), 0.1);
+}
+
 // Over Marschner's Table 1 ranges (scripts/xu_accuracy_report.py's draws, fewer of them): the improved
 // variant's median and 95th percentile of the total error, pinned to what was measured here (96 samples: median
 // 0.79%, p95 10.1%; seed 6.9%, 27%; on the report's 1,500 samples 0.66% and 11.7%), and well below the seed's.
