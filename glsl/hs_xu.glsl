@@ -64,10 +64,14 @@ vec3 hs_xu_azimuthal_TT_tabulated(HsFiber f, HsAzimuthalSample a) {
     return hs_xu_tt_apply(hs_xu_tt_tabulated(f, a.theta_d), a.kappa, a.phi);
 }
 
+// The mean of cos 2 phi_h the TRT tables' layers are looked up at; circular fibres: eta* = eta whatever cos 2 phi_h,
+// and the table has one layer
+float hs_xu_trt_mean_cos2(HsFiber f, HsAzimuthalSample a) {
+    return f.eccentricity != 1.0f ? hs_xu_mean_cos2(a) : 0.0f;
+}
+
 vec3 hs_xu_azimuthal_TRT_tabulated(HsFiber f, HsAzimuthalSample a) {
-    // circular fibres: eta* = eta whatever cos 2 phi_h, and the table has one layer
-    float mean_cos2 = f.eccentricity != 1.0f ? hs_xu_mean_cos2(a) : 0.0f;
-    return hs_xu_trt_apply(hs_xu_trt_tabulated(f, a.theta_d, mean_cos2, false), f.w_c, a.kappa, a.phi);
+    return hs_xu_trt_apply(hs_xu_trt_tabulated(f, a.theta_d, hs_xu_trt_mean_cos2(f, a), false), f.w_c, a.kappa, a.phi);
 }
 
 // TT and TRT from the per-edit fit tables (clamped at |theta_d| = HS_K_THETA_MAX, 89 degrees, as the K

@@ -34,8 +34,7 @@ vec3 hs_xu_azimuthal_R_improved(HsFiber f, HsAzimuthalSample a) {
 float hs_vm_partial(float kappa, float x) {
     float ax = min(abs(x), HS_TWO_PI);
     float folded = ax <= HS_PI ? ax : HS_TWO_PI - ax;
-    float t = (2.0f / HS_PI) * atan(1.0f, sqrt(max(kappa, 0.0f)));
-    float v = hs_table_vm_partial(vec2(hs_node_coord(t, HS_CK_SIGMA_SIZE), hs_node_coord(folded / HS_PI, HS_CK_PHI_SIZE)));
+    float v = hs_table_vm_partial(hs_ck_coord(kappa, folded)); // the C_k grid's (kappa, |x|) coordinates
     v = ax <= HS_PI ? v : 1.0f - v;
     return x < 0.0f ? -v : v;
 }
@@ -105,8 +104,8 @@ vec3 hs_xu_trt_apply_improved(HsTrtFit t, float w_c, float kappa, float phi) {
 // (hs_xu_trt_improved_node; the seed's energy is an asymptotic estimate, +8% / -3% / -18% at eta' 1.55 / 1.75 /
 // 2.15)
 vec3 hs_xu_azimuthal_TRT_improved(HsFiber f, HsAzimuthalSample a) {
-    float mean_cos2 = f.eccentricity != 1.0f ? hs_xu_mean_cos2(a) : 0.0f;
-    return hs_xu_trt_apply_improved(hs_xu_trt_tabulated(f, a.theta_d, mean_cos2, true), f.w_c, a.kappa, a.phi);
+    return hs_xu_trt_apply_improved(hs_xu_trt_tabulated(f, a.theta_d, hs_xu_trt_mean_cos2(f, a), true), f.w_c, a.kappa,
+                                    a.phi);
 }
 
 vec3 hs_xu_azimuthal_improved(int p, HsFiber f, HsAzimuthalSample a) {

@@ -165,8 +165,9 @@ void r_fit_direct(double eta, double theta_d, double c[6]) {
 
 double vm_partial_direct(double kappa, double x) {
     if (std::isinf(kappa)) return x > 0.0 ? 0.5 : 0.0;
-    double total = 2.0 * kPi * double(sl::hs_bessel_i0e(float(kappa)));
-    if (kappa > 0.0) total = 2.0 * gauss32([&](double t) { return std::exp(kappa * (std::cos(t) - 1.0)); }, 0.0, kPi);
+    double total = kappa > 0.0
+                       ? 2.0 * gauss32([&](double t) { return std::exp(kappa * (std::cos(t) - 1.0)); }, 0.0, kPi)
+                       : 2.0 * kPi;
     // the kernel is negligible beyond 12 standard deviations
     double end = kappa > 0.0 ? std::min(x, 12.0 / std::sqrt(kappa)) : x;
     double part = 0.0;
