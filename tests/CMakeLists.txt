@@ -91,7 +91,14 @@ hairshade_test_binary(hairshade_cli_tests cli
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
   cli/test_pathtrace_cli.cpp
+  faults/test_killed_writes.cpp
 )
+
+# a process that rewrites one file for ever, for the tests that kill writers mid-write
+add_executable(hairshade_write_loop faults/write_loop.cpp)
+target_link_libraries(hairshade_write_loop PRIVATE hairshade_engine)
+add_dependencies(hairshade_cli_tests hairshade_write_loop)
+target_compile_definitions(hairshade_cli_tests PRIVATE HAIRSHADE_WRITE_LOOP="$<TARGET_FILE:hairshade_write_loop>")
 
 hairshade_test_binary(hairshade_editor_tests editor
   cli/test_editor.cpp

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input_error.h"
+#include "io/atomic_file.h"
 
 namespace hairshade {
 
@@ -65,20 +66,13 @@ bool read_cached(const std::string& path, size_t lights, SrbfFitResult& out) {
     }
 }
 
+// A cache that cannot be written is not an error: the fit is simply redone next time.
 void write_cached(const std::string& dir, const std::string& path, const nlohmann::json& j) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    std::string tmp = path + ".tmp-" + std::to_string(getpid());
-    {
-        std::ofstream out(tmp);
-        if (!out) return;
-        out << j.dump(1) << "\n";
-        if (!out) {
-            std::remove(tmp.c_str());
-            return;
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) std::remove(tmp.c_str());
+    try {
+        write_file_atomically(path, j.dump(1) + "\n", "fit cache");
+    } catch (const InputError&) {}
 }
 
 } // namespace

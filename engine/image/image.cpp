@@ -1,6 +1,7 @@
 // Image reading and atomic writing through OpenImageIO, and the two-level image comparison.
 #include "image/image.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
@@ -145,19 +146,41 @@ std::vector<uint8_t> quantized_8bit(const std::vector<float>& pixels) {
     return bytes;
 }
 
-void write_pixels(const std::string& final_path, const std::string& file, const Image& image, FileKind kind) {
-    auto output = OIIO::ImageOutput::create(file);
-    if (!output) fail_writing(final_path, OIIO::geterror());
-    if (!output->open(file, output_spec(image, kind))) fail_writing(final_path, output->geterror());
+// Encodes `image` through `output`, opened on `file` (a path, or a name for a memory proxy).
+void encode_pixels(OIIO::ImageOutput& output, const std::string& final_path, const std::string& file,
+                   const Image& image, FileKind kind) {
+    if (!output.open(file, output_spec(image, kind))) fail_writing(final_path, output.geterror());
     bool written = false;
     if (kind == FileKind::png) {
         const std::vector<uint8_t> bytes = quantized_8bit(image.pixels);
-        written = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+        written = output.write_image(OIIO::TypeDesc::UINT8, bytes.data());
     } else {
-        written = output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+        written = output.write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
     }
-    const bool closed = output->close();
-    if (!written || !closed || output->has_error()) fail_writing(final_path, output->geterror());
+    const bool closed = output.close();
+    if (!written || !closed || output.has_error()) fail_writing(final_path, output.geterror());
+}
+
+// The encoded file in memory, or false where the format's writer cannot write to memory.
+bool encode_in_memory(const std::string& path, const Image& image, FileKind kind, std::string& bytes) {
+    std::vector<unsigned char> buffer;
+    OIIO::Filesystem::IOVecOutput proxy(buffer);
+    auto output = OIIO::ImageOutput::create(path, &proxy);
+    if (!output) fail_writing(path, OIIO::geterror());
+    if (!output->supports("ioproxy")) return false;
+    encode_pixels(*output, path, path, image, kind);
+    bytes.assign(buffer.begin(), buffer.end());
+    return true;
+}
+
+void write_through_temporary(const std::string& path, const Image& image, FileKind kind) {
+    TemporaryFile temporary(temporary_sibling(path));
+    auto output = OIIO::ImageOutput::create(temporary.path());
+    if (!output) fail_writing(path, OIIO::geterror());
+    encode_pixels(*output, path, temporary.path(), image, kind);
+    if (std::rename(temporary.path().c_str(), path.c_str()) != 0)
+        fail_writing(path, std::string("cannot rename the temporary file: ") + std::strerror(errno));
+    temporary.commit();
 }
 
 struct Shape {
@@ -214,15 +237,19 @@ Image read_image(const std::string& path, ImageFileInfo* info) {
     return image;
 }
 
+// Encoded in memory and written by write_file_atomically, so that a process killed meanwhile leaves the old file
+// and no temporary (both formats' writers take a memory proxy in OpenImageIO 2.4; the named temporary remains for
+// a writer that does not).
 void write_image(const std::string& path, const Image& image) {
     const FileKind kind = kind_from_extension(path);
     require_writable_shape(path, image, kind);
     require_existing_directory(path);
-    TemporaryFile temporary(temporary_sibling(path));
-    write_pixels(path, temporary.path(), image, kind);
-    if (std::rename(temporary.path().c_str(), path.c_str()) != 0)
-        fail_writing(path, std::string("cannot rename the temporary file: ") + std::strerror(errno));
-    temporary.commit();
+    std::string bytes;
+    if (encode_in_memory(path, image, kind, bytes)) {
+        write_file_atomically(path, bytes, "cannot write image");
+    } else {
+        write_through_temporary(path, image, kind);
+    }
 }
 
 ImageComparison compare_images(const Image& actual, const Image& expected, float threshold, double allowed_fraction) {

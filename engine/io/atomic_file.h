@@ -1,4 +1,4 @@
-// Writing files atomically: a hidden temporary name beside the target, renamed over it when complete.
+// Writing files atomically: an unnamed file beside the target, named and renamed over it when complete.
 #pragma once
 #include <string>
 
@@ -10,8 +10,14 @@ namespace hairshade {
 std::string temporary_sibling(const std::string& path);
 
 // Writes `bytes` to a temporary sibling and renames it over `path`. On any failure the temporary is
-// removed, `path` is left as it was, and InputError says "<what> <path>: <why>".
+// removed, `path` is left as it was, and InputError says "<what> <path>: <why>". Where the file system allows
+// (Linux O_TMPFILE), the bytes go into an unnamed file that the kernel frees if the process is killed, and the
+// file gets its temporary name only for the instant before the rename; a killed process leaves no file behind.
+// Temporaries that killed writers left (a named fallback, or that instant) are removed by the next write.
 void write_file_atomically(const std::string& path, const std::string& bytes, const std::string& what);
+
+// Removes the temporary siblings of `path` whose writing process no longer exists; returns how many.
+int remove_stale_temporaries(const std::string& path);
 
 // Removes a temporary file on every way out of a scope unless commit() was called (for writers that
 // write the temporary themselves).
