@@ -184,6 +184,10 @@ int EditorWindow::run() {
                 std::fprintf(stderr, "hairshade: %s\n", e.what());
                 return 2;
             }
+            if (requests_.window_size) {
+                glfwSetWindowSize(window_, requests_.window_size->first, requests_.window_size->second);
+                requests_.window_size.reset();
+            }
             update_viewport_rect(); // the panel may have been hidden
         }
         run_commands();

@@ -182,6 +182,14 @@ const std::map<std::string, ActionRule>& rules() {
         {"wait", {{}, [](const json& a) { return whole(a["wait"], 0, 100000) ? "" : "needs a number of frames"; }}},
         {"wait_ms", {{}, [](const json& a) { return whole(a["wait_ms"], 0, 3600000) ? "" : "needs milliseconds"; }}},
         {"panel", {{}, [](const json& a) { return a["panel"].is_boolean() ? "" : "needs true or false"; }}},
+        {"resize",
+         {{},
+          [](const json& a) {
+              const json& v = a["resize"];
+              return v.is_array() && v.size() == 2 && whole(v[0], 64, 8192) && whole(v[1], 48, 8192)
+                         ? ""
+                         : "needs [width, height], 64x48 .. 8192x8192";
+          }}},
         {"viewport_scale",
          {{},
           [](const json& a) {

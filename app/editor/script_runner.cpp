@@ -2,7 +2,11 @@
 #include "script_runner.h"
 
 #include <cstdio>
+#include <fstream>
 
+#include <unistd.h>
+
+#include "gpu/gl_objects.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -12,6 +16,14 @@ namespace {
 int lobe_index(const std::string& name) { return name == "R" ? 0 : name == "TT" ? 1 : 2; }
 
 int steps(const nlohmann::json& v) { return v.is_boolean() ? 1 : v.get<int>(); }
+
+// The process's resident memory (kB, from /proc/self/statm; 0 where it cannot be read).
+long resident_kb() {
+    std::ifstream statm("/proc/self/statm");
+    long size = 0, resident = 0;
+    if (!(statm >> size >> resident)) return 0;
+    return resident * (::sysconf(_SC_PAGESIZE) / 1024);
+}
 
 } // namespace
 
@@ -127,6 +139,8 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         wait_until_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(v.get<long>());
     } else if (n == "panel") {
         loop.show_panel = v.get<bool>();
+    } else if (n == "resize") {
+        loop.window_size = std::make_pair(v.at(0).get<int>(), v.at(1).get<int>());
     } else if (n == "viewport_scale") {
         editor.set_viewport_scale(v.get<float>());
     } else if (n == "refinement") {
@@ -150,6 +164,8 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
                     f.first_frame_ms, f.refined_ms, f.ui_frame_max_ms, f.refine_frames, f.table_parts,
                     f.stats.shading_passes, f.stats.visibility_ran ? 1 : 0, f.width, f.height, c.yaw_deg, c.pitch_deg,
                     c.distance, editor.undo_count(), editor.redo_count());
+        std::printf("report %s: rss_kb=%ld gl_objects=%ld\n", v.get<std::string>().c_str(), resident_kb(),
+                    gl_live_objects.load());
         std::fflush(stdout);
     } else {
         throw InputError("unknown action");

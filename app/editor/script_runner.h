@@ -2,6 +2,7 @@
 #pragma once
 #include <chrono>
 #include <optional>
+#include <utility>
 #include <string>
 
 #include "editor.h"
@@ -12,7 +13,8 @@ namespace hairshade {
 // What an action may ask of the window loop rather than of the editor.
 struct LoopRequests {
     bool show_panel = true;
-    std::optional<std::string> window_screenshot; // the whole window, read back after this frame is drawn
+    std::optional<std::string> window_screenshot;   // the whole window, read back after this frame is drawn
+    std::optional<std::pair<int, int>> window_size; // a new window size (width, height), set before the next frame
 };
 
 class ScriptRunner {

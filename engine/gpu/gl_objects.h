@@ -2,16 +2,23 @@
 #pragma once
 #include <glad/gl.h>
 
+#include <atomic>
 #include <utility>
 
 namespace hairshade {
+
+// GL objects alive in this process that the engine's handles own (for soak tests: a count that grows without bound
+// is a leak).
+inline std::atomic<long> gl_live_objects{0};
 
 // A GL name with its delete function; move-only. Must be destroyed while its context is current.
 template <void (*Delete)(GLuint)>
 class GlHandle {
 public:
     GlHandle() = default;
-    explicit GlHandle(GLuint id) : id_(id) {}
+    explicit GlHandle(GLuint id) : id_(id) {
+        if (id_) ++gl_live_objects;
+    }
     GlHandle(const GlHandle&) = delete;
     GlHandle& operator=(const GlHandle&) = delete;
     GlHandle(GlHandle&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
@@ -24,7 +31,10 @@ public:
     }
     ~GlHandle() { reset(); }
     void reset() {
-        if (id_) Delete(id_);
+        if (id_) {
+            Delete(id_);
+            --gl_live_objects;
+        }
         id_ = 0;
     }
     GLuint get() const { return id_; }

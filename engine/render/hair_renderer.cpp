@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -30,6 +31,21 @@
 namespace hairshade {
 
 namespace {
+
+// A GL error after a frame's commands: running out of memory is the scene's size meeting the GL's limit (an
+// InputError, exit 2, naming what to reduce); any other error is the program's fault.
+void throw_on_gl_error(const std::string& during) {
+    const GLenum err = glGetError();
+    if (err == GL_NO_ERROR) return;
+    while (glGetError() != GL_NO_ERROR) {}
+    if (err == GL_OUT_OF_MEMORY)
+        throw InputError("the GL ran out of memory (GL_OUT_OF_MEMORY) during " + during +
+                         ": the image, its MSAA samples or the hair are too large for this GL; reduce --width/--height,"
+                         " render.samples or the hair's strands");
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", unsigned(err));
+    throw std::runtime_error(std::string("GL error ") + hex + " during " + during);
+}
 
 // What the visibility pass reads: the view uniforms and the strands drawn (FrameContext::set_view_uniforms,
 // draw_ribbons), and the hair uploaded.
@@ -310,8 +326,7 @@ struct HairRenderer::Impl {
         stats.shading_ms = deferred_shading.slices.take_ms() + forward_shading.slices.take_ms();
         stats.resolve_ms = forward_shading.resolve_timer.take_ms() + display.timer.take_ms();
         stats.gpu_ms = stats.background_ms + stats.prepass_ms + stats.shading_ms + stats.resolve_ms;
-        GLenum err = glGetError();
-        if (err != GL_NO_ERROR) throw std::runtime_error("GL error 0x" + std::to_string(err) + " during the frame");
+        throw_on_gl_error("the frame");
         stats.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
 
@@ -498,9 +513,7 @@ struct HairRenderer::Impl {
             ++shading_runs;
             r.stats.shading_ran = true;
         }
-        GLenum err = glGetError();
-        if (err != GL_NO_ERROR)
-            throw std::runtime_error("GL error 0x" + std::to_string(err) + " during a refinement step");
+        throw_on_gl_error("a refinement step");
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         r.stats.wall_ms += ms;
         r.stats.shading_wall_ms += ms;

@@ -5,10 +5,14 @@
 
 namespace hairshade {
 
-Image environment_background(const Scene& scene) {
+Image environment_background(const Scene& scene, int max_width) {
     if (!scene.environment)
         return equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 512, 256);
-    const EnvironmentMap& map = *scene.environment;
+    // the background needs no more than this: a larger map (16384 x 8192 is 1.6 GB as RGB32F) is box-filtered down
+    // first, which also keeps its texture within every GL's size limit and llvmpipe's memory
+    const bool large = scene.environment->radiance.width > max_width;
+    const EnvironmentMap reduced = large ? downsample(*scene.environment, max_width & ~1) : EnvironmentMap{};
+    const EnvironmentMap& map = large ? reduced : *scene.environment;
     if (map.rotation_deg == 0.0f) return map.radiance;
     Image rotated(map.radiance.width, map.radiance.height, 3);
     for (int y = 0; y < rotated.height; ++y)

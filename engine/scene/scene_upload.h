@@ -14,7 +14,12 @@ void upload_scene(HairRenderer& renderer, const Scene& scene);
 // else those of the lights' sum.
 std::vector<EnvDirection> reference_directions(const Scene& scene, int count);
 
-// The background image: the map (rotation baked in) or the lights' sum, latitude-longitude.
-Image environment_background(const Scene& scene);
+// The widest background image uploaded: a wider map is box-filtered to this width for the background (its lights
+// and the reference's directions still come from the full map).
+constexpr int kMaxBackgroundWidth = 4096;
+
+// The background image: the map (rotation baked in; at most max_width wide) or the lights' sum,
+// latitude-longitude.
+Image environment_background(const Scene& scene, int max_width = kMaxBackgroundWidth);
 
 } // namespace hairshade

@@ -2,12 +2,14 @@
 // and the choice of the number of lights.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
 
+#include "constants.h"
 #include "glsl_mirror.h"
 #include "gpu/gl_context.h"
 #include "input_error.h"
@@ -108,6 +110,21 @@ TEST(SceneEnvironment, AMapIsFittedAndItsErrorsAreNamed) {
     EXPECT_NE(d.find("relative L2 of the map's radiance, dominated by small bright sources"), std::string::npos) << d;
     Image background = environment_background(s);
     EXPECT_EQ(background.width, s.environment->radiance.width);
+    // a map wider than the background's limit (kMaxBackgroundWidth, 4096; here a limit of 16 for a small map) is
+    // box-filtered down: the rotated background keeps the map's mean radiance over the sphere
+    const int limit = 16;
+    Image reduced = environment_background(s, limit);
+    EXPECT_EQ(reduced.width, limit);
+    EXPECT_EQ(reduced.height, limit / 2);
+    auto sphere_mean = [](const Image& im) {
+        double sum = 0.0, weight = 0.0;
+        for (int y = 0; y < im.height; ++y) {
+            double w = std::cos(kPi * ((y + 0.5) / im.height - 0.5));
+            for (int x = 0; x < im.width; ++x) sum += w * im.at(x, y, 1), weight += w;
+        }
+        return sum / weight;
+    };
+    EXPECT_NEAR(sphere_mean(reduced), sphere_mean(background), 0.03 * sphere_mean(background));
     auto message = [&](nlohmann::json lights) {
         nlohmann::json k = j;
         k["lights"] = lights;
