@@ -104,6 +104,12 @@ hairshade_test_binary(hairshade_editor_tests editor
   cli/test_editor.cpp
 )
 
+# a 30 s random editor session (scripts/editor_soak.sh; the report's runs are longer): the window answers, and
+# memory and GL objects do not grow
+add_test(NAME EditorSoak.ThirtySeconds COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/editor_soak.sh 0.5 --seed 7)
+set_tests_properties(EditorSoak.ThirtySeconds PROPERTIES LABELS editor TIMEOUT ${HAIRSHADE_TEST_TIMEOUT}
+  ENVIRONMENT "HAIRSHADE_BIN=$<TARGET_FILE:hairshade>")
+
 # the fuzz targets (tests/fuzz), each replaying its committed corpus
 add_subdirectory(fuzz)
 
