@@ -181,7 +181,7 @@ int run_render(const RenderOptions& o) {
         renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
     }
 
-    FrameStats st = renderer.render(scene.camera, rs, o.quiet ? ProgressFn() : stderr_progress("reference"));
+    FrameStats st = renderer.render(scene.camera, rs, o.quiet ? ProgressFn() : stderr_progress("shading"));
     write_image(o.out, ext == ".png" ? renderer.read_display() : renderer.read_linear());
 
     const GlInfo& gl = context->info();

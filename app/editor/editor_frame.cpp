@@ -62,7 +62,10 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& 
     bool error_view_now = view_ == DebugView::Error && !(for_viewport && preview_);
     if (s.method == ShadingMethod::Reference || error_view_now) ensure_reference_directions();
     ProgressFn reference_progress;
-    if (progress) reference_progress = [&](const std::string&, double fraction) { progress("reference", fraction); };
+    if (progress)
+        reference_progress = [&](const std::string& stage, double fraction) {
+            progress(stage == "lights" ? "shading" : "reference", fraction);
+        };
     Rendered out;
     if (!error_view_now) {
         out.stats = renderer_.render(camera_, s, reference_progress);

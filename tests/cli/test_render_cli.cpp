@@ -67,6 +67,19 @@ TEST(RenderCli, WritesATinyPng) {
 
 // Method table (Ren et al. 2010's convolution table) renders, close to xu's image (the table is built
 // from xu's closed form; tests/bench/conv_table_study.cpp measures how close).
+// A frame whose lights take several shading passes (a 4K frame of 128 lights took 13.5 minutes on llvmpipe) shows
+// its progress by passes; one that fits in one pass says nothing.
+TEST(RenderCli, AFrameOfManyPassesShowsItsProgress) {
+    fs::path dir = fresh_dir("progress");
+    CliRun many = run_render("--set lights.count=64 --out " + (dir / "many.png").string(), dir);
+    ASSERT_EQ(many.code, 0) << many.err;
+    EXPECT_NE(many.err.find("shading: lights"), std::string::npos) << many.err;
+    EXPECT_NE(many.err.find("100%"), std::string::npos) << many.err;
+    CliRun few = run_render("--set lights.count=2 --out " + (dir / "few.png").string(), dir);
+    ASSERT_EQ(few.code, 0) << few.err;
+    EXPECT_EQ(few.err.find("shading: lights"), std::string::npos) << few.err;
+}
+
 TEST(RenderCli, TableMethodRendersNearXu) {
     const fs::path dir = fresh_dir("table");
     const fs::path table = dir / "table.exr";

@@ -75,9 +75,10 @@ void ShadingSlices::run(GlProgram& p, FrameContext& f, const GpuScene& scene, in
         timers_[size_t(slice)].begin(f.timed);
         draw(slice);
         timers_[size_t(slice)].end();
-        if (f.progress && !xu && !f.warming) {
+        if (f.progress && (!xu || slices > 1) && !f.warming) { // a frame of several passes can take minutes
             glFinish();
-            f.progress("directions", total > 0 ? double(std::min((slice + 1) * chunk, total)) / double(total) : 1.0);
+            f.progress(xu ? "lights" : "directions",
+                       total > 0 ? double(std::min((slice + 1) * chunk, total)) / double(total) : 1.0);
         }
     }
     glDisable(GL_BLEND);

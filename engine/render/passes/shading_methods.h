@@ -45,7 +45,8 @@ class ShadingSlices {
 public:
     // Runs the slices of the frame's method with draw(slice), each within the loop budget
     // (loop_budget_items) for `shades` shades an invocation; slices after the first add to the target.
-    // Times each slice, reports the reference's progress, sets stats.shading_passes.
+    // Times each slice, reports the progress (the reference's directions, or the lights when they take more than
+    // one pass), sets stats.shading_passes.
     void run(GlProgram& p, FrameContext& f, const GpuScene& scene, int shades, const std::function<void(int)>& draw);
     double take_ms(); // the slices' GPU time
 
