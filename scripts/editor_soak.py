@@ -127,7 +127,7 @@ def main():
     blender = os.path.expanduser("~/.cache/hairshade/hdri")
     envs += [os.path.join(blender, f) for f in ("forest.exr", "courtyard.exr") if os.path.exists(os.path.join(blender, f))]
     hairs = ["procedural:head", "procedural:curly", "procedural:straight", os.path.join(ROOT, "data/hair/curly.hair")]
-    count = max(12, int(o.minutes * 60))  # more than the time allows at about one action a second or slower
+    count = max(12, int(o.minutes * 180))  # more than the time allows (about two actions a second were measured)
     block = 10 if o.minutes < 2 else 25  # random actions between checkpoints
     actions = warm_up(envs, hairs) + base_state(envs, hairs, "checkpoint 0")
     for k in range(0, count, block):

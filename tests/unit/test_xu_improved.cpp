@@ -92,10 +92,15 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
     }
 }
 
-// The improved variant's own failure (scripts/reports/stability.md): the viewer within about 0.1 degree of the
-// fibre axis, where theta_d reaches 90 degrees and hs_cos_td's clamp (cos theta_d >= 1e-3) bends the Laplace
-// exponent's slope, so that Newton leaves the product's peak. Measured (eval against the reference): at theta_o
-// 89 the two cells are +0.9% and +6.6%, at 89.9 -82% and +18%, at 90 -97% and +138% (the seed: -51%, -69% at 90).
+// The improved variant's own failure (scripts/reports/stability.md, scripts/stability_analysis.md): the viewer near
+// the fibre axis. R's lobe centre 2 alpha_R - theta_o lies beyond the far pole, and as theta_o -> 90 the factor
+// cos^2 theta_i / cos^2 theta_d falls to zero only in a layer of width 90 - theta_o next to that pole. Newton's peak
+// lands in the layer, and the rule takes the layer's width and loses the bulk of the product's mass.
+// Measured (against the reference):
+// - the maps' cells: +0.9% and +6.6% at theta_o 89, -82% and +18% at 89.9, -97% and +138% at 90 (the seed there:
+//   -51%, -69%);
+// - a wide light (lambda 1) from any direction: within 6% at 85; -66% to -92% from 89 on (from 88 on for lights
+//   at the far pole).
 // Pinned so that a fix shows.
 TEST(XuImproved, ViewerExactlyOnTheFibreAxisFails) {
     const Cell on_axis{FiberParams{}, 90, -90, 0, 0.1}, across{FiberParams{}, 90, -80, 90, 0.3};
@@ -109,6 +114,16 @@ TEST(XuImproved, ViewerExactlyOnTheFibreAxisFails) {
     EXPECT_GE(b, 1.2);
     EXPECT_LE(b, 1.6);
     EXPECT_LT(std::abs(c), 0.1);
+    for (double xi : {-60.0, 0.0, 60.0}) {
+        const Cell wide_near{FiberParams{}, 89, xi, 180, 1.0}, wide_valid{FiberParams{}, 85, xi, 180, 1.0};
+        double near = signed_error(improved_at(wide_near), reference_at(wide_near));
+        double valid = signed_error(improved_at(wide_valid), reference_at(wide_valid));
+        std::printf("[ xu improved ] lambda 1 from theta_xi %+.0f: %+.4f at theta_o 89, %+.4f at 85\n", xi, near,
+                    valid);
+        EXPECT_LT(near, -0.5) << xi;
+        EXPECT_GT(near, -0.95) << xi;
+        EXPECT_LT(std::abs(valid), 0.06) << xi;
+    }
 }
 
 // Over Marschner's Table 1 ranges (scripts/xu_accuracy_report.py's draws, fewer of them): the improved
