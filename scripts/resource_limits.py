@@ -46,7 +46,8 @@ def run(args, cwd):
     lines = [l for l in err.splitlines() if l.strip() and not l.startswith("TIME") and not l.rstrip().endswith("%")
              and "Command exited" not in l]
     message = next((l for l in lines if l.startswith("hairshade:")), lines[-1] if lines else "")
-    return {"rc": p.returncode, "rss_mb": int(m.group(1)) / 1024 if m else 0,
+    fit = "cached" if "(cached;" in err else "new fit" if "(new fit;" in err else "-"
+    return {"rc": p.returncode, "rss_mb": int(m.group(1)) / 1024 if m else 0, "fit": fit,
             "wall_s": float(m.group(2)) if m else time.monotonic() - t, "message": message.strip(),
             "wrote": next((l for l in (p.stdout + err).splitlines() if l.startswith("wrote")), "")}
 
@@ -77,10 +78,11 @@ def main():
              "Written by `scripts/resource_limits.py` (llvmpipe, %s; the machine shared with other builds, so the "
              "times are indicative). Each case is a `hairshade render` under `/usr/bin/time`: its exit status, its "
              "message or what it wrote, its peak resident memory and its wall time." % time.strftime("%Y-%m-%d"),
-             "", "| case | exit | peak RSS | wall | message / output |", "|---|---:|---:|---:|---|"]
+             "A fit found in the cache (`HAIRSHADE_CACHE_DIR`) is not redone: the column says which.",
+             "", "| case | exit | peak RSS | wall | lights fit | message / output |", "|---|---:|---:|---:|---|---|"]
     for what, r in rows:
-        lines.append("| %s | %d | %.0f MB | %.1f s | %s |" % (what, r["rc"], r["rss_mb"], r["wall_s"],
-                                                            (r["message"] if r["rc"] else r["wrote"]).replace("|", "/")))
+        lines.append("| %s | %d | %.0f MB | %.1f s | %s | %s |" % (
+            what, r["rc"], r["rss_mb"], r["wall_s"], r["fit"], (r["message"] if r["rc"] else r["wrote"]).replace("|", "/")))
     out = os.path.join(ROOT, "scripts/reports/resource_limits.md")
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
