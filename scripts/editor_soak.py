@@ -9,12 +9,14 @@ checkpoints (the same state each time) resident memory or the GL objects alive h
 import argparse
 import json
 import os
+import queue
 import random
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -142,33 +144,31 @@ def main():
     start = time.monotonic()
     deadline = None  # MINUTES of random session after the warm-up's checkpoint
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=work)
-    os.set_blocking(proc.stdout.fileno(), False)
-    samples, buffer, last_report, failure, finished = [], "", start, None, False
+    # both pipes drained by threads: an undrained stderr (the fits' progress) fills and blocks the editor
+    lines, err_lines = queue.Queue(), []
+    threading.Thread(target=lambda: [lines.put(l) for l in proc.stdout], daemon=True).start()
+    threading.Thread(target=lambda: err_lines.extend(proc.stderr), daemon=True).start()
+    samples, last_report, failure, finished = [], start, None, False
     while True:
-        time.sleep(0.2)
         try:
-            chunk = proc.stdout.read()
-        except (BlockingIOError, TypeError):
-            chunk = None
-        if chunk:
-            buffer += chunk
-            *lines, buffer = buffer.split("\n")
-            for line in lines:
-                m = REPORT.match(line)
-                if m:
-                    now = time.monotonic()
-                    samples.append({"kind": m.group(1), "n": int(m.group(2)), "t_s": round(now - start, 2),
-                                    "rss_kb": int(m.group(3)), "gl_objects": int(m.group(4)),
-                                    "wait_s": round(now - last_report, 2)})
-                    last_report = now
-                    if deadline is None and m.group(1) == "checkpoint":
-                        deadline = now + o.minutes * 60
+            line = lines.get(timeout=0.2)
+        except queue.Empty:
+            line = None
+        m = REPORT.match(line) if line else None
+        if m:
+            now = time.monotonic()
+            samples.append({"kind": m.group(1), "n": int(m.group(2)), "t_s": round(now - start, 2),
+                            "rss_kb": int(m.group(3)), "gl_objects": int(m.group(4)),
+                            "wait_s": round(now - last_report, 2)})
+            last_report = now
+            if deadline is None and m.group(1) == "checkpoint":
+                deadline = now + o.minutes * 60
         now = time.monotonic()
-        if proc.poll() is not None:
+        if proc.poll() is not None and lines.empty():
             finished = True
             break
         if now - last_report > STEP_LIMIT_S:
-            failure = "the window stopped answering: no step completed in %d s (after step %s)" % (
+            failure = "the window stopped answering: no step completed in %d s (after %s)" % (
                 STEP_LIMIT_S, "%s %d" % (samples[-1]["kind"], samples[-1]["n"]) if samples else "none")
             break
         if deadline is not None and now >= deadline:
@@ -179,7 +179,8 @@ def main():
             proc.wait(20)
         except subprocess.TimeoutExpired:
             proc.kill()
-    err = proc.stderr.read() if proc.stderr else ""
+    time.sleep(0.5)  # the stderr thread's last lines
+    err = "".join(err_lines)
     elapsed = time.monotonic() - start
     if finished and proc.returncode != 0 and not failure:
         failure = "the editor exited %d: %s" % (proc.returncode, err.strip().splitlines()[-1:] or "")
