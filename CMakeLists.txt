@@ -16,6 +16,7 @@ option(HAIRSHADE_BUILD_TOOLS "Build the data-making tools (tools/)" ON)
 option(HAIRSHADE_WERROR "Treat compiler warnings as errors (the ci preset, which CI builds with)" OFF)
 option(HAIRSHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset)" OFF)
 option(HAIRSHADE_FUZZ "Build the libFuzzer targets of tests/fuzz with clang, ASan and UBSan (the fuzz preset)" OFF)
+option(HAIRSHADE_BUILD_PYTHON "Build the Python module hairshade (app/python; pybind11 for Debian's Python 3)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -41,6 +42,12 @@ endif()
 find_package(tinyobjloader CONFIG QUIET)
 if(NOT tinyobjloader_FOUND)
   message(FATAL_ERROR "tinyobjloader not found: install Debian's libtinyobjloader-dev (scripts/install_deps.sh)")
+endif()
+
+# The Python module links the engine's static libraries into a shared object: every target position-independent,
+# so that the program and the module run the same code.
+if(HAIRSHADE_BUILD_PYTHON AND NOT HAIRSHADE_FUZZ)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
 include(cmake/glad.cmake)

@@ -1,6 +1,12 @@
 # The hairshade executable: subcommands over the engine, and the editor (GLFW + Dear ImGui, app/editor/).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
+# What the program's render command and the Python module (app/python) share: a built scene's GL frame and
+# the path tracer's run of a scene (no windowing).
+add_library(hairshade_scene_frames STATIC scene_frame.cpp pathtrace_scene.cpp)
+target_include_directories(hairshade_scene_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hairshade_scene_frames PUBLIC hairshade_engine)
+
 add_executable(hairshade
   main.cpp
   eval_command.cpp
@@ -32,4 +38,8 @@ add_executable(hairshade
   editor/window_capture.cpp
 )
 target_include_directories(hairshade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairshade PRIVATE hairshade_engine CLI11::CLI11 glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(hairshade PRIVATE hairshade_scene_frames hairshade_engine CLI11::CLI11 glfw PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+
+if(HAIRSHADE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -5,16 +5,12 @@
 #include <cstdio>
 #include <limits>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
-#include "image/env_sampling.h"
 #include "input_error.h"
 #include "io/file_names.h"
 #include "pathtrace/fibre_sampling.h"
 #include "pathtrace/path_tracer.h"
-#include "render/cpu_shading.h"
+#include "pathtrace_scene.h"
 #include "scene/scene.h"
-#include "scene/scene_upload.h"
 
 namespace hairshade {
 
@@ -39,13 +35,6 @@ long long parse_count(const char* flag, const std::string& text, long long lo, l
 
 } // namespace
 
-bool wants_pathtrace(const nlohmann::json& scene) {
-    auto r = scene.find("render");
-    if (r == scene.end() || !r->is_object()) return false;
-    auto m = r->find("method");
-    return m != r->end() && m->is_string() && m->get<std::string>() == "pathtrace";
-}
-
 int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     const std::string ext = lower_extension(o.out);
     PathTraceSettings pt;
@@ -55,52 +44,16 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     if (!o.threads.empty()) pt.threads = int(parse_count("--threads", o.threads, 0, 1024));
     if (!o.pixel_filter.empty()) pt.filter = parse_pixel_filter(o.pixel_filter);
 
-    // the path tracer lights by the map itself, so a fitted scene needs no more than one SRBF (fast, cached)
-    j["render"].erase("method");
-    nlohmann::json& lights = j["lights"];
-    if (lights.is_object() && lights.contains("env")) lights["count"] = 1;
     const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
-    Scene scene = build_scene(j, directory_of(scene_path), o.quiet ? ProgressFn() : stderr_progress("fitting"));
+    const PathTraceFrame f =
+        path_trace_scene(j, directory_of(scene_path), pt, o.quiet ? ProgressFn() : stderr_progress("fitting"),
+                         o.quiet ? ProgressFn() : stderr_progress("pathtrace"));
+    const Scene& scene = f.scene;
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "hairshade: warning: %s\n", w.c_str());
-    const RenderSettings& rs = scene.render;
-    pt.width = rs.width, pt.height = rs.height;
-    pt.occlusion = scene.shadows.enabled;
-    pt.background = rs.background;
-    pt.lobe_gains = rs.lobe_gains;
-    validate(pt);
-
-    // the light: the map the lights were fitted to, else the lights' own sum (as the raster's background)
-    std::unique_ptr<EnvironmentLight> light;
-    std::string light_text;
-    const Image background = environment_background(scene); // exactly what the raster's background shows
-    if (scene.environment) {
-        light.reset(new EnvironmentLight(scene.environment->radiance, scene.environment->rotation_deg, background));
-        light_text = scene.environment->source + " (" + std::to_string(scene.environment->radiance.width) + "x" +
-                     std::to_string(scene.environment->radiance.height) + ", every texel)";
-    } else {
-        light.reset(new EnvironmentLight(
-            equirect_image([&](const glm::vec3& w) { return srbf_radiance(scene.lights, w); }, 1024, 512), 0.0f,
-            background));
-        light_text = scene.lights_description + " as a 1024x512 map";
-    }
-    PathTraceCamera cam;
-    cam.inverse_view_projection =
-        glm::inverse(scene.camera.projection(float(rs.width) / float(rs.height)) * scene.camera.view());
-
-    PathTraceResult r = path_trace(scene.hair, scene.head, scene.params, *light, cam, pt, rs.width_scale,
-                                   o.quiet ? ProgressFn() : stderr_progress("pathtrace"));
-    if (ext == ".png") {
-        Image shown(r.image.width, r.image.height, 3);
-        for (int y = 0; y < shown.height; ++y)
-            for (int x = 0; x < shown.width; ++x) {
-                glm::vec3 c(r.image.at(x, y, 0), r.image.at(x, y, 1), r.image.at(x, y, 2));
-                glm::vec3 d = display_encode_cpu(c, rs.exposure, int(rs.tone_curve));
-                for (int k = 0; k < 3; ++k) shown.at(x, y, k) = d[k];
-            }
-        write_image(o.out, shown);
-    } else {
-        write_image(o.out, r.image);
-    }
+    pt = f.settings;
+    const PathTraceResult& r = f.result;
+    const std::string& light_text = f.light_text;
+    write_image(o.out, ext == ".png" ? f.display : r.image);
 
     std::printf("%dx%d pathtrace, %d spp (%s filter), max depth %d%s, seed %llu, %d threads; %zu strands, %zu "
                 "segments\n",

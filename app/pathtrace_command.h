@@ -2,12 +2,10 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include "pathtrace_scene.h"
 #include "render_command.h"
 
 namespace hairshade {
-
-// True when the scene (after the command line's options) asks for the path tracer.
-bool wants_pathtrace(const nlohmann::json& scene);
 
 // Renders `scene` (render.method "pathtrace") with o's path-tracer options to o.out. Throws InputError
 // for bad input (before writing anything).

@@ -18,8 +18,8 @@
 #include "render/choose_lights.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
-#include "scene/scene_upload.h"
 #include "scene/scene.h"
+#include "scene_frame.h"
 
 namespace hairshade {
 
@@ -173,15 +173,10 @@ int run_render(const RenderOptions& o) {
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "hairshade: warning: %s\n", w.c_str());
     const RenderSettings& rs = scene.render;
     HairRenderer renderer;
-    upload_scene(renderer, scene);
     SelfShadowing shadowing;
-    if (scene.shadows.enabled) {
-        shadowing.update(scene.hair, scene.lights, scene.shadows,
-                         o.quiet ? ProgressFn() : stderr_progress("self-shadowing"), &scene.head);
-        renderer.set_shadowing(&shadowing.volume(), &shadowing.grid(), scene.shadows.extinction);
-    }
-
-    FrameStats st = renderer.render(scene.camera, rs, o.quiet ? ProgressFn() : stderr_progress("reference"));
+    FrameStats st =
+        render_scene_frame(renderer, shadowing, scene, o.quiet ? ProgressFn() : stderr_progress("self-shadowing"),
+                           o.quiet ? ProgressFn() : stderr_progress("reference"));
     write_image(o.out, ext == ".png" ? renderer.read_display() : renderer.read_linear());
 
     const GlInfo& gl = context->info();

@@ -10,6 +10,7 @@ packages=(
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri libosmesa6-dev python3-glad
   libglfw3-dev libimgui-dev libstb-dev xvfb xauth
   libembree-dev
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed python3-tqdm # app/python, tests/python
 )
 # The report scripts (not the tests) also plot with matplotlib.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then

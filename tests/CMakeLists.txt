@@ -100,6 +100,11 @@ hairshade_test_binary(hairshade_editor_tests editor
 # the fuzz targets (tests/fuzz), each replaying its committed corpus
 add_subdirectory(fuzz)
 
+# the Python module's tests (tests/python, pytest), when the module is built
+if(HAIRSHADE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(HAIRSHADE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

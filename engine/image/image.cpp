@@ -139,11 +139,15 @@ uint8_t to_8bit(float value) {
     return uint8_t(std::lround(value * 255.0f));
 }
 
+} // namespace
+
 std::vector<uint8_t> quantized_8bit(const std::vector<float>& pixels) {
     std::vector<uint8_t> bytes(pixels.size());
     std::transform(pixels.begin(), pixels.end(), bytes.begin(), to_8bit);
     return bytes;
 }
+
+namespace {
 
 void write_pixels(const std::string& final_path, const std::string& file, const Image& image, FileKind kind) {
     auto output = OIIO::ImageOutput::create(file);

@@ -38,6 +38,9 @@ Image read_image(const std::string& path, ImageFileInfo* info);
 // InputError for an unknown extension or an unwritable location.
 void write_image(const std::string& path, const Image& image);
 
+// Display-encoded values to the 8 bits write_image's PNG stores: clamped to [0, 1] (NaN as 0), rounded.
+std::vector<unsigned char> quantized_8bit(const std::vector<float>& pixels);
+
 // Two-level comparison: a channel fails when |a - b| > threshold; the images match when the fraction
 // of pixels with any failing channel is at most allowed_fraction. Sizes or channel counts that differ
 // never match (and are said so in `message`). Equal values (NaN on both

@@ -155,14 +155,17 @@ StrandVariation variation_of(const json& j) {
 // hair.file (seated by hair.up_axis .. hair.thickness, or hair.radius) or hair.procedural, then
 // hair.children and hair.variation; returns the procedural styles' scalp
 std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir,
-                                    const std::optional<HeadMesh>& head_file) {
+                                    const std::optional<HeadMesh>& head_file, const StrandSet* arrays) {
     check_keys(j, kHairKeys, "hair");
     ChildStrands children = children_of(j.value("children", json::object()));
     StrandVariation variation = variation_of(j.value("variation", json::object()));
     std::optional<Ellipsoid> scalp;
-    if (j.contains("file")) {
+    if (arrays && (j.contains("file") || j.contains("procedural")))
+        throw InputError("hair: give hair arrays or hair.file or hair.procedural, not two of them");
+    if (j.contains("file") || arrays) {
         if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
-        std::string path = resolve(text(j, "file", "", "hair"), base_dir);
+        std::string path = arrays ? std::string() : resolve(text(j, "file", "", "hair"), base_dir);
+        const std::string source = arrays ? std::string("hair arrays") : "hair file " + path;
         float radius = number(j, "radius", 0.0f, "hair");
         if (j.contains("radius") && !(radius > 0.0f && radius <= 1.0f))
             throw InputError("hair.radius must be in (0, 1] world units");
@@ -173,13 +176,19 @@ std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& 
         HairFileOptions options;
         options.radius = 0.5f * seating.thickness; // a file's zero thickness is then no error
         options.warnings = &s.warnings;
-        s.hair = read_hair_file(path, options);
+        if (arrays) { // as read_hair_file gives a file's strands: the radius option, then the checks
+            s.hair = *arrays;
+            if (options.radius > 0.0f) s.hair.radius.assign(s.hair.points.size(), options.radius);
+            finalize_strands(s.hair, source.c_str());
+        } else {
+            s.hair = read_hair_file(path, options);
+        }
         glm::vec3 growth = mean_growth(s.hair);
         Ellipsoid target = seating_target(head_file);
         SeatingResult seated = seat_hair(s.hair, seating, target, s.warnings);
         for (std::string& w : seating_warnings(s.hair, seating, seated, target, growth))
-            s.warnings.push_back("hair file " + path + ": " + w.substr(w.find(": ") + 2));
-        s.hair_description = "hair file " + path;
+            s.warnings.push_back(source + ": " + w.substr(w.find(": ") + 2));
+        s.hair_description = source;
     } else {
         for (const char* key : {"radius", "scale", "up_axis", "rotation", "offset", "placement", "thickness"})
             if (j.contains(key))
@@ -471,14 +480,15 @@ void apply_override(json& scene, const std::string& assignment) {
 }
 
 Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& fit_progress,
-                  const LightCountStep& choose_light_count) {
+                  const LightCountStep& choose_light_count, const StrandSet* hair_arrays) {
     check_keys(j, kTopKeys, "scene");
     Scene s;
     json hair = j.value("hair", json::object());
     json head = j.value("head", json::object());
     std::optional<HeadMesh> head_file = read_head_part(s, head, base_dir);
-    std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir, head_file);
-    build_head(s, head, base_dir, scalp, hair.is_object() && hair.contains("file"), std::move(head_file));
+    std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir, head_file, hair_arrays);
+    build_head(s, head, base_dir, scalp, hair_arrays || (hair.is_object() && hair.contains("file")),
+               std::move(head_file));
     s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));

@@ -61,7 +61,10 @@ void apply_override(nlohmann::json& scene, const std::string& assignment);
 // needs `choose_light_count` (render/choose_lights.h's light_count_by_rendering(), with a GL context
 // current), and without it is an InputError that says so.
 // `fit_progress` follows the fit of the lights, and while N is chosen gets a line a trial (kProgressLine).
+// `hair_arrays` (the Python module's arrays) stands in for hair.file's strands when given, with the same
+// hair.* keys applying (seating, radius, thickness, children, variation); the scene then names no hair.file
+// or hair.procedural.
 Scene build_scene(const nlohmann::json& j, const std::string& base_dir, const ProgressFn& fit_progress = {},
-                  const LightCountStep& choose_light_count = {});
+                  const LightCountStep& choose_light_count = {}, const StrandSet* hair_arrays = nullptr);
 
 } // namespace hairshade
