@@ -44,8 +44,9 @@ if(NOT tinyobjloader_FOUND)
   message(FATAL_ERROR "tinyobjloader not found: install Debian's libtinyobjloader-dev (scripts/install_deps.sh)")
 endif()
 
-# The Python module links the engine's static libraries into a shared object: every target position-independent,
-# so that the program and the module run the same code.
+# The Python module links the engine's static libraries into a shared object: they (glad, engine/, app/'s
+# hairshade_scene_frames) are position-independent, and the program links the same ones, so that both run the
+# same code. The executables stay as they were (app/CMakeLists.txt and below turn it off again).
 if(HAIRSHADE_BUILD_PYTHON AND NOT HAIRSHADE_FUZZ)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
@@ -70,6 +71,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(app)
+unset(CMAKE_POSITION_INDEPENDENT_CODE)
 if(HAIRSHADE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

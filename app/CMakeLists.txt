@@ -6,6 +6,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(hairshade_scene_frames STATIC scene_frame.cpp pathtrace_scene.cpp)
 target_include_directories(hairshade_scene_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairshade_scene_frames PUBLIC hairshade_engine)
+unset(CMAKE_POSITION_INDEPENDENT_CODE) # the libraries above are (for app/python), the program need not be
 
 add_executable(hairshade
   main.cpp

@@ -32,3 +32,10 @@ if(NOT EXISTS ${PROJECT_SOURCE_DIR}/engine/hair/melanin.cpp)
   target_sources(hairshade_python PRIVATE ${PROJECT_SOURCE_DIR}/app/editor/melanin.cpp)
   target_include_directories(hairshade_python PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
 endif()
+
+# `cmake --install build` puts the module where Debian's python3 finds it (/usr/local/lib/python3.X/dist-packages);
+# it reads the shaders and data from this checkout, as the program does.
+execute_process(COMMAND ${HAIRSHADE_PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(HAIRSHADE_PYTHON_INSTALL_DIR ${python_platlib} CACHE PATH "Where cmake --install puts the Python module")
+install(TARGETS hairshade_python LIBRARY DESTINATION ${HAIRSHADE_PYTHON_INSTALL_DIR})

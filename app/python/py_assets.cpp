@@ -117,8 +117,10 @@ void bind_assets(py::module_& m) {
         "files give their values / 255, not linearised.");
     m.def(
         "default_scene", [] { return from_json(read_scene_file(default_scene_path())); },
-        "The bundled default scene (data/scenes/default.json) as a dict; its relative paths are resolved from the "
-        "working directory when it is rendered as a dict, so render(None) is the way to render it unchanged.");
+        "The bundled default scene (data/scenes/default.json) as a dict; render it with "
+        "base_dir=os.path.dirname(default_scene_path()), its relative paths' folder.");
+    m.def("default_scene_path", &default_scene_path,
+          "The bundled default scene's file (data/scenes/default.json; $HAIRSHADE_DATA_DIR/scenes/ when set).");
 }
 
 } // namespace hairshade::python

@@ -17,7 +17,7 @@ namespace hairshade::python {
 namespace {
 
 // The scene as JSON and the folder its relative paths start from.
-std::pair<nlohmann::json, std::string> scene_json(const py::object& scene) {
+std::pair<nlohmann::json, std::string> scene_json(const py::object& scene, const py::object& base_dir) {
     if (scene.is_none()) return {read_scene_file(default_scene_path()), directory_of(default_scene_path())};
     if (is_path(scene)) {
         const std::string path = path_of(scene, "scene");
@@ -26,6 +26,7 @@ std::pair<nlohmann::json, std::string> scene_json(const py::object& scene) {
     if (!py::isinstance<py::dict>(scene))
         throw InputError("scene: expected None, a path or a dict in the scene-file schema");
     nlohmann::json j = to_json(scene, "scene");
+    if (!base_dir.is_none()) return {j, path_of(base_dir, "base_dir")};
     return {j, std::filesystem::current_path().string()};
 }
 
@@ -130,8 +131,10 @@ Renderer::~Renderer() {
 }
 
 Frame Renderer::render(const py::object& scene, const py::object& set, const py::object& hair, const py::object& lights,
-                       const py::object& pathtrace, const py::object& progress) {
-    auto [j, base_dir] = scene_json(scene);
+                       const py::object& pathtrace, const py::object& progress, const py::object& base) {
+    if (!base.is_none() && !py::isinstance<py::dict>(scene))
+        throw InputError("base_dir: only for a scene given as a dict (a file's paths start from its folder)");
+    auto [j, base_dir] = scene_json(scene, base);
     StrandSet hair_arrays;
     const bool has_hair = !hair.is_none();
     if (has_hair) {
@@ -195,9 +198,10 @@ void bind_renderer(py::module_& m) {
              "backend: \"auto\" (EGL, then OSMesa), \"egl\" or \"osmesa\"")
         .def("render", &Renderer::render, py::arg("scene") = py::none(), py::arg("set") = py::none(),
              py::arg("hair") = py::none(), py::arg("lights") = py::none(), py::arg("pathtrace") = py::none(),
-             py::arg("progress") = py::none(),
+             py::arg("progress") = py::none(), py::arg("base_dir") = py::none(),
              "Renders a scene (None: the bundled default; a path; or a dict in the scene-file schema, relative paths "
-             "from the working directory) with `set` overrides ({key: value}, as --set), hair arrays (load_hair's "
+             "from base_dir, else the working directory) with `set` overrides ({key: value}, as --set), hair arrays "
+             "(load_hair's "
              "dict) and light arrays ({centres, widths, rgb}) standing in for the scene's; `pathtrace` options with "
              "render.method \"pathtrace\". progress(stage, fraction) follows fits, shadows and reference passes. The "
              "GIL is released while it renders. Returns a Frame; ValueError for bad input.")

@@ -30,11 +30,11 @@ public:
     explicit Renderer(const std::string& backend);
     ~Renderer();
     // scene: None (the bundled default), a path, or a dict in the scene-file schema (relative paths from the
-    // working directory); set: {key: value} or ["key=value"] as --set takes them; hair: arrays (load_hair's
+    // working directory, or base_dir); set: {key: value} or ["key=value"] as --set takes them; hair: arrays (load_hair's
     // dict) instead of the scene's hair; lights: {"centres", "widths", "rgb"} instead of the scene's lights;
     // pathtrace: {"spp", "max_depth", "seed", "threads", "pixel_filter"} for render.method "pathtrace".
     Frame render(const py::object& scene, const py::object& set, const py::object& hair, const py::object& lights,
-                 const py::object& pathtrace, const py::object& progress);
+                 const py::object& pathtrace, const py::object& progress, const py::object& base_dir);
     std::string backend() const { return context_->kind(); }
     const GlInfo& gl() const { return context_->info(); }
 

@@ -16,9 +16,9 @@ def main():
     ap.add_argument("--backend", default="auto", help="auto, egl or osmesa")
     a = ap.parse_args()
     renderer = hairshade.Renderer(backend=a.backend)
-    scene = base_scene(*a.size, a.strands)
+    scene, cell = base_scene(*a.size, a.strands)
     t = time.perf_counter()
-    results = [(i, j, renderer.render(scene, set=overrides).display) for i, j, overrides in cells()]
+    results = [(i, j, renderer.render(scene, set=dict(cell, **overrides)).display) for i, j, overrides in cells()]
     seconds = time.perf_counter() - t
     contact_sheet(grid(results), a.out, f"hairshade: eumelanin (rows) x β_R (columns), {a.strands} strands, "
                                         f"{renderer.backend} ({renderer.gl_renderer})")

@@ -23,8 +23,8 @@ def render_cell(scene, row, column, overrides, backend):
     return row, column, renderer.render(scene, set=overrides).display
 
 
-def sweep(client, scene, backend):
-    futures = [client.submit(render_cell, scene, i, j, overrides, backend, pure=False)
+def sweep(client, scene, cell, backend):
+    futures = [client.submit(render_cell, scene, i, j, dict(cell, **overrides), backend, pure=False)
                for i, j, overrides in cells()]
     return client.gather(futures)
 
@@ -44,14 +44,14 @@ def main():
         # LIBGL/llvmpipe threads per worker: the workers share the machine's cores
         cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
-    scene = base_scene(*a.size, a.strands)
+    scene, cell = base_scene(*a.size, a.strands)
     client.run(lambda: __import__("hairshade"))  # every worker can import the module (fails early otherwise)
     warm = time.perf_counter()
-    client.gather([client.submit(render_cell, scene, 0, 0, {}, a.backend, pure=False, workers=[w])
+    client.gather([client.submit(render_cell, scene, 0, 0, cell, a.backend, pure=False, workers=[w])
                    for w in client.scheduler_info()["workers"]])  # one renderer a worker, made before timing
     warm = time.perf_counter() - warm
     t = time.perf_counter()
-    results = sweep(client, scene, a.backend)
+    results = sweep(client, scene, cell, a.backend)
     seconds = time.perf_counter() - t
     n = len(client.scheduler_info()["workers"])
     contact_sheet(grid(results), a.out, f"hairshade on dask: eumelanin (rows) x β_R (columns), {n} workers")

@@ -9,11 +9,9 @@ BETA_R = [3.0, 6.0, 10.0, 14.0]
 
 
 def base_scene(width, height, strands):
-    """The bundled default scene at a contact sheet's cell size, with fewer strands."""
-    scene = hairshade.default_scene()
-    scene["render"].update(width=width, height=height)
-    scene["hair"]["procedural"]["strands"] = strands
-    return scene
+    """The bundled default scene's file and the --set keys that make it a contact sheet's cell, fewer strands."""
+    return hairshade.default_scene_path(), {"render.width": width, "render.height": height,
+                                            "hair.procedural.strands": strands}
 
 
 def cells():

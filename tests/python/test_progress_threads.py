@@ -37,29 +37,31 @@ def test_a_failing_callback_raises_its_exception(tiny):
 
 
 def test_the_gil_is_released_while_computing():
-    # reference convolutions for about a second on a worker thread; this thread counts meanwhile
-    n = 400
+    # 20,000 convolutions (about 0.4 s of CPU) on a worker thread; this thread counts while they run. Held,
+    # the GIL would stop this loop for the whole call (a tick or two at most, around the call's ends).
+    n = 20000
     rng = np.random.default_rng(3)
     wo, xi = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
-    done = threading.Event()
+    started, done = threading.Event(), threading.Event()
     elapsed = []
 
     def work():
+        started.set()
         t = time.perf_counter()
-        hairshade.convolve(wo, xi, 0.2, method="reference", threads=1)
+        hairshade.convolve(wo, xi, 0.2, threads=1)
         elapsed.append(time.perf_counter() - t)
         done.set()
 
     worker = threading.Thread(target=work)
-    ticks = 0
     worker.start()
+    started.wait()
+    ticks = 0
     while not done.is_set():
         ticks += 1
         time.sleep(0.001)
     worker.join()
-    # held, the GIL would stop this loop for the whole call: a tick every ~1 ms while it ran
     assert elapsed[0] > 0.05, "too quick to tell"
-    assert ticks > 0.25 * elapsed[0] / 0.001, (ticks, elapsed)
+    assert ticks >= 10, (ticks, elapsed)
 
 
 def test_progress_drives_a_tqdm_bar():

@@ -90,3 +90,18 @@ def test_backends(tiny):
         hairshade.Renderer(backend="glfw")
     with pytest.raises(ValueError):
         hairshade.Renderer(backend="vulkan")
+
+
+def test_a_dict_with_base_dir_renders_as_its_file(renderer):
+    small = {"render.width": 40, "render.height": 30, "hair.procedural.strands": 150, "lights.count": 2,
+             "shadows.enabled": False}
+    path = hairshade.default_scene_path()
+    from_file = renderer.render(path, set=small)
+    import os
+    from_dict = renderer.render(hairshade.default_scene(), set=small, base_dir=os.path.dirname(path))
+    assert from_file.stats["lights"].endswith(from_dict.stats["lights"].split("/")[-1])
+    assert np.array_equal(from_dict.linear, from_file.linear)
+    with pytest.raises(ValueError, match="studio.exr"):  # relative to the working directory otherwise
+        renderer.render(hairshade.default_scene(), set=small)
+    with pytest.raises(ValueError, match="base_dir: only for a scene given as a dict"):
+        renderer.render(path, base_dir="/")
