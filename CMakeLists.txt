@@ -47,7 +47,12 @@ endif()
 # The Python module links the engine's static libraries into a shared object: they (glad, engine/, app/'s
 # hairshade_scene_frames) are position-independent, and the program links the same ones, so that both run the
 # same code. The executables stay as they were (app/CMakeLists.txt and below turn it off again).
-if(HAIRSHADE_BUILD_PYTHON AND NOT HAIRSHADE_FUZZ)
+if(HAIRSHADE_BUILD_PYTHON AND (HAIRSHADE_SANITIZE OR HAIRSHADE_FUZZ))
+  # an instrumented module cannot be loaded into Debian's uninstrumented python3
+  message(STATUS "hairshade: the Python module is not built with sanitizers (HAIRSHADE_BUILD_PYTHON off)")
+  set(HAIRSHADE_BUILD_PYTHON OFF)
+endif()
+if(HAIRSHADE_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 

@@ -33,8 +33,8 @@ def contact_sheet(images, path, title):
 
     h, w = images[0][0].shape[:2]
     rows, cols = len(images), len(images[0])
-    fig, axes = plt.subplots(rows, cols, figsize=(cols * w / 100 + 0.9, rows * h / 100 + 0.7), dpi=100,
-                             squeeze=False)
+    width_in, height_in = cols * w / 100 + 0.9, rows * h / 100 + 0.7  # 0.9 in for the row labels, 0.7 the title
+    fig, axes = plt.subplots(rows, cols, figsize=(width_in, height_in), dpi=100, squeeze=False)
     for i in range(rows):
         for j in range(cols):
             ax = axes[i][j]
@@ -45,7 +45,8 @@ def contact_sheet(images, path, title):
             if j == 0:
                 ax.set_ylabel(f"melanin {MELANIN[i]:g}", fontsize=9)
     fig.suptitle(title, fontsize=9)
-    fig.subplots_adjust(left=0.08, right=0.99, bottom=0.01, top=0.92, wspace=0.03, hspace=0.03)
+    fig.subplots_adjust(left=0.8 / width_in, right=0.99, bottom=0.05 / height_in, top=1 - 0.6 / height_in,
+                        wspace=0.03, hspace=0.03)
     fig.savefig(path)
     plt.close(fig)
 
