@@ -2,6 +2,7 @@
 #include "py_renderer.h"
 
 #include <filesystem>
+#include <mutex>
 
 #include "input_error.h"
 #include "io/file_names.h"
@@ -103,6 +104,13 @@ py::dict stats_of(const Scene& scene, const FrameStats* st, const HairRenderer* 
     return d;
 }
 
+// The GL function pointers (glad's) are the process's, not a context's: the GL work of every Renderer takes turns,
+// each making its context current (which points them at its library) first.
+std::mutex& gl_turn() {
+    static std::mutex m;
+    return m;
+}
+
 } // namespace
 
 void Frame::save(const std::string& path) const {
@@ -117,6 +125,7 @@ Renderer::Renderer(const std::string& backend) : gl_thread_(std::make_unique<GlT
         throw InputError("backend glfw opens a window; the module renders headless: auto, egl or osmesa");
     py::gil_scoped_release nogil;
     gl_thread_->run([&] {
+        std::lock_guard<std::mutex> turn(gl_turn());
         context_ = create_headless_context(b);
         renderer_ = std::make_unique<HairRenderer>();
     });
@@ -125,6 +134,8 @@ Renderer::Renderer(const std::string& backend) : gl_thread_(std::make_unique<GlT
 Renderer::~Renderer() {
     py::gil_scoped_release nogil;
     gl_thread_->run([&] { // the GL objects are deleted in their context, on its thread
+        std::lock_guard<std::mutex> turn(gl_turn());
+        context_->make_current();
         renderer_.reset();
         context_.reset();
     });
@@ -164,6 +175,8 @@ Frame Renderer::render(const py::object& scene, const py::object& set, const py:
                 frame.stats["error_estimate"] = f.result.error_estimate();
                 return;
             }
+            std::lock_guard<std::mutex> turn(gl_turn());
+            context_->make_current();
             const Scene built =
                 build_scene(j, base_dir, fn, light_count_by_rendering(), has_hair ? &hair_arrays : nullptr);
             const FrameStats st = render_scene_frame(*renderer_, shadowing_, built, fn, fn);

@@ -1,4 +1,6 @@
 # hairshade.Renderer against `hairshade render`: the same scene gives the same image, bit for bit, by every method.
+import os
+
 import numpy as np
 import pytest
 
@@ -77,7 +79,8 @@ def test_save_writes_what_the_cli_writes(renderer, tiny, tmp_path):
         frame.save(tmp_path / "module.jpg")
 
 
-def test_backends(tiny):
+def test_backends(renderer, tiny):
+    first = renderer.render(tiny).linear
     for backend in ["egl", "osmesa"]:
         try:
             r = hairshade.Renderer(backend=backend)
@@ -86,6 +89,8 @@ def test_backends(tiny):
             continue
         assert r.backend.startswith(backend)
         assert r.render(tiny).linear.max() > 0.0
+        # the first renderer after another one's context (of another GL library, osmesa): as before
+        assert np.array_equal(renderer.render(tiny).linear, first)
     with pytest.raises(ValueError, match="headless"):
         hairshade.Renderer(backend="glfw")
     with pytest.raises(ValueError):
@@ -97,9 +102,8 @@ def test_a_dict_with_base_dir_renders_as_its_file(renderer):
              "shadows.enabled": False}
     path = hairshade.default_scene_path()
     from_file = renderer.render(path, set=small)
-    import os
     from_dict = renderer.render(hairshade.default_scene(), set=small, base_dir=os.path.dirname(path))
-    assert from_file.stats["lights"].endswith(from_dict.stats["lights"].split("/")[-1])
+    assert "studio.exr fitted with 2 SRBFs" in from_dict.stats["lights"]
     assert np.array_equal(from_dict.linear, from_file.linear)
     with pytest.raises(ValueError, match="studio.exr"):  # relative to the working directory otherwise
         renderer.render(hairshade.default_scene(), set=small)
