@@ -16,6 +16,7 @@ option(HAIRSHADE_BUILD_TOOLS "Build the data-making tools (tools/)" ON)
 option(HAIRSHADE_WERROR "Treat compiler warnings as errors (the ci preset, which CI builds with)" OFF)
 option(HAIRSHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset)" OFF)
 option(HAIRSHADE_FUZZ "Build the libFuzzer targets of tests/fuzz with clang, ASan and UBSan (the fuzz preset)" OFF)
+option(HAIRSHADE_BUILD_PYTHON "Build the Python module hairshade (app/python; pybind11 for Debian's Python 3)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -43,6 +44,18 @@ if(NOT tinyobjloader_FOUND)
   message(FATAL_ERROR "tinyobjloader not found: install Debian's libtinyobjloader-dev (scripts/install_deps.sh)")
 endif()
 
+# The Python module links the engine's static libraries into a shared object: they (glad, engine/, app/'s
+# hairshade_scene_frames) are position-independent, and the program links the same ones, so that both run the
+# same code. The executables stay as they were (app/CMakeLists.txt and below turn it off again).
+if(HAIRSHADE_BUILD_PYTHON AND (HAIRSHADE_SANITIZE OR HAIRSHADE_FUZZ))
+  # an instrumented module cannot be loaded into Debian's uninstrumented python3
+  message(STATUS "hairshade: the Python module is not built with sanitizers (HAIRSHADE_BUILD_PYTHON off)")
+  set(HAIRSHADE_BUILD_PYTHON OFF)
+endif()
+if(HAIRSHADE_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 include(cmake/glad.cmake)
 
 add_compile_options(-Wall -Wextra)
@@ -63,6 +76,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(app)
+unset(CMAKE_POSITION_INDEPENDENT_CODE)
 if(HAIRSHADE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
