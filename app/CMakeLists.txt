@@ -21,7 +21,6 @@ add_executable(hairshade
   editor/hair_options.cpp
   editor/image_texture.cpp
   editor/imgui_session.cpp
-  editor/melanin.cpp
   editor/orbit_controls.cpp
   editor/panel.cpp
   editor/presets.cpp

@@ -48,6 +48,8 @@ add_library(hairshade_assets STATIC
   hair/seating.cpp
   hair/children.cpp
   hair/variation.cpp
+  hair/point_modifiers.cpp
+  hair/melanin.cpp
 )
 target_link_libraries(hairshade_assets PUBLIC hairshade_math PkgConfig::OIIO tinyobjloader::tinyobjloader)
 

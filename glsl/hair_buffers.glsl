@@ -11,9 +11,12 @@ layout(std430, binding = HS_BINDING_POINTS) readonly buffer HsPoints { HsGpuPoin
 
 struct HsGpuStrand {
     vec4 modifiers;  // sigma_a scale (rgb), beta_R scale: hs_strand_fiber
-    vec4 major_axis; // the cross-section's major axis (phi = 0), world
+    vec4 major_axis; // xyz: the cross-section's major axis (phi = 0), world; w: the strand's first point
 };
 layout(std430, binding = HS_BINDING_STRANDS) readonly buffer HsStrands { HsGpuStrand hs_strands[]; };
+
+// one a point (StrandSet::point_modifiers, 1 where none): sigma_a scale (rgb), beta_R scale, times the strand's
+layout(std430, binding = HS_BINDING_POINT_MODIFIERS) readonly buffer HsPointModifiers { vec4 hs_point_modifiers[]; };
 
 uniform mat4 u_view_projection;
 uniform vec3 u_camera_position;

@@ -25,13 +25,14 @@ void main() {
     for (int k = 0; k < p.shades; ++k) {
         int s = p.first_sample[k];
         vec3 tangent = texelFetch(u_visibility_tangent, pixel, s).xyz;
-        vec3 world = texelFetch(u_visibility_position, pixel, s).xyz;
+        vec4 position_point = texelFetch(u_visibility_position, pixel, s);
+        vec3 world = position_point.xyz;
         int strand = p.strand_of[k];
         vec3 shade;
         if (strand == HS_HEAD_ID) { // the head's samples share one shade, as a strand's do
             shade = hs_head_radiance(normalize(tangent), world);
         } else {
-            shade = hs_hair_radiance(hs_fiber_of(strand), hs_frame_of(strand, tangent), hs_view_direction(world), world);
+            shade = hs_hair_radiance(hs_fiber_at(strand, position_point.w), hs_frame_of(strand, tangent), hs_view_direction(world), world);
         }
         sum += float(p.covered[k]) * shade;
         shaded_samples += p.covered[k];

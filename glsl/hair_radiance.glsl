@@ -19,6 +19,19 @@ uniform int u_view;        // 0: the shaded hair; 1: the transmittance alone (li
 uniform float u_inverse_power; // view 1: 1 / (sum of the lights' (or directions') luminance power)
 
 HsFiber hs_fiber_of(int strand) { return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers); }
+// The fibre at `point` along the strand (its point index, fractional; the visibility's position w): the strand's
+// modifiers times the points' interpolated as a + (b - a) t, exactly the strand's between unpainted points
+// (engine/hair/point_modifiers.h's modifiers_along does the same on the CPU).
+HsFiber hs_fiber_at(int strand, float point) {
+    int n = hs_points.length();
+    float c = max(point, 0.0);
+    int i = min(int(hs_strands[strand].major_axis.w) + int(floor(c)), n - 1);
+    float t = c - floor(c);
+    // the strand's last point (or a sample just past it, outside its ribbon) has no next one
+    int j = (i + 1 < n && int(hs_points[i + 1].tangent_strand.w) == strand) ? i + 1 : i;
+    vec4 a = hs_point_modifiers[i], b = hs_point_modifiers[j];
+    return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers * (a + (b - a) * t));
+}
 HsFrame hs_frame_of(int strand, vec3 tangent) { return hs_fiber_frame(tangent, hs_strands[strand].major_axis.xyz); }
 vec3 hs_view_direction(vec3 world) {
     return u_orthographic == 1 ? -u_camera_forward : normalize(u_camera_position - world);

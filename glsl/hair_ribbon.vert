@@ -8,6 +8,7 @@ invariant gl_Position; // the depth pre-pass and the shading pass must produce t
 out vec3 v_world;
 out vec3 v_tangent;
 flat out int v_strand;
+out float v_point; // the point index within the strand (0 at the root), interpolated along the segment
 
 void main() {
     HsGpuPoint p = hs_points[gl_VertexID >> 1];
@@ -23,5 +24,6 @@ void main() {
     v_world = world;
     v_tangent = tangent;
     v_strand = int(p.tangent_strand.w);
+    v_point = float((gl_VertexID >> 1) - int(hs_strands[v_strand].major_axis.w));
     gl_Position = u_view_projection * vec4(world, 1.0);
 }

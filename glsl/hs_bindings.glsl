@@ -8,6 +8,7 @@
 #define HS_BINDING_STRANDS 2
 #define HS_BINDING_LIGHTS 3
 #define HS_BINDING_DIRECTIONS 4
+#define HS_BINDING_POINT_MODIFIERS 5
 
 // uniform blocks (std140; layouts mirrored in engine/render/gpu_layout.h)
 #define HS_BINDING_FIBER 0

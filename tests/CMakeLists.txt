@@ -62,8 +62,10 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_stability_regions.cpp
   unit/test_extremes_sweep.cpp
   unit/test_fuzz_findings.cpp
+  unit/test_point_modifiers.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/band_planner.cpp
   ${PROJECT_SOURCE_DIR}/app/editor/hair_options.cpp
+  ${PROJECT_SOURCE_DIR}/app/editor/brush.cpp
 )
 target_include_directories(hairshade_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
 

@@ -1,6 +1,8 @@
 // Editor: construction, the appearance and its undo, `set`, the camera and the view settings.
 #include "editor.h"
 
+#include "hair/point_modifiers.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -58,6 +60,7 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
     live_.exposure = scene_.render.exposure;
     live_.lobe_gains = scene_.render.lobe_gains;
     live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
+    live_.paint = initial_paint(scene_.paint, scene_.hair.points.size());
     committed_ = live_;
     sort_by_power(scene_.lights); // the progressive frame's first slices carry most of the light
     fitted_lights_ = scene_.lights;
@@ -67,6 +70,7 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
     }
     upload_scene(renderer_, scene_);
     uploaded_modifiers_ = live_.modifiers;
+    uploaded_paint_ = live_.paint; // upload_scene set hair.point_modifiers: the gradient times this paint
     if (scene_.render.method == ShadingMethod::Reference)
         reference_version_ = light_version_, reference_count_ = settings_.reference_directions;
     if (shadows_.enabled) restart_shadows();
@@ -96,6 +100,8 @@ void Editor::edit_appearance(const Appearance& a) {
             throw InputError("lobe gains must be within 0 .. 100");
     if (!a.modifiers || a.modifiers->size() != scene_.hair.strand_count())
         throw InputError("the modifiers do not match the hair's strands");
+    if (!a.paint || a.paint->size() != scene_.hair.points.size())
+        throw InputError("the paint does not match the hair's points");
     if (a == live_) return;
     live_ = a;
     mark_dirty();
@@ -127,10 +133,13 @@ bool Editor::redo() {
     return true;
 }
 
-void Editor::set_melanin(const Melanin& m) {
+void Editor::set_melanin(const Melanin& m, const glm::vec3& dye) {
     if (!(m.eumelanin >= 0.0 && m.pheomelanin >= 0.0)) throw InputError("melanin concentrations must not be negative");
+    if (!(dye.x >= 0.0f && dye.y >= 0.0f && dye.z >= 0.0f && dye.x <= 20.0f && dye.y <= 20.0f && dye.z <= 20.0f))
+        throw InputError("a dye's absorption must be within 0 .. 20");
     Appearance a = live_;
     a.params.sigma_a = sigma_a_from_melanin(m);
+    for (int c = 0; c < 3; ++c) a.params.sigma_a[size_t(c)] += double(dye[c]);
     edit_appearance(a);
 }
 
@@ -140,6 +149,12 @@ void Editor::apply_appearance_to_renderer() {
         renderer_.set_strand_modifiers(*live_.modifiers);
         uploaded_modifiers_ = live_.modifiers;
         modifiers_changed_ = false;
+    }
+    if (paint_changed_ || uploaded_paint_ != live_.paint) {
+        // one buffer update: the scene's gradient times the paint (hair.point_modifiers as render has it)
+        renderer_.set_point_modifiers(combine_point_modifiers(scene_.hair_gradient, *live_.paint));
+        uploaded_paint_ = live_.paint;
+        paint_changed_ = false;
     }
 }
 
@@ -290,12 +305,12 @@ void Editor::set_preview(bool on) {
 // ---- presets
 
 void Editor::save_preset(const std::string& path) {
-    hairshade::save_preset(path, live_);
+    hairshade::save_preset(path, live_, scene_.hair.strand_count());
     note("saved preset " + path);
 }
 
 void Editor::load_preset(const std::string& path) {
-    Appearance a = hairshade::load_preset(path, live_);
+    Appearance a = hairshade::load_preset(path, live_, &scene_.hair);
     edit_appearance(a);
     commit_edit();
     note("loaded preset " + path);

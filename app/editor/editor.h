@@ -19,7 +19,7 @@
 #include "band_planner.h"
 #include "brush.h"
 #include "image_texture.h"
-#include "melanin.h"
+#include "hair/melanin.h"
 #include "render/hair_renderer.h"
 #include "render/self_shadowing.h"
 #include "scene/scene.h"
@@ -84,7 +84,8 @@ public:
     bool redo();
     size_t undo_count() const { return history_.undo_count(); }
     size_t redo_count() const { return history_.redo_count(); }
-    void set_melanin(const Melanin& m); // sets sigma_a (a live edit)
+    // Sets sigma_a to the melanin's plus a dye's absorption (a live edit).
+    void set_melanin(const Melanin& m, const glm::vec3& dye = glm::vec3(0.0f));
 
     // "eta=1.6", "sigma_a=0.3,0.5,1.2", or a scene key as `render --set` takes it ("render.samples=1",
     // "camera.yaw_deg=30", "lights.count=8", "shadows.enabled=true", "hair.procedural.style=curly").
@@ -146,9 +147,11 @@ public:
     void end_stroke(); // commits the stroke as one undo step
     bool stroking() const { return bool(stroke_); }
     // A whole stroke through window points with brush `b` (scripts): one undo step. Throws InputError for
-    // a bad brush. Returns the number of strands painted.
+    // a bad brush. Returns the number of points painted.
     size_t paint_stroke(const std::vector<glm::vec2>& window_points, const Brush& b);
     size_t painted_last() const { return painted_last_; }
+    // Where the last dab was (window pixels), for the brush circle while the mouse is elsewhere (scripts).
+    const std::optional<glm::vec2>& last_dab() const { return last_dab_; }
 
     // ---- files
     void save_preset(const std::string& path);
@@ -218,7 +221,6 @@ private:
     };
     Rendered render_view(const RenderSettings& s, const ProgressFn& progress, bool for_viewport);
     void render_whole_frame(const ProgressFn& progress); // the forward path: one-shot frames
-    std::vector<uint32_t> strands_under(glm::vec2 window_px, float radius_window_px);
 
     // ---- progressive frames (editor_progressive.cpp)
     // One refinement of the renderer: the coarse first frame, the frame itself, or the error view's xu and
@@ -281,9 +283,13 @@ private:
     UndoHistory<Appearance> history_;
     std::shared_ptr<const std::vector<glm::vec4>> uploaded_modifiers_;
     bool modifiers_changed_ = false;
-    std::shared_ptr<std::vector<glm::vec4>> stroke_;
+    std::shared_ptr<const std::vector<glm::vec4>> uploaded_paint_;
+    bool paint_changed_ = false;
+    std::shared_ptr<std::vector<glm::vec4>> stroke_; // the paint a stroke writes (a copy of the live paint)
+    size_t dab(glm::vec2 window_px);                 // one dab of the brush at a window point: the points it changed
     glm::vec2 stroke_last_{0.0f};
     size_t painted_last_ = 0;
+    std::optional<glm::vec2> last_dab_;
 
     // lights as fitted (at fitted_rotation_) and the rotation shown
     std::vector<SrbfLight> fitted_lights_;

@@ -227,7 +227,8 @@ void Editor::screenshot(const std::string& path, int width, int height, const Pr
 
 // ---- painting
 
-std::vector<uint32_t> Editor::strands_under(glm::vec2 window_px, float radius_window_px) {
+size_t Editor::dab(glm::vec2 window_px) {
+    last_dab_ = window_px;
     // the visibility buffer of the viewport's frame at full size (kept while the view is unchanged): begun
     // as a progressive frame, which ends the one in flight (its stage begins again)
     resolve_framing();
@@ -235,10 +236,11 @@ std::vector<uint32_t> Editor::strands_under(glm::vec2 window_px, float radius_wi
                                frame_settings(viewport_pixels_w(viewport_scale_), viewport_pixels_h(viewport_scale_)));
     stage_begun_ = false;
     int fw = renderer_.frame_width(), fh = renderer_.frame_height();
-    if (fw < 1 || fh < 1) return {};
+    if (fw < 1 || fh < 1) return 0;
     float sx = float(fw) / float(viewport_.width), sy = float(fh) / float(viewport_.height);
     glm::vec2 p((window_px.x - float(viewport_.x)) * sx, (window_px.y - float(viewport_.y)) * sy);
-    return renderer_.strands_in_disc(p.x, p.y, radius_window_px * 0.5f * (sx + sy));
+    float radius = brush.radius_px * 0.5f * (sx + sy);
+    return apply_dab(*stroke_, scene_.hair, renderer_.samples_in_disc(p.x, p.y, radius), radius, brush);
 }
 
 void Editor::begin_stroke(glm::vec2 window_px) {
@@ -247,23 +249,22 @@ void Editor::begin_stroke(glm::vec2 window_px) {
     if (settings_.path != ShadingPath::Deferred)
         throw InputError("painting needs the deferred shading path (render.shading_path)");
     commit_edit();
-    stroke_ = std::make_shared<std::vector<glm::vec4>>(*live_.modifiers);
-    live_.modifiers = stroke_;
+    stroke_ = std::make_shared<std::vector<glm::vec4>>(*live_.paint);
+    live_.paint = stroke_;
     painted_last_ = 0;
     stroke_last_ = window_px;
-    size_t changed = apply_brush(*stroke_, strands_under(window_px, brush.radius_px), brush);
+    size_t changed = dab(window_px);
     painted_last_ += changed;
-    if (changed) modifiers_changed_ = true, mark_dirty();
+    if (changed) paint_changed_ = true, mark_dirty();
 }
 
 void Editor::continue_stroke(glm::vec2 window_px) {
     if (!stroke_) return begin_stroke(window_px);
     size_t changed = 0;
-    for (glm::vec2 dab : stroke_dabs(stroke_last_, window_px, brush.radius_px))
-        changed += apply_brush(*stroke_, strands_under(dab, brush.radius_px), brush);
+    for (glm::vec2 d : stroke_dabs(stroke_last_, window_px, brush.radius_px)) changed += dab(d);
     stroke_last_ = window_px;
     painted_last_ += changed;
-    if (changed) modifiers_changed_ = true, mark_dirty();
+    if (changed) paint_changed_ = true, mark_dirty();
 }
 
 void Editor::end_stroke() {

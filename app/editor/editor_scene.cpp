@@ -147,9 +147,13 @@ void Editor::replace_hair(Scene&& h, const nlohmann::json& hair_json) {
     scene_.head = std::move(h.head);
     scene_.head_description = h.head_description;
     scene_.hair_description = h.hair_description;
+    scene_.hair_gradient = std::move(h.hair_gradient);
+    scene_.paint = std::move(h.paint);
     json_["hair"] = hair_json;
     live_.modifiers = std::make_shared<const std::vector<glm::vec4>>(scene_.hair.modifiers);
     uploaded_modifiers_ = live_.modifiers;
+    live_.paint = initial_paint(scene_.paint, scene_.hair.points.size());
+    uploaded_paint_ = live_.paint; // set_hair uploaded hair.point_modifiers, the gradient times this
     committed_ = live_;
     if (history_.undo_count() + history_.redo_count() > 0)
         note("new hair: the undo history was cleared (its strokes were on the old strands)");

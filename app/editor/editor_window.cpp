@@ -149,6 +149,27 @@ void EditorWindow::draw_status_line() {
     ImGui::End();
 }
 
+void EditorWindow::draw_brush_circle() {
+    if (!editor_.paint_mode) return;
+    // at the mouse while it is over the viewport (not the panel), else where the last dab was
+    const ImGuiIO& io = ImGui::GetIO();
+    ImVec2 at;
+    if (!io.WantCaptureMouse && ImGui::IsMousePosValid())
+        at = io.MousePos;
+    else if (editor_.last_dab())
+        at = ImVec2(editor_.last_dab()->x, editor_.last_dab()->y);
+    else
+        return;
+    const Brush& b = editor_.brush;
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    // a dark and a light ring, so that the circle shows on dark and blond hair alike; the inner ring is
+    // where the falloff begins
+    draw->AddCircle(at, b.radius_px + 1.0f, IM_COL32(0, 0, 0, 200), 64, 1.5f);
+    draw->AddCircle(at, b.radius_px, b.erase ? IM_COL32(255, 120, 120, 230) : IM_COL32(255, 255, 255, 230), 64, 1.5f);
+    if (b.falloff > 0.0f && b.falloff < 1.0f)
+        draw->AddCircle(at, b.radius_px * (1.0f - b.falloff), IM_COL32(255, 255, 255, 110), 48, 1.0f);
+}
+
 void EditorWindow::draw_ui() {
     int w, h;
     framebuffer_size(w, h);
@@ -157,6 +178,7 @@ void EditorWindow::draw_ui() {
     input_.handle(editor_, requests_.show_panel, keys_.take());
     if (requests_.show_panel) panel_.draw(float(h), kStatusHeight, commands_, progress_);
     draw_status_line();
+    draw_brush_circle();
     // while the camera or a slider is dragged, frames come at half the viewport scale
     editor_.set_preview(input_.moving_camera() || ImGui::IsAnyItemActive());
     // a live edit becomes one undo step when no widget holds it and no stroke goes on

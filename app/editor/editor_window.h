@@ -32,6 +32,7 @@ private:
     void draw_ui();
     void draw_viewport_image();
     void draw_status_line();
+    void draw_brush_circle(); // paint mode: the brush's radius (and where its falloff begins) around the mouse
     void show_progress(const std::string& what, double fraction); // a whole frame with only the progress overlay
     void framebuffer_size(int& w, int& h) const;
 

@@ -39,6 +39,10 @@ HairOptions hair_options_of(const nlohmann::json& hair) {
     o.variation_melanin = value_of(v, "melanin", o.variation_melanin);
     o.variation_beta_R = value_of(v, "beta_R", o.variation_beta_R);
     o.variation_seed = value_of(v, "seed", o.variation_seed);
+    const nlohmann::json g = hair.value("gradient", nlohmann::json::object());
+    o.gradient_melanin = value_of(g, "melanin", o.gradient_melanin);
+    o.gradient_beta_R = value_of(g, "beta_R", o.gradient_beta_R);
+    o.gradient_start = value_of(g, "start", o.gradient_start);
     return o;
 }
 
@@ -76,6 +80,12 @@ nlohmann::json with_hair_options(nlohmann::json hair, const HairOptions& o) {
             {"melanin", o.variation_melanin}, {"beta_R", o.variation_beta_R}, {"seed", o.variation_seed}};
     } else {
         hair.erase("variation");
+    }
+    if (o.gradient_melanin != 1.0f || o.gradient_beta_R != 1.0f) {
+        hair["gradient"] = {
+            {"melanin", o.gradient_melanin}, {"beta_R", o.gradient_beta_R}, {"start", o.gradient_start}};
+    } else {
+        hair.erase("gradient");
     }
     return hair;
 }

@@ -21,13 +21,15 @@ struct HairOptions {
     // per-strand variation (hair.variation.*), for any hair
     float variation_melanin = 0.0f, variation_beta_R = 0.0f;
     int variation_seed = 1;
+    // root-to-tip gradients (hair.gradient.*): the tip's factors, where they begin
+    float gradient_melanin = 1.0f, gradient_beta_R = 1.0f, gradient_start = 0.0f;
 };
 
 // The options a scene's hair JSON gives (defaults for keys it lacks or values of another type).
 HairOptions hair_options_of(const nlohmann::json& hair);
 
 // `hair` (a hair.file or hair.procedural object) with the options' keys: the seating keys only for a file
-// and only where they differ from the defaults, hair.children only with a count, hair.variation only with an amount; keys the options do not
+// and only where they differ from the defaults, hair.children only with a count, hair.variation only with an amount, hair.gradient only with a factor other than 1; keys the options do not
 // hold (hair.radius, a file's hair.scale when unchanged) are kept.
 nlohmann::json with_hair_options(nlohmann::json hair, const HairOptions& o);
 

@@ -169,9 +169,12 @@ void Panel::fibre_section() {
     help_marker(
         "melanin concentrations set sigma_a (d'Eon et al. 2011): 0 white, 1.3 brown, 8 black; pheomelanin reddens");
     changed |= ImGui::SliderFloat("pheomelanin", &pheo, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
-    if (changed) {
+    bool dyed = ImGui::DragFloat3("dye", dye_, 0.01f, 0.0f, 20.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    help_marker("a dye tint: an extra absorption (RGB, per unit fibre radius as sigma_a) added to the melanin's; "
+                "absorbing green and blue reddens (hair.dye in a scene)");
+    if (changed || dyed) {
         melanin_ = {eu, pheo};
-        guarded([&] { editor_.set_melanin(melanin_); });
+        guarded([&] { editor_.set_melanin(melanin_, glm::vec3(dye_[0], dye_[1], dye_[2])); });
     }
     ImGui::ColorButton("##hair colour", swatch_of(editor_.appearance().params.sigma_a), ImGuiColorEditFlags_NoTooltip,
                        ImVec2(40, 16));
@@ -385,13 +388,24 @@ void Panel::hair_options_controls(bool from_file) {
         ImGui::InputInt("seed##variation", &o.variation_seed);
         ImGui::TreePop();
     }
+    if (ImGui::TreeNode("Root-to-tip gradient")) {
+        ImGui::SliderFloat("melanin at the tip", &o.gradient_melanin, 0.05f, 20.0f, "%.2fx",
+                           ImGuiSliderFlags_Logarithmic);
+        help_marker("sigma_a times this at the tip, 1 at the start, geometric between: below 1 lighter tips");
+        ImGui::SliderFloat("beta_R at the tip", &o.gradient_beta_R, 0.1f, 10.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+        help_marker("the highlight's width times this at the tip");
+        ImGui::SliderFloat("start", &o.gradient_start, 0.0f, 0.95f, "%.2f");
+        help_marker("where along the strand (root 0, tip 1) the gradient begins");
+        ImGui::TreePop();
+    }
 }
 
 void Panel::paint_section() {
     ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (!ImGui::CollapsingHeader("Paint")) return;
     ImGui::Checkbox("paint mode (P)", &editor_.paint_mode);
-    help_marker("left drag paints the strands under the brush (their sigma_a and beta_R scales); right drag orbits");
+    help_marker("left drag paints where the brush touches the strands (their points' sigma_a and beta_R scales, fading "
+                "across the brush and along the strand); right drag orbits; the circle shows the brush");
     Brush& b = editor_.brush;
     ImGui::SliderFloat("radius", &b.radius_px, 2.0f, 100.0f, "%.0f px");
     ImGui::Checkbox("colour", &b.paint_colour);
@@ -414,11 +428,23 @@ void Panel::paint_section() {
     ImGui::SliderFloat("beta_R scale", &b.beta_R_scale, kMinBetaScale, kMaxBetaScale, "%.2f",
                        ImGuiSliderFlags_Logarithmic);
     ImGui::SliderFloat("strength", &b.strength, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("falloff", &b.falloff, 0.0f, 1.0f, "%.2f");
+    help_marker("the outer fraction of the radius over which a dab fades to nothing (0: a hard edge)");
+    ImGui::Checkbox("erase", &b.erase);
+    help_marker("strokes move the paint back toward unpainted (the scene's sigma_a and beta_R)");
+    float mask[2] = {b.mask_from, b.mask_to};
+    if (ImGui::DragFloat2("root .. tip", mask, 0.01f, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp) &&
+        mask[0] < mask[1])
+        b.mask_from = mask[0], b.mask_to = mask[1];
+    help_marker("paint only the part of each strand between these fractions of its length, root 0 to tip 1");
+    if (ImGui::Button("only tips")) b.mask_from = 0.6f, b.mask_to = 1.0f;
+    ImGui::SameLine();
+    if (ImGui::Button("only roots")) b.mask_from = 0.0f, b.mask_to = 0.4f;
+    ImGui::SameLine();
+    if (ImGui::Button("whole strand")) b.mask_from = 0.0f, b.mask_to = 1.0f;
     if (ImGui::Button("Clear paint")) {
-        // the hair's own modifiers (every scale 1, or hair.variation's factors)
-        edit([&](Appearance& a) {
-            a.modifiers = std::make_shared<const std::vector<glm::vec4>>(editor_.scene().hair.modifiers);
-        });
+        // every point unpainted (the scene's hair.gradient and hair.variation stay)
+        edit([&](Appearance& a) { a.paint = initial_paint({}, editor_.scene().hair.points.size()); });
         editor_.commit_edit();
     }
 }

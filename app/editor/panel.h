@@ -6,7 +6,7 @@
 
 #include "editor.h"
 #include "hair_options.h"
-#include "melanin.h"
+#include "hair/melanin.h"
 
 namespace hairshade {
 
@@ -39,6 +39,7 @@ private:
     Editor& editor_;
     Melanin melanin_;
     bool melanin_synced_ = false;
+    float dye_[3] = {0.0f, 0.0f, 0.0f}; // the dye the melanin control adds
     int light_count_ = 0;
     float rotation_ = 0.0f;
     std::string env_path_, hair_path_, preset_path_ = "preset.json", screenshot_path_ = "screenshot.png";

@@ -105,8 +105,9 @@ const std::map<std::string, ActionRule>& rules() {
                          : "needs stops within " + render_range("exposure").text("");
           }}},
         {"melanin",
-         {{},
+         {{"dye"},
           [](const json& a) {
+              if (a.contains("dye") && !numbers(a["dye"], 3)) return "\"dye\" must be [r, g, b] absorptions";
               return numbers(a["melanin"], 2) && a["melanin"][0].get<double>() >= 0.0 &&
                              a["melanin"][1].get<double>() >= 0.0
                          ? ""
@@ -134,7 +135,7 @@ const std::map<std::string, ActionRule>& rules() {
                          : "needs \"procedural:STYLE\" or a hair file";
           }}},
         {"paint",
-         {{"radius", "sigma_a_scale", "beta_R_scale", "strength"},
+         {{"radius", "sigma_a_scale", "beta_R_scale", "strength", "falloff", "erase", "mask"},
           [](const json& a) {
               const json& p = a["paint"];
               if (!p.is_array() || p.empty()) return "needs a list of [x, y] window pixels";
@@ -147,8 +148,12 @@ const std::map<std::string, ActionRule>& rules() {
               if (a.contains("beta_R_scale") && !is_number(a["beta_R_scale"]))
                   return "\"beta_R_scale\" must be a number";
               if (a.contains("strength") && !is_number(a["strength"])) return "\"strength\" must be a number";
-              if (!a.contains("sigma_a_scale") && !a.contains("beta_R_scale"))
-                  return "needs \"sigma_a_scale\" or \"beta_R_scale\" (what it paints)";
+              if (a.contains("falloff") && !is_number(a["falloff"])) return "\"falloff\" must be a number";
+              if (a.contains("erase") && !a["erase"].is_boolean()) return "\"erase\" must be true or false";
+              if (a.contains("mask") && !numbers(a["mask"], 2))
+                  return "\"mask\" must be [from, to] root (0) to tip (1)";
+              if (!a.contains("sigma_a_scale") && !a.contains("beta_R_scale") && a.value("erase", false) != true)
+                  return "needs \"sigma_a_scale\" or \"beta_R_scale\" (what it paints), or \"erase\": true";
               return "";
           }}},
         {"undo",

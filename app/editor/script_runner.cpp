@@ -72,7 +72,9 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         editor.edit_appearance(ap);
         editor.commit_edit();
     } else if (n == "melanin") {
-        editor.set_melanin({v[0].get<double>(), v[1].get<double>()});
+        glm::vec3 dye(0.0f);
+        if (s.contains("dye")) dye = {s["dye"][0].get<float>(), s["dye"][1].get<float>(), s["dye"][2].get<float>()};
+        editor.set_melanin({v[0].get<double>(), v[1].get<double>()}, dye);
         editor.commit_edit();
     } else if (n == "lights") {
         editor.request_light_count(v.get<int>());
@@ -101,10 +103,13 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
                                s["sigma_a_scale"][2].get<float>()};
         if (b.paint_highlight) b.beta_R_scale = s["beta_R_scale"].get<float>();
         b.strength = s.value("strength", 1.0f);
+        b.falloff = s.value("falloff", b.falloff);
+        b.erase = s.value("erase", false);
+        if (s.contains("mask")) b.mask_from = s["mask"][0].get<float>(), b.mask_to = s["mask"][1].get<float>();
         std::vector<glm::vec2> points;
         for (const nlohmann::json& p : v) points.emplace_back(p[0].get<float>(), p[1].get<float>());
         size_t painted = editor.paint_stroke(points, b);
-        std::printf("script: painted %zu strand%s\n", painted, painted == 1 ? "" : "s");
+        std::printf("script: painted %zu point%s\n", painted, painted == 1 ? "" : "s");
     } else if (n == "undo") {
         for (int i = 0; i < steps(v); ++i)
             if (!editor.undo()) throw InputError("nothing (more) to undo");

@@ -87,6 +87,15 @@ void finalize_strands(StrandSet& s, const char* what) {
             if (!std::isfinite(s.color[i].x) || !std::isfinite(s.color[i].y) || !std::isfinite(s.color[i].z))
                 fail("colour of point " + std::to_string(i) + " is not finite");
     }
+    if (!s.point_modifiers.empty()) {
+        if (s.point_modifiers.size() != s.points.size()) fail("point modifier count differs from the point count");
+        for (size_t i = 0; i < s.point_modifiers.size(); ++i) {
+            const glm::vec4& m = s.point_modifiers[i];
+            if (!(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.z) && std::isfinite(m.w) && m.x > 0.0f &&
+                  m.y > 0.0f && m.z > 0.0f && m.w > 0.0f))
+                fail("point modifier of point " + std::to_string(i) + " is not a positive finite scale");
+        }
+    }
     size_t n = s.strand_count();
     if (s.major_axis.empty()) s.major_axis.assign(n, glm::vec3(0.0f, 0.0f, 1.0f));
     if (s.modifiers.empty()) s.modifiers.assign(n, glm::vec4(1.0f));
@@ -120,6 +129,7 @@ void append_strands(StrandSet& into, const StrandSet& other) {
     into.modifiers.insert(into.modifiers.end(), other.modifiers.begin(), other.modifiers.end());
     append_optional(into.transparency, base, other.transparency, other.points.size(), kDefaultTransparency);
     append_optional(into.color, base, other.color, other.points.size(), kDefaultColor);
+    append_optional(into.point_modifiers, base, other.point_modifiers, other.points.size(), glm::vec4(1.0f));
 }
 
 } // namespace hairshade

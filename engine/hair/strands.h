@@ -14,6 +14,9 @@ struct StrandSet {
     std::vector<float> radius;          // per point, world units
     std::vector<glm::vec3> major_axis;  // per strand: the cross-section's major axis (phi = 0)
     std::vector<glm::vec4> modifiers;   // per strand: sigma_a scale (rgb), beta_R scale (1 = the scene's)
+    // Optional, per point (empty: every scale 1): sigma_a scale (rgb) and beta_R scale times the strand's,
+    // interpolated linearly along each segment (root-to-tip gradients, painting: hair/point_modifiers.h).
+    std::vector<glm::vec4> point_modifiers;
     // Optional, per point, as a hair file gives them (empty when the source has none): transparency
     // (0 opaque .. 1 clear) and colour (linear RGB 0 .. 1).
     std::vector<float> transparency;
@@ -41,8 +44,8 @@ std::vector<glm::vec3> strand_tangents(const StrandSet& s);
 inline constexpr float kDefaultTransparency = 0.0f;     // opaque
 inline const glm::vec3 kDefaultColor{1.0f, 1.0f, 1.0f}; // white
 
-// Checks the structure (offsets, sizes, at least two points a strand, finite values; transparency and
-// colour, when present, one a point and finite) and fills missing per-strand arrays with defaults;
+// Checks the structure (offsets, sizes, at least two points a strand, finite values; transparency,
+// colour and point modifiers, when present, one a point and finite) and fills missing per-strand arrays with defaults;
 // throws InputError naming the first problem.
 void finalize_strands(StrandSet& s, const char* what);
 

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "hair/point_modifiers.h"
 #include "input_error.h"
 #include "pathtrace/fibre_sampling.h"
 #include "pathtrace/random.h"
@@ -76,6 +77,16 @@ double relative_l1_over_blocks(const Image& a, const Image& b, const Image& refe
 
 namespace {
 
+// The modifiers at a fibre hit: its strand's times its points' at the hit's place along its segment.
+glm::vec4 hit_modifiers(const StrandSet& hair, const RayScene& scene, const RayHit& h) {
+    if (hair.point_modifiers.empty()) return hair.modifiers[h.strand];
+    uint32_t first = scene.segment_first_point(h.segment);
+    glm::vec3 d = hair.points[first + 1] - hair.points[first];
+    float dd = glm::dot(d, d);
+    float t = dd > 0.0f ? std::clamp(glm::dot(h.position - hair.points[first], d) / dd, 0.0f, 1.0f) : 0.0f;
+    return modifiers_along(hair, h.strand, first, t);
+}
+
 constexpr float kPiF = 3.14159265358979f;
 
 float power_heuristic(float a, float b) {
@@ -135,7 +146,7 @@ struct Tracer {
             const glm::vec3 wo = -dir;
             const RayOrigin next{h.position, h.kind == RayHit::Kind::Fibre ? int64_t(h.segment) : -1};
             if (h.kind == RayHit::Kind::Fibre) {
-                const FibreScattering f(params, hair.modifiers[h.strand], s.lobe_gains, h.tangent,
+                const FibreScattering f(params, hit_modifiers(hair, scene, h), s.lobe_gains, h.tangent,
                                         hair.major_axis[h.strand], wo);
                 if (!scatter(f, next, first_light, rng, depth, beta, L, last_pdf, dir, rays)) break;
             } else {

@@ -47,6 +47,7 @@ public:
     // A distance a ray leaving the head starts past its surface (scaled to the scene's size).
     float surface_offset() const { return offset_; }
     size_t segment_count() const { return segment_strand_.size(); }
+    uint32_t segment_first_point(uint32_t segment) const { return segment_point_[segment]; }
 
     struct Impl;
 

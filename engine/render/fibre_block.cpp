@@ -33,6 +33,10 @@ void FibreBlock::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
         lo = glm::min(lo, glm::vec3(m));
         hi = glm::max(hi, glm::vec3(m));
     }
+    set_sigma_scale_range(lo, hi);
+}
+
+void FibreBlock::set_sigma_scale_range(const glm::vec3& lo, const glm::vec3& hi) {
     glm::ivec2 want = xu_fit_sigma_nodes(params_, lo, hi);
     scale_min_ = lo, scale_max_ = hi;
     int first = int(fit_axes_.x), last = first + int(fit_axes_.y) - 1;

@@ -21,6 +21,8 @@ public:
     void set(const FiberParams& p);
     // The strands' sigma_a scales (modifiers.xyz): rebuilds the fit tables when they no longer cover them.
     void set_strand_modifiers(const std::vector<glm::vec4>& modifiers);
+    // The same from the range of the sigma_a scales a shade sees (strands' times points').
+    void set_sigma_scale_range(const glm::vec3& lo, const glm::vec3& hi);
 
     GLuint buffer() const { return buffer_.get(); }
     GLuint fit_tt() const { return fit_tt_.get(); }

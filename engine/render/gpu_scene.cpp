@@ -18,6 +18,7 @@ void GpuScene::bind(const FrameTargets& targets) const {
     glBindVertexArray(hair.vertex_array());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_POINTS, hair.points());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_STRANDS, hair.strands());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_POINT_MODIFIERS, hair.point_modifiers());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_LIGHTS, lights.lights());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HS_BINDING_DIRECTIONS, lights.directions());
     glBindBufferBase(GL_UNIFORM_BUFFER, HS_BINDING_FIBER, fibre.buffer());

@@ -15,6 +15,45 @@ namespace hairshade {
 HairBuffers::HairBuffers() {
     upload_ssbo(points_, std::vector<gpu::Point>{});
     upload_ssbo(strands_, std::vector<gpu::Strand>{});
+    upload_ssbo(point_modifiers_, std::vector<glm::vec4>{glm::vec4(1.0f)});
+}
+
+namespace {
+
+void range_of(const std::vector<glm::vec4>& m, glm::vec3& lo, glm::vec3& hi) {
+    lo = hi = glm::vec3(1.0f);
+    if (!m.empty()) lo = hi = glm::vec3(m[0]);
+    for (const glm::vec4& v : m) lo = glm::min(lo, glm::vec3(v)), hi = glm::max(hi, glm::vec3(v));
+}
+
+bool any_not_one(const std::vector<glm::vec4>& m) {
+    for (const glm::vec4& v : m)
+        if (v != glm::vec4(1.0f)) return true;
+    return false;
+}
+
+} // namespace
+
+void HairBuffers::sigma_scale_range(glm::vec3& lo, glm::vec3& hi) const {
+    // every product of a strand's scale and a point's lies between the products of the bounds (all positive)
+    lo = strand_lo_ * point_lo_;
+    hi = strand_hi_ * point_hi_;
+}
+
+void HairBuffers::set_point_modifiers(const std::vector<glm::vec4>& modifiers) {
+    if (!modifiers.empty() && modifiers.size() != point_count_)
+        throw std::invalid_argument("set_point_modifiers: " + std::to_string(modifiers.size()) + " modifiers for " +
+                                    std::to_string(point_count_) + " points");
+    if (modifiers.empty()) {
+        upload_ssbo(point_modifiers_, std::vector<glm::vec4>(std::max<size_t>(point_count_, 1), glm::vec4(1.0f)));
+    } else { // one buffer update in place (a stroke), the buffer made at the hair's upload
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, point_modifiers_.get());
+        glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(modifiers.size() * sizeof(glm::vec4)),
+                        modifiers.data());
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    }
+    points_painted_ = any_not_one(modifiers);
+    range_of(modifiers, point_lo_, point_hi_);
 }
 
 void HairBuffers::upload(const StrandSet& hair, RibbonTopology topology) {
@@ -25,6 +64,7 @@ void HairBuffers::upload(const StrandSet& hair, RibbonTopology topology) {
             points[i].position_radius = glm::vec4(hair.points[i], hair.radius[i]);
             points[i].tangent_strand = glm::vec4(tangents[i], float(k));
         }
+    point_count_ = hair.points.size();
     // the strands in a fixed random order (Fisher-Yates over a seeded mt19937) for level of detail
     std::vector<uint32_t> order(hair.strand_count());
     for (size_t k = 0; k < order.size(); ++k) order[k] = uint32_t(k);
@@ -53,8 +93,10 @@ void HairBuffers::upload(const StrandSet& hair, RibbonTopology topology) {
     for (size_t k = 0; k < strands.size(); ++k) {
         strands[k].modifiers = hair.modifiers[k];
         painted_ = painted_ || hair.modifiers[k] != glm::vec4(1.0f);
-        strands[k].major_axis = glm::vec4(hair.major_axis[k], 0.0f);
+        // w: the strand's first point (exact as float below 2^24), for the point modifiers along it
+        strands[k].major_axis = glm::vec4(hair.major_axis[k], float(hair.strand_start[k]));
     }
+    range_of(hair.modifiers, strand_lo_, strand_hi_);
     upload_ssbo(points_, points);
     glBindVertexArray(vao_.get());
     if (!segments_) segments_ = GlBuffer(gl_create_buffer());
@@ -63,6 +105,11 @@ void HairBuffers::upload(const StrandSet& hair, RibbonTopology topology) {
                  GL_STATIC_DRAW);
     glBindVertexArray(0);
     upload_ssbo(strands_, strands);
+    upload_ssbo(point_modifiers_, std::vector<glm::vec4>(std::max<size_t>(point_count_, 1), glm::vec4(1.0f)));
+    if (!hair.point_modifiers.empty())
+        set_point_modifiers(hair.point_modifiers);
+    else
+        points_painted_ = false, point_lo_ = point_hi_ = glm::vec3(1.0f);
     std::vector<float> radii = hair.radius;
     if (!radii.empty()) {
         std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
@@ -93,6 +140,7 @@ void HairBuffers::set_modifiers(const std::vector<glm::vec4>& modifiers) {
     }
     glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    range_of(modifiers, strand_lo_, strand_hi_);
 }
 
 LevelOfDetail HairBuffers::level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) const {

@@ -536,7 +536,9 @@ std::vector<double> power_prefix(const std::vector<T>& items, double (*power)(co
 
 void HairRenderer::set_hair(const StrandSet& hair, RibbonTopology topology) {
     impl_->scene.hair.upload(hair, topology);
-    impl_->scene.fibre.set_strand_modifiers(hair.modifiers); // the fit tables' sigma_a range
+    glm::vec3 lo, hi;
+    impl_->scene.hair.sigma_scale_range(lo, hi);
+    impl_->scene.fibre.set_sigma_scale_range(lo, hi); // the fit tables' sigma_a range
     ++impl_->hair_version;
     impl_->touched_scene();
 }
@@ -653,9 +655,24 @@ unsigned HairRenderer::display_framebuffer() const { return impl_->current->targ
 
 void HairRenderer::set_strand_modifiers(const std::vector<glm::vec4>& modifiers) {
     impl_->scene.hair.set_modifiers(modifiers);
-    impl_->scene.fibre.set_strand_modifiers(modifiers); // the fit tables' sigma_a range
+    glm::vec3 lo, hi;
+    impl_->scene.hair.sigma_scale_range(lo, hi);
+    impl_->scene.fibre.set_sigma_scale_range(lo, hi); // the fit tables' sigma_a range
     if (modifiers != impl_->modifiers) impl_->touched_scene();
     impl_->modifiers = modifiers;
+}
+
+void HairRenderer::set_point_modifiers(const std::vector<glm::vec4>& modifiers) {
+    impl_->scene.hair.set_point_modifiers(modifiers);
+    glm::vec3 lo, hi;
+    impl_->scene.hair.sigma_scale_range(lo, hi);
+    impl_->scene.fibre.set_sigma_scale_range(lo, hi);
+    impl_->touched_scene();
+}
+
+std::vector<PickedSample> HairRenderer::samples_in_disc(float x, float y, float radius) {
+    if (!impl_->last_frame_deferred) return {};
+    return impl_->picking.samples_in_disc(impl_->current->targets, impl_->scene.hair.vertex_array(), x, y, radius);
 }
 
 std::vector<uint32_t> HairRenderer::strands_in_disc(float x, float y, float radius) {

@@ -10,6 +10,7 @@
 #include "hair/strands.h"
 #include "image/image.h"
 #include "progress.h"
+#include "render/picked_sample.h"
 #include "render/camera.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"
@@ -181,6 +182,12 @@ public:
     // pixels of (x, y) (x right, y down from the top-left corner, in that frame's pixels), sorted, each
     // once. The deferred path's visibility pass holds them; the forward path has none (empty).
     std::vector<uint32_t> strands_in_disc(float x, float y, float radius);
+    // Replaces the per-point modifiers (StrandSet::point_modifiers: one a point, or empty for all 1) in their
+    // buffer: one buffer update. Throws std::invalid_argument when the count is not the hair's point count.
+    void set_point_modifiers(const std::vector<glm::vec4>& modifiers);
+    // Every front-most MSAA sample of the last frame's pixels whose centres lie within `radius` of (x, y), as
+    // strands_in_disc: its strand, where along it (the strand's point index, fractional) and its pixel's distance.
+    std::vector<PickedSample> samples_in_disc(float x, float y, float radius);
     int frame_width() const; // the last frame's size (0 before the first)
     int frame_height() const;
 

@@ -13,6 +13,8 @@
 #include "hair/children.h"
 #include "hair/head.h"
 #include "hair/seating.h"
+#include "hair/melanin.h"
+#include "hair/point_modifiers.h"
 #include "hair/variation.h"
 #include "input_error.h"
 #include "scene/params_json.h"
@@ -27,9 +29,12 @@ using json = nlohmann::json;
 
 const std::set<std::string> kTopKeys = {"description", "hair",    "lights",  "params", "camera",
                                         "render",      "shading", "shadows", "head",   "xu"};
-const std::set<std::string> kHairKeys = {"procedural", "file",      "radius",    "scale",    "up_axis",  "rotation",
-                                         "offset",     "placement", "thickness", "children", "variation"};
+const std::set<std::string> kHairKeys = {"procedural", "file",     "radius",    "scale",     "up_axis",
+                                         "rotation",   "offset",   "placement", "thickness", "children",
+                                         "variation",  "gradient", "paint",     "melanin",   "dye"};
 const std::set<std::string> kVariationKeys = {"melanin", "beta_R", "seed"};
+const std::set<std::string> kGradientKeys = {"melanin", "beta_R", "start"};
+const std::set<std::string> kMelaninKeys = {"eumelanin", "pheomelanin"};
 const std::set<std::string> kChildrenKeys = {"count", "radius", "jitter", "clump", "length_variation", "seed"};
 const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments",     "radius",      "seed",
                                                "layers", "wave",    "wave_periods", "curl_radius", "curl_turns"};
@@ -61,6 +66,8 @@ const std::set<std::string>* known_keys_under(const std::string& path) {
     if (path == "hair.procedural") return &kProceduralKeys;
     if (path == "hair.children") return &kChildrenKeys;
     if (path == "hair.variation") return &kVariationKeys;
+    if (path == "hair.gradient") return &kGradientKeys;
+    if (path == "hair.melanin") return &kMelaninKeys;
     if (path == "lights") return &kLightKeys;
     if (path == "camera") return &kCameraKeys;
     if (path == "render") return &kRenderKeys;
@@ -152,13 +159,51 @@ StrandVariation variation_of(const json& j) {
     return v;
 }
 
+// hair.gradient.*: the identity unless a factor differs from 1.
+StrandGradient gradient_of(const json& j) {
+    check_keys(j, kGradientKeys, "hair.gradient");
+    StrandGradient g;
+    g.melanin = number(j, "melanin", g.melanin, "hair.gradient");
+    g.beta_R = number(j, "beta_R", g.beta_R, "hair.gradient");
+    g.start = number(j, "start", g.start, "hair.gradient");
+    check_gradient(g);
+    return g;
+}
+
+// hair.melanin.* (sigma_a from eumelanin and pheomelanin, replacing params.sigma_a) and hair.dye (an extra
+// absorption added to sigma_a, per unit fibre radius as sigma_a is): after the params.
+void apply_hair_colour(Scene& s, const json& hair, const json& params) {
+    if (hair.contains("melanin")) {
+        const json& m = hair["melanin"];
+        check_keys(m, kMelaninKeys, "hair.melanin");
+        Melanin mel;
+        mel.eumelanin = number(m, "eumelanin", mel.eumelanin, "hair.melanin");
+        mel.pheomelanin = number(m, "pheomelanin", mel.pheomelanin, "hair.melanin");
+        if (!(mel.eumelanin >= 0.0 && mel.eumelanin <= 50.0 && mel.pheomelanin >= 0.0 && mel.pheomelanin <= 50.0))
+            throw InputError("hair.melanin.eumelanin and pheomelanin must be in [0, 50]");
+        if (params.is_object() && params.contains("sigma_a"))
+            s.warnings.push_back("params.sigma_a is replaced by hair.melanin's");
+        s.params.sigma_a = sigma_a_from_melanin(mel);
+    }
+    if (hair.contains("dye")) {
+        glm::vec3 dye = settings_json_detail::vec3_of(hair["dye"], "hair.dye");
+        for (int c = 0; c < 3; ++c) {
+            if (!(dye[c] >= 0.0f && dye[c] <= 20.0f))
+                throw InputError("hair.dye must be three absorptions in [0, 20] (got " + hair["dye"].dump() + ")");
+            s.params.sigma_a[c] += double(dye[c]);
+        }
+    }
+    validate(s.params);
+}
+
 // hair.file (seated by hair.up_axis .. hair.thickness, or hair.radius) or hair.procedural, then
-// hair.children and hair.variation; returns the procedural styles' scalp
+// hair.children, hair.variation, hair.gradient and hair.paint; returns the procedural styles' scalp
 std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& base_dir,
                                     const std::optional<HeadMesh>& head_file) {
     check_keys(j, kHairKeys, "hair");
     ChildStrands children = children_of(j.value("children", json::object()));
     StrandVariation variation = variation_of(j.value("variation", json::object()));
+    StrandGradient gradient = gradient_of(j.value("gradient", json::object()));
     std::optional<Ellipsoid> scalp;
     if (j.contains("file")) {
         if (j.contains("procedural")) throw InputError("hair: give hair.file or hair.procedural, not both");
@@ -210,6 +255,9 @@ std::optional<Ellipsoid> build_hair(Scene& s, const json& j, const std::string& 
             " with " + std::to_string(children.count) + " children a guide (" + std::to_string(guides) + " guides)";
     }
     apply_variation(s.hair, variation); // after the children: each strand its own factors
+    s.hair_gradient = gradient_modifiers(s.hair, gradient);
+    if (j.contains("paint")) s.paint = load_paint_file(resolve(text(j, "paint", "", "hair"), base_dir), s.hair);
+    s.hair.point_modifiers = combine_point_modifiers(s.hair_gradient, s.paint);
     return scalp;
 }
 
@@ -480,6 +528,7 @@ Scene build_scene(const json& j, const std::string& base_dir, const ProgressFn& 
     std::optional<Ellipsoid> scalp = build_hair(s, hair, base_dir, head_file);
     build_head(s, head, base_dir, scalp, hair.is_object() && hair.contains("file"), std::move(head_file));
     s.params = params_from_json(j.value("params", json::object())); // before the lights: choosing N renders with them
+    apply_hair_colour(s, hair, j.value("params", json::object()));
     build_lights(s, j.value("lights", json::object()), base_dir, fit_progress, choose_light_count);
     build_camera(s, j.value("camera", json::object()));
     build_render(s, j.value("render", json::object()));

@@ -22,7 +22,9 @@
 namespace hairshade {
 
 struct Scene {
-    StrandSet hair;
+    StrandSet hair; // hair.point_modifiers: hair_gradient times paint
+    // hair.gradient's per-point modifiers and hair.paint's (empty: none), the two layers the editor keeps apart
+    std::vector<glm::vec4> hair_gradient, paint;
     std::string hair_description; // for messages and the summary line
     std::vector<SrbfLight> lights;
     std::string lights_description;

@@ -66,9 +66,18 @@ CliRun run_editor(const std::string& args, const fs::path& dir, bool with_displa
     return r;
 }
 
+// The sheet with 32 segments a strand (about 3 pixels each at 128x96), for painting along the strands.
+const char* kFineSheetScene = R"({
+  "hair": {"procedural": {"style": "sheet", "strands": 500, "segments": 32, "radius": 0.02, "seed": 1}},
+  "lights": {"preset": "studio", "count": 3},
+  "camera": {"yaw_deg": 0, "pitch_deg": 0, "fov_deg": 30},
+  "render": {"samples": 4, "max_shades": 1, "reference_directions": 96}
+})";
+
 // The sheet scene and `script` in `dir`, a window of `size` with the hair at the viewport's full resolution.
-CliRun run_script(const fs::path& dir, const std::string& script, const std::string& size = "128x96") {
-    write_text(dir / "scene.json", kSheetScene);
+CliRun run_script(const fs::path& dir, const std::string& script, const std::string& size = "128x96",
+                  const char* scene = kSheetScene) {
+    write_text(dir / "scene.json", scene);
     write_text(dir / "script.json", script);
     return run_editor("--scene " + (dir / "scene.json").string() + " --script " + (dir / "script.json").string() +
                           " --size " + size + " --viewport-scale 1",
@@ -177,12 +186,11 @@ TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     ])");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("painted "), std::string::npos) << r.out;
-    EXPECT_EQ(r.out.find("painted 0 strands"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("painted 0 points"), std::string::npos) << r.out;
     Image base = load(dir / "base.png"), dark = load(dir / "dark.png"), undone = load(dir / "undone.png"),
           wide = load(dir / "wide.png");
     ASSERT_EQ(base.width, 128);
-    // under the brush every pixel changed; whole strands are painted, so the band runs along them, and
-    // strands 20 px to either side are untouched
+    // under the brush every pixel changed, and strands 20 px to either side are untouched
     EXPECT_EQ(differing(base, dark, 62, 32, 67, 58), size_t(5 * 26)) << "pixels under the brush kept their colour";
     EXPECT_EQ(differing(base, dark, 0, 0, 44, 96), 0u) << "pixels far left of the stroke changed";
     EXPECT_EQ(differing(base, dark, 84, 0, 128, 96), 0u) << "pixels far right of the stroke changed";
@@ -196,6 +204,74 @@ TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     // highlight width alone
     EXPECT_GT(differing(base, wide, 62, 32, 67, 58), 0u);
     EXPECT_EQ(differing(base, wide, 0, 0, 44, 96), 0u);
+}
+
+// Painting is per point: a stroke across the middle of the sheet's strands changes them under the brush and
+// not their roots or tips; erase restores the image bit for bit, the root-to-tip mask paints only the tips, a
+// preset carries the paint (its paint file beside it), and `render` with that file (hair.paint) gives the
+// editor's image.
+TEST(Editor, PaintAlongTheStrandEraseMaskAndPresets) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("paint_along");
+    CliRun r = run_script(dir, R"([
+      {"panel": false},
+      {"screenshot": "base.png"},
+      {"paint": [[64, 40], [64, 56]], "radius": 6, "sigma_a_scale": [6, 6, 6], "falloff": 0},
+      {"screenshot": "dark.png"},
+      {"save_preset": "painted.json"},
+      {"paint": [[64, 40], [64, 56]], "radius": 10, "erase": true, "falloff": 0},
+      {"screenshot": "erased.png"},
+      {"undo": 2},
+      {"screenshot": "undone.png"},
+      {"load_preset": "painted.json"},
+      {"screenshot": "loaded.png"},
+      {"undo": 1},
+      {"paint": [[64, 6], [64, 90]], "radius": 4, "sigma_a_scale": [6, 6, 6], "falloff": 0, "mask": [0.6, 1]},
+      {"screenshot": "tips.png"},
+      {"report": "after the tips"}
+    ])",
+                          "128x96", kFineSheetScene);
+    ASSERT_EQ(r.code, 0) << r.err;
+    Image base = load(dir / "base.png"), dark = load(dir / "dark.png"), erased = load(dir / "erased.png");
+    Image undone = load(dir / "undone.png"), loaded = load(dir / "loaded.png"), tips = load(dir / "tips.png");
+    ASSERT_EQ(base.width, 128);
+    ASSERT_EQ(base.height, 96);
+    // under the brush every pixel changed; along the same strands (the same columns) above and below it, by
+    // more than the brush and a segment (3 px), none did; nor far to the sides
+    EXPECT_EQ(differing(base, dark, 62, 42, 67, 55), size_t(5 * 13)) << "pixels under the brush kept their colour";
+    EXPECT_EQ(differing(base, dark, 56, 0, 73, 28), 0u)
+        << "the same strands changed above the brush (toward the roots)";
+    EXPECT_EQ(differing(base, dark, 56, 68, 73, 96), 0u)
+        << "the same strands changed below the brush (toward the tips)";
+    EXPECT_EQ(differing(base, dark, 0, 0, 48, 96), 0u);
+    EXPECT_EQ(differing(base, dark, 80, 0, 128, 96), 0u);
+    double before = 0.0, after = 0.0;
+    for (int y = 42; y < 55; ++y)
+        for (int x = 62; x < 67; ++x)
+            for (int c = 0; c < 3; ++c) before += base.at(x, y, c), after += dark.at(x, y, c);
+    EXPECT_LT(after, 0.9 * before) << "sigma_a x 6 darkens";
+    EXPECT_TRUE(identical(base, erased)) << differing(base, erased) << " pixels differ after erasing the stroke";
+    EXPECT_TRUE(identical(base, undone)) << differing(base, undone) << " pixels differ after undoing both strokes";
+    EXPECT_TRUE(identical(dark, loaded)) << differing(dark, loaded)
+                                         << " pixels differ after loading the painted preset";
+    EXPECT_TRUE(fs::exists(dir / "painted.paint")) << "no paint file beside the preset";
+    EXPECT_NE(slurp(dir / "painted.json").find("\"paint\": \"painted.paint\""), std::string::npos)
+        << slurp(dir / "painted.json");
+    EXPECT_NE(slurp(dir / "painted.json").find("\"eumelanin\""), std::string::npos) << "the preset stores melanin";
+    // the mask: a stroke down the whole strand paints its tip part only (root 0 .. 0.6 is the top 60%)
+    EXPECT_EQ(differing(base, tips, 56, 0, 73, 52), 0u) << "the mask let the stroke paint toward the roots";
+    EXPECT_GT(differing(base, tips, 62, 64, 67, 90), size_t(0.9 * 5 * 26)) << "the tips were not painted";
+    // render with the preset's paint file gives the editor's painted frame
+    const fs::path rendered = dir / "rendered.png";
+    CliRun rr = run_hairshade("render --scene " + (dir / "scene.json").string() +
+                                  " --set hair.paint=" + (dir / "painted.paint").string() +
+                                  " --width 128 --height 96 --quiet --out " + rendered.string(),
+                              dir);
+    ASSERT_EQ(rr.code, 0) << rr.err;
+    Image from_render = load(rendered);
+    ASSERT_EQ(from_render.width, 128);
+    EXPECT_EQ(differing(base, from_render, 62, 42, 67, 55), size_t(5 * 13)) << "render did not show the paint";
+    EXPECT_TRUE(identical(dark, from_render)) << differing(dark, from_render) << " pixels differ from the editor's";
 }
 
 TEST(Editor, PresetsRoundTripAndTheWindowShowsTheFrame) {

@@ -19,7 +19,7 @@ namespace {
 
 using test::integrate;
 
-// eumelanin 0.3 (blond), 1.3 (the default brown), 8 (black): d'Eon et al. 2011's spectra (app/editor/melanin.cpp)
+// eumelanin 0.3 (blond), 1.3 (the default brown), 8 (black): d'Eon et al. 2011's spectra (engine/hair/melanin.cpp)
 FiberParams hair_of(double eumelanin) {
     FiberParams p;
     const double eu[3] = {0.419, 0.697, 1.37};

@@ -1,5 +1,5 @@
 // The melanin mapping of d'Eon et al. 2011 and its non-negative least-squares inverse.
-#include "melanin.h"
+#include "hair/melanin.h"
 
 #include <algorithm>
 
