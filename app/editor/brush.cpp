@@ -64,8 +64,10 @@ size_t apply_dab(std::vector<glm::vec4>& paint, const StrandSet& hair, const std
             float& at = weight[first + local];
             at = std::max(at, w * near);
         };
-        add(i, 1.0f - t);
-        if (i + 1 < count) add(i + 1, t);
+        // a sample in the half of the segment next to a point gives it the whole weight (so that a full-
+        // strength dab, or erase, sets every point it covers exactly), fading to 0 at the segment's far end
+        add(i, std::min(1.0f, 2.0f * (1.0f - t)));
+        if (i + 1 < count) add(i + 1, std::min(1.0f, 2.0f * t));
     }
     size_t changed = 0;
     for (const auto& [point, w] : weight) {

@@ -36,7 +36,8 @@ void validate_brush(const Brush& b);
 float brush_falloff(float x, float falloff);
 
 // One dab on the paint layer (one scale vector a point of `hair`, 1 unpainted): every point next to a picked
-// sample (the two ends of the sample's segment, by how near the sample lies to each) is moved toward the
+// sample (the two ends of the sample's segment: fully from the half of the segment next to it, fading to 0 at
+// the far end) is moved toward the
 // brush's values (or 1, erasing) in log space by strength x falloff(sample distance / radius), points outside
 // the root-to-tip mask not at all. Samples of strands past the hair's are ignored. Returns how many points changed.
 size_t apply_dab(std::vector<glm::vec4>& paint, const StrandSet& hair, const std::vector<PickedSample>& samples,

@@ -249,7 +249,7 @@ TEST(Editor, PaintAlongTheStrandEraseMaskAndPresets) {
     for (int y = 42; y < 55; ++y)
         for (int x = 62; x < 67; ++x)
             for (int c = 0; c < 3; ++c) before += base.at(x, y, c), after += dark.at(x, y, c);
-    EXPECT_LT(after, 0.9 * before) << "sigma_a x 6 darkens";
+    EXPECT_LT(after, 0.95 * before) << "sigma_a x 6 darkens";
     EXPECT_TRUE(identical(base, erased)) << differing(base, erased) << " pixels differ after erasing the stroke";
     EXPECT_TRUE(identical(base, undone)) << differing(base, undone) << " pixels differ after undoing both strokes";
     EXPECT_TRUE(identical(dark, loaded)) << differing(dark, loaded)

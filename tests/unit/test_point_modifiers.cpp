@@ -119,11 +119,12 @@ TEST(Brush, ADabPaintsThePointsNextToItsSamplesOnly) {
     EXPECT_EQ(apply_dab(paint, h, {{1, 2.0f, 0.0f}}, 10.0f, b), 1u);
     EXPECT_EQ(paint[7], glm::vec4(4.0f, 4.0f, 4.0f, 2.0f)) << "full strength: the brush's values exactly";
     for (size_t i : {0, 4, 5, 6, 8, 9, 10, 14}) EXPECT_EQ(paint[i], glm::vec4(1.0f)) << i;
-    // a sample between points 2 and 3 of strand 2 paints both, by nearness, at half strength
+    // a sample a quarter of the way from point 2 to 3 of strand 2 paints both at half strength: point 2
+    // fully (the sample is in its half of the segment), point 3 by nearness (2 x 0.25)
     b.strength = 0.5f;
     EXPECT_EQ(apply_dab(paint, h, {{2, 2.25f, 0.0f}}, 10.0f, b), 2u);
-    EXPECT_NEAR(paint[12].x, std::pow(4.0f, 0.5f * 0.75f), 1e-5f);
-    EXPECT_NEAR(paint[13].x, std::pow(4.0f, 0.5f * 0.25f), 1e-5f);
+    EXPECT_NEAR(paint[12].x, std::pow(4.0f, 0.5f), 1e-5f);
+    EXPECT_NEAR(paint[13].x, std::pow(4.0f, 0.5f * 0.5f), 1e-5f);
     // outside the radius nothing; falloff fades
     EXPECT_EQ(apply_dab(paint, h, {{0, 1.0f, 10.5f}}, 10.0f, b), 0u);
     b.strength = 1.0f, b.falloff = 0.5f;
