@@ -16,7 +16,7 @@ cat > "$work/stroke.json" <<'JSON'
 [
   {"panel": false},
   {"paint": [[150, 120], [165, 170], [180, 220]], "radius": 22, "sigma_a_scale": [0.25, 0.3, 0.4], "falloff": 0.6},
-  {"paint": [[250, 150], [262, 200]], "radius": 16, "sigma_a_scale": [3, 3, 3], "mask": [0.5, 1], "falloff": 0.5},
+  {"paint": [[235, 175], [250, 245]], "radius": 18, "sigma_a_scale": [4, 4, 4], "mask": [0.5, 1], "falloff": 0.5},
   {"report": "paint figures"},
   {"save_preset": "stroke.json.preset.json"}
 ]
@@ -27,7 +27,7 @@ xvfb-run -a -s "-screen 0 1024x768x24" "$bin" edit --scene "$root/data/scenes/de
 "$bin" render "${size[@]}" --quiet --set hair.paint="$work/stroke.json.preset.paint" --out "$out/paint_after.png"
 "$bin" render "${size[@]}" --quiet --set hair.gradient.melanin=0.12 --set hair.gradient.start=0.3 \
     --out "$out/gradient.png"
-"$bin" render "${size[@]}" --quiet --set hair.melanin.eumelanin=0.6 --set hair.melanin.pheomelanin=2.5 \
+"$bin" render "${size[@]}" --quiet --set hair.melanin.eumelanin=0.3 --set hair.melanin.pheomelanin=1.2 \
     --set hair.variation.melanin=0.5 --set hair.variation.beta_R=0.3 --out "$out/red_variation.png"
 "$bin" render "${size[@]}" --quiet --set hair.melanin.eumelanin=0.4 --set hair.dye=0,0.6,1.2 --out "$out/dye.png"
 echo "wrote $out/paint_before.png paint_after.png gradient.png red_variation.png dye.png"
