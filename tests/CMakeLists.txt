@@ -93,6 +93,7 @@ hairshade_test_binary(hairshade_cli_tests cli
   cli/test_fit_env_cli.cpp
   cli/test_hair_cli.cpp
   cli/test_pathtrace_cli.cpp
+  cli/test_colour_cli.cpp
 )
 
 hairshade_test_binary(hairshade_editor_tests editor

@@ -216,6 +216,11 @@ void Editor::set(const std::string& assignment) {
         apply_view_part(build_view_part(j, base_dir_), section == "camera");
         commit_edit();
     } else if (section == "hair") {
+        // hair.melanin and hair.dye set sigma_a when a scene is built; live, sigma_a is the appearance's
+        if (assignment.rfind("hair.melanin", 0) == 0 || assignment.rfind("hair.dye", 0) == 0)
+            throw InputError("--set " + assignment +
+                             ": in the editor, melanin and dye are the Fibre section's controls (script: {\"melanin\": "
+                             "[eu, pheo], \"dye\": [r, g, b]})");
         Scene h = build_hair_part(j, base_dir_);
         replace_hair(std::move(h), j["hair"]);
     } else if (section == "lights") {

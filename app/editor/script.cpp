@@ -187,6 +187,7 @@ const std::map<std::string, ActionRule>& rules() {
         {"wait", {{}, [](const json& a) { return whole(a["wait"], 0, 100000) ? "" : "needs a number of frames"; }}},
         {"wait_ms", {{}, [](const json& a) { return whole(a["wait_ms"], 0, 3600000) ? "" : "needs milliseconds"; }}},
         {"panel", {{}, [](const json& a) { return a["panel"].is_boolean() ? "" : "needs true or false"; }}},
+        {"paint_mode", {{}, [](const json& a) { return a["paint_mode"].is_boolean() ? "" : "needs true or false"; }}},
         {"viewport_scale",
          {{},
           [](const json& a) {

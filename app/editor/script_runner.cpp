@@ -132,6 +132,8 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         wait_until_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(v.get<long>());
     } else if (n == "panel") {
         loop.show_panel = v.get<bool>();
+    } else if (n == "paint_mode") {
+        editor.paint_mode = v.get<bool>(); // the brush circle, at the last dab while the mouse is elsewhere
     } else if (n == "viewport_scale") {
         editor.set_viewport_scale(v.get<float>());
     } else if (n == "refinement") {
