@@ -67,16 +67,15 @@ CliRun run_editor(const std::string& args, const fs::path& dir, bool with_displa
 }
 
 // The sheet with 32 segments a strand (about 3 pixels each at 128x96), for painting along the strands.
-const char* kFineSheetScene = R"({
-  "hair": {"procedural": {"style": "sheet", "strands": 500, "segments": 32, "radius": 0.02, "seed": 1}},
-  "lights": {"preset": "studio", "count": 3},
-  "camera": {"yaw_deg": 0, "pitch_deg": 0, "fov_deg": 30},
-  "render": {"samples": 4, "max_shades": 1, "reference_directions": 96}
-})";
+std::string fine_sheet_scene() {
+    std::string s = kSheetScene;
+    const std::string eight = "\"segments\": 8";
+    return s.replace(s.find(eight), eight.size(), "\"segments\": 32");
+}
 
 // The sheet scene and `script` in `dir`, a window of `size` with the hair at the viewport's full resolution.
 CliRun run_script(const fs::path& dir, const std::string& script, const std::string& size = "128x96",
-                  const char* scene = kSheetScene) {
+                  const std::string& scene = kSheetScene) {
     write_text(dir / "scene.json", scene);
     write_text(dir / "script.json", script);
     return run_editor("--scene " + (dir / "scene.json").string() + " --script " + (dir / "script.json").string() +
@@ -230,7 +229,7 @@ TEST(Editor, PaintAlongTheStrandEraseMaskAndPresets) {
       {"screenshot": "tips.png"},
       {"report": "after the tips"}
     ])",
-                          "128x96", kFineSheetScene);
+                          "128x96", fine_sheet_scene());
     ASSERT_EQ(r.code, 0) << r.err;
     Image base = load(dir / "base.png"), dark = load(dir / "dark.png"), erased = load(dir / "erased.png");
     Image undone = load(dir / "undone.png"), loaded = load(dir / "loaded.png"), tips = load(dir / "tips.png");
