@@ -27,11 +27,6 @@ set_target_properties(hairshade_python PROPERTIES OUTPUT_NAME hairshade
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(hairshade_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairshade_python PRIVATE hairshade_scene_frames hairshade_engine)
-# melanin -> sigma_a: the editor's file until issue 15's engine/hair/melanin.cpp (then in the engine's libraries)
-if(NOT EXISTS ${PROJECT_SOURCE_DIR}/engine/hair/melanin.cpp)
-  target_sources(hairshade_python PRIVATE ${PROJECT_SOURCE_DIR}/app/editor/melanin.cpp)
-  target_include_directories(hairshade_python PRIVATE ${PROJECT_SOURCE_DIR}/app/editor)
-endif()
 
 # `cmake --install build` puts the module where Debian's python3 finds it (/usr/local/lib/python3.X/dist-packages);
 # it reads the shaders and data from this checkout, as the program does.

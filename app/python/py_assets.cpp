@@ -7,12 +7,7 @@
 #include "image/image.h"
 #include "input_error.h"
 #include "py_convert.h"
-// Melanin to sigma_a: the editor's mapping, which issue 15 moves into the engine (engine/hair/melanin.h).
-#if __has_include("hair/melanin.h")
-#include "hair/melanin.h"
-#else
-#include "melanin.h"
-#endif
+#include "hair/melanin.h" // melanin to sigma_a, the editor's and the scene's mapping
 #include "py_progress.h"
 #include "scene/scene.h"
 
