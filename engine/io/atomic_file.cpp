@@ -122,15 +122,14 @@ void write_file_atomically(const std::string& path, const std::string& bytes, co
     const std::string dir = parent.empty() ? "." : parent.string();
     TemporaryFile tmp(temporary_sibling(path));
     int fd = unnamed_file_with(dir, bytes, what, path);
-    if (fd >= 0) {
-        bool linked = link_unnamed(fd, tmp.path());
-        ::close(fd);
-        if (!linked) write_named_temporary(tmp, bytes, what, path);
-    } else {
-        write_named_temporary(tmp, bytes, what, path);
-    }
-    if (std::rename(tmp.path().c_str(), path.c_str()) != 0)
-        fail(what, path, std::string("cannot rename the temporary file: ") + std::strerror(errno));
+    bool linked = fd >= 0 && link_unnamed(fd, tmp.path());
+    if (!linked) write_named_temporary(tmp, bytes, what, path);
+    // the rename right after the link, the descriptor closed after it: the instant with a name is a few system
+    // calls' long
+    const bool renamed = std::rename(tmp.path().c_str(), path.c_str()) == 0;
+    const int rename_errno = errno;
+    if (fd >= 0) ::close(fd);
+    if (!renamed) fail(what, path, std::string("cannot rename the temporary file: ") + std::strerror(rename_errno));
     tmp.commit();
 }
 

@@ -74,13 +74,13 @@ std::string read_all(const fs::path& file) {
 
 // The writer of presets and the fit cache, 8 MB a write (about 20 ms), killed 16 times at random moments after its first write: the file is always
 // one whole content (the one before, or a completed write), never a mixture or a short file, and no temporary is
-// left, without any later write to clean up.
+// left but, at most, a complete one from the instant between naming and renaming, which the next write removes.
 TEST(KilledWrites, BytesWriterLeavesAWholeFileAndNoTemporary) {
     const fs::path dir = fresh("bytes"), target = dir / "preset.json", log = dir.parent_path() / "bytes.log";
     const size_t size = 8u << 20;
     { std::ofstream(target, std::ios::binary) << std::string(size, 'o'); }
     std::mt19937 rng(18);
-    int killed_mid_run = 0, total_writes = 0;
+    int killed_mid_run = 0, total_writes = 0, complete_leftovers = 0;
     for (int round = 0; round < 16; ++round) {
         int delay = std::uniform_int_distribution<int>(0, 80)(rng);
         killed_mid_run +=
@@ -91,10 +91,20 @@ TEST(KilledWrites, BytesWriterLeavesAWholeFileAndNoTemporary) {
         const char c = now.front();
         EXPECT_TRUE(c == 'o' || c == 'a' || c == 'b') << "round " << round;
         EXPECT_EQ(std::count(now.begin(), now.end(), c), std::ptrdiff_t(size)) << "round " << round;
-        EXPECT_TRUE(temporaries_in(dir).empty()) << "round " << round << ": " << temporaries_in(dir).front();
+        // the one instant a kill can leave a temporary: named and complete, not yet renamed (never a partial one)
+        for (const std::string& t : temporaries_in(dir)) {
+            const std::string left = read_all(t);
+            EXPECT_TRUE(left.size() == size &&
+                        std::count(left.begin(), left.end(), left.front()) == std::ptrdiff_t(size))
+                << "round " << round << ": a partial temporary " << t;
+            ++complete_leftovers;
+        }
     }
-    std::printf("[ killed writes ] bytes: %d of 16 killed mid-run, %d writes completed in all\n", killed_mid_run,
-                total_writes);
+    write_file_atomically(target.string(), "done", "test"); // the next write removes what a killed one left
+    EXPECT_TRUE(temporaries_in(dir).empty());
+    std::printf("[ killed writes ] bytes: %d of 16 killed mid-run, %d writes completed in all, %d complete temporaries "
+                "left between naming and renaming\n",
+                killed_mid_run, total_writes, complete_leftovers);
     EXPECT_EQ(killed_mid_run, 16);
     EXPECT_GT(total_writes, 16); // rounds got past more writes than the first, so the kills fell at many points
 }
@@ -110,7 +120,7 @@ TEST(KilledWrites, ImageWriterLeavesAWholeImageAndNoTemporary) {
         write_image(target.string(), first);
     }
     std::mt19937 rng(81);
-    int total_writes = 0;
+    int total_writes = 0, complete_leftovers = 0;
     for (int round = 0; round < 12; ++round) {
         int delay = std::uniform_int_distribution<int>(0, 150)(rng);
         EXPECT_TRUE(run_and_kill({HAIRSHADE_WRITE_LOOP, "image", target.string(), std::to_string(size)}, log, delay));
@@ -120,9 +130,19 @@ TEST(KilledWrites, ImageWriterLeavesAWholeImageAndNoTemporary) {
         const float v = now.pixels.front();
         EXPECT_TRUE(v == 0.5f || v == 0.25f || v == 0.75f) << "round " << round << ": " << v;
         EXPECT_EQ(std::count(now.pixels.begin(), now.pixels.end(), v), std::ptrdiff_t(now.pixels.size()));
-        EXPECT_TRUE(temporaries_in(dir).empty()) << "round " << round;
+        for (const std::string& t : temporaries_in(dir)) { // only ever complete (see the bytes test)
+            const Image left = read_image(t);
+            EXPECT_EQ(left.width, size) << "round " << round << ": " << t;
+            ++complete_leftovers;
+        }
     }
-    std::printf("[ killed writes ] image: %d writes completed in all\n", total_writes);
+    {
+        Image last(size, size, 3);
+        write_image(target.string(), last);
+    }
+    EXPECT_TRUE(temporaries_in(dir).empty());
+    std::printf("[ killed writes ] image: %d writes completed in all, %d complete temporaries left\n", total_writes,
+                complete_leftovers);
     EXPECT_GT(total_writes, 12);
 }
 
@@ -145,7 +165,8 @@ TEST(KilledWrites, AStaleTemporaryIsRemovedByTheNextWrite) {
 }
 
 // `hairshade render --out` killed at random moments of its run, 6 times, over an earlier render of the same scene:
-// the file is always that whole image, and no temporary is left.
+// the file is always that whole image, and no partial temporary is left (a complete one, from the instant between
+// naming and renaming, goes with the next write).
 TEST(KilledWrites, RenderOutLeavesAWholeImageAndNoTemporary) {
     const fs::path dir = fresh("render"), target = dir / "frame.png", log = dir.parent_path() / "render.log";
     const std::string args =
@@ -169,8 +190,12 @@ TEST(KilledWrites, RenderOutLeavesAWholeImageAndNoTemporary) {
         ::waitpid(pid, nullptr, 0);
         const Image now = read_image(target.string());
         EXPECT_EQ(now.pixels, first.pixels) << "round " << round;
-        EXPECT_TRUE(temporaries_in(dir).empty()) << "round " << round;
+        for (const std::string& t : temporaries_in(dir)) { // only ever complete (see the bytes test)
+            EXPECT_EQ(read_image(t).pixels, first.pixels) << "round " << round << ": " << t;
+        }
     }
+    ASSERT_EQ(std::system((std::string(HAIRSHADE_BIN) + args + target.string() + " > /dev/null 2>&1").c_str()), 0);
+    EXPECT_TRUE(temporaries_in(dir).empty()); // the next write removes what a killed one left
 }
 
 } // namespace
