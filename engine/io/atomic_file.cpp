@@ -123,7 +123,10 @@ void write_file_atomically(const std::string& path, const std::string& bytes, co
     TemporaryFile tmp(temporary_sibling(path));
     int fd = unnamed_file_with(dir, bytes, what, path);
     bool linked = fd >= 0 && link_unnamed(fd, tmp.path());
-    if (!linked) write_named_temporary(tmp, bytes, what, path);
+    if (!linked) {
+        if (fd >= 0) ::close(fd), fd = -1; // not kept open if the named write below throws
+        write_named_temporary(tmp, bytes, what, path);
+    }
     // the rename right after the link, the descriptor closed after it: the instant with a name is a few system
     // calls' long
     const bool renamed = std::rename(tmp.path().c_str(), path.c_str()) == 0;
