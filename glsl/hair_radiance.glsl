@@ -20,8 +20,7 @@ uniform float u_inverse_power; // view 1: 1 / (sum of the lights' (or directions
 
 HsFiber hs_fiber_of(int strand) { return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers); }
 // The fibre at `point` along the strand (its point index, fractional; the visibility's position w): the strand's
-// modifiers times the points' interpolated as a + (b - a) t, exactly the strand's between unpainted points
-// (engine/hair/point_modifiers.h's modifiers_along does the same on the CPU).
+// modifiers times the points' interpolated (hs_modifiers_along, which the CPU's modifiers_along calls too).
 HsFiber hs_fiber_at(int strand, float point) {
     int n = hs_points.length();
     float c = max(point, 0.0);
@@ -30,7 +29,7 @@ HsFiber hs_fiber_at(int strand, float point) {
     // the strand's last point (or a sample just past it, outside its ribbon) has no next one
     int j = (i + 1 < n && int(hs_points[i + 1].tangent_strand.w) == strand) ? i + 1 : i;
     vec4 a = hs_point_modifiers[i], b = hs_point_modifiers[j];
-    return hs_strand_fiber(u_fiber, hs_strands[strand].modifiers * (a + (b - a) * t));
+    return hs_strand_fiber(u_fiber, hs_modifiers_along(hs_strands[strand].modifiers, a, b, t));
 }
 HsFrame hs_frame_of(int strand, vec3 tangent) { return hs_fiber_frame(tangent, hs_strands[strand].major_axis.xyz); }
 vec3 hs_view_direction(vec3 world) {

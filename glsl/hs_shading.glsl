@@ -39,6 +39,10 @@ HsFiber hs_strand_fiber(HsFiber scene, vec4 modifiers) {
     return f;
 }
 
+// The modifiers at a fraction t of the way from a segment's point a to its point b: the strand's times the points'
+// interpolated (exactly the strand's between unpainted points). The shading and the path tracer both use it.
+vec4 hs_modifiers_along(vec4 strand, vec4 a, vec4 b, float t) { return strand * (a + (b - a) * t); }
+
 // Lobes weighted by per-lobe gains (R, TT, TRT), for lobe switches and debug views.
 vec3 hs_weighted_lobes(HsLobes l, vec3 gains) { return gains.x * l.R + gains.y * l.TT + gains.z * l.TRT; }
 

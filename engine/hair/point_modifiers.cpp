@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "glsl_mirror.h"
 #include "input_error.h"
 #include "io/atomic_file.h"
 
@@ -75,8 +76,7 @@ glm::vec4 modifiers_along(const StrandSet& hair, size_t strand, uint32_t first, 
     glm::vec4 m = hair.modifiers[strand];
     if (hair.point_modifiers.empty()) return m;
     uint32_t next = first + 1 < hair.strand_start[strand + 1] ? first + 1 : first;
-    const glm::vec4 a = hair.point_modifiers[first], b = hair.point_modifiers[next];
-    return m * (a + (b - a) * t);
+    return sl::hs_modifiers_along(m, hair.point_modifiers[first], hair.point_modifiers[next], t);
 }
 
 std::string paint_file_bytes(const std::vector<glm::vec4>& paint, size_t strands) {
