@@ -242,7 +242,8 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     for (size_t i = 0; i < queries.size(); ++i)
         if (!converged[i])
             err << "eval: warning: queries[" << i << "]: the reference quadrature reached its subdivision limit "
-                << "before its tolerance; the result may be less accurate (typical at a viewer on the fibre axis)\n";
+                << "or its budget of evaluations before its tolerance; the result may be less accurate (typical at a "
+                   "viewer on the fibre axis)\n";
 
     if (format == EvalFormat::Table) {
         print_table(out, queries, results);

@@ -74,6 +74,7 @@ target_link_libraries(hairshade_pathtrace PUBLIC hairshade_assets PRIVATE embree
 add_library(hairshade_gpu STATIC
   gpu/shader_source.cpp
   gpu/gl_context.cpp
+  gpu/sanitizer_driver_pins.cpp
   gpu/egl_context.cpp
   gpu/osmesa_context.cpp
   gpu/gl_program.cpp

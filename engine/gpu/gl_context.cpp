@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gpu/headless_contexts.h"
+#include "gpu/sanitizer_driver_pins.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -130,6 +131,7 @@ const char* backend_name(Backend b) {
 }
 
 GlInfo load_gl_and_check(void* (*get_proc)(const char*), const std::string& context_kind) {
+    pin_gl_drivers_for_leak_reports();
     const int glad_version = load_glad(get_proc);
     if (glad_version == 0)
         throw InputError("cannot load OpenGL functions from the " + context_kind +

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -19,6 +20,9 @@ struct QuadratureSettings {
     double floor = 1e-3;   // a component's scale is at least floor x the largest component's
     double abs_tol = 0.0;  // errors below this are accepted whatever the result's size
     int max_pieces = 400;
+    // Checked before each refinement: when it returns true the integral stops where it is, unconverged
+    // (the nested reference's budget of evaluations over both levels). Empty: never.
+    std::function<bool()> out_of_budget;
 };
 
 namespace quadrature_detail {
@@ -73,8 +77,8 @@ void k15(F& f, double a, double b, Values<N>& kronrod, Values<N>& gauss) {
 // Integral of f over [a, b], split at the given break points (those outside (a, b) are ignored), refined
 // globally as QUADPACK's QAG does: the piece with the largest error relative to the tolerance is halved
 // until every component's summed G7/K15 difference is below rel_tol x its scale (the scale being at
-// least floor x the largest component's) or below abs_tol, or max_pieces is reached (then
-// *converged = false).
+// least floor x the largest component's) or below abs_tol, or max_pieces is reached or out_of_budget()
+// says stop (then *converged = false).
 template <int N, class F>
 Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks, const QuadratureSettings& s,
                              bool* converged = nullptr) {
@@ -122,7 +126,7 @@ Values<N> integrate_adaptive(F f, double a, double b, std::vector<double> breaks
                 std::max(s.rel_tol * std::max(std::abs(value[size_t(c)]), s.floor * largest), s.abs_tol) + 1e-300;
         ok = true;
         for (int c = 0; c < N; ++c) ok = ok && error[size_t(c)] <= tol[size_t(c)];
-        if (ok || int(pieces.size()) >= s.max_pieces) break;
+        if (ok || int(pieces.size()) >= s.max_pieces || (s.out_of_budget && s.out_of_budget())) break;
         size_t worst = 0;
         double worst_priority = -1.0;
         for (size_t i = 0; i < pieces.size(); ++i) {

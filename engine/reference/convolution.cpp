@@ -2,6 +2,7 @@
 #include "reference/convolution.h"
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "glsl_mirror.h"
@@ -20,13 +21,16 @@ namespace {
 // be refined until the pieces run out, chasing rounding in values of 1e-90).
 template <int N, class Integrand, class PhiBreaks>
 Values<N> nested_sphere(Integrand integrand, PhiBreaks phi_breaks, double phi_c,
-                        const std::vector<double>& theta_breaks, double rel_tol, double abs_tol, bool& converged) {
+                        const std::vector<double>& theta_breaks, double rel_tol, double abs_tol, bool& converged,
+                        const std::function<bool()>& out_of_budget = {}) {
     QuadratureSettings inner_settings;
     inner_settings.rel_tol = 0.1 * rel_tol;
     inner_settings.abs_tol = 0.1 * abs_tol / kPi;
+    inner_settings.out_of_budget = out_of_budget;
     QuadratureSettings outer_settings;
     outer_settings.rel_tol = rel_tol;
     outer_settings.abs_tol = abs_tol;
+    outer_settings.out_of_budget = out_of_budget;
     auto outer = [&](double theta) {
         bool ok = true;
         Values<N> v = integrate_adaptive<N>([&](double phi) { return integrand(theta, phi); }, phi_c - kPi, phi_c + kPi,
@@ -125,8 +129,9 @@ ReferenceResult convolve_reference(const FiberParams& p, const glm::dvec3& wo_in
     ReferenceResult result;
     // zero level: 1e-12 of what a unit S would return under this light (S is of order 1 where lit)
     double zero_level = 1e-12 * 2.0 * kPi * lambda * lambda;
+    auto out_of_budget = [&] { return evaluations > settings.max_evaluations; };
     Values<9> sum = nested_sphere<9>(integrand, phi_breaks, light.phi_j, theta_breaks, settings.rel_tol,
-                                     settings.rel_tol * zero_level, result.converged);
+                                     settings.rel_tol * zero_level, result.converged, out_of_budget);
     for (int l = 0; l < 3; ++l)
         result.lobes.lobe(l) = glm::dvec3(sum[size_t(3 * l)], sum[size_t(3 * l + 1)], sum[size_t(3 * l + 2)]);
     result.evaluations = evaluations;

@@ -12,6 +12,11 @@ struct ReferenceSettings {
     // Relative tolerance of each quadrature level (tests/unit/test_reference.cpp shows that the default
     // agrees with a 100x tighter run to 1e-4 relative).
     double rel_tol = 1e-5;
+    // Evaluations of S over both levels beyond which refinement stops and the result is returned with
+    // converged = false. Ordinary convolutions take 10^4-10^5 and converge; near the fibre axis
+    // (|theta_o| within ~0.01 degree of 90) the quadrature meets features it cannot resolve in double and
+    // took up to 10^8 evaluations (minutes) before its piece limits ended it, unconverged all the same.
+    long max_evaluations = 2'000'000;
 };
 
 struct ReferenceResult {

@@ -1,5 +1,6 @@
 // hairshade_extremes_sweep: issue 18's extremes sweep at full size: S, xu and table over N random samples
-// (default 10^6) and the reference over M (default 10^4, ~80 ms each), every parameter over its valid
+// (default 10^6) and the reference over M (default 10^4; ~80 ms each at ordinary parameters, up to its budget
+// of 2 x 10^6 evaluations, ~3 s, near the fibre axis), every parameter over its valid
 // range and edges and directions along the fibre axis (tests/unit/extremes_sampler.h, as the 10^4 suite
 // test). Prints, per method, the samples, NaN/Inf and negative counts and the time; exits 1 on any bad value.
 // Usage: hairshade_extremes_sweep [N [M [threads]]]
@@ -121,12 +122,21 @@ int main(int argc, char** argv) {
         g = geometry(rng);
         return tables[size_t(k)].lookup(g.wo, g.xi, g.lambda);
     }));
-    if (m > 0)
-        add(sweep("reference", m, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+    if (m > 0) {
+        // the quadrature stops unconverged at its budget of evaluations (ReferenceSettings): counted, not a failure
+        std::atomic<long> unconverged{0}, evaluations{0};
+        add(sweep("reference", m, threads, [&](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
             p = test::random_extreme_params(rng);
             g = geometry(rng);
-            return convolve_reference(p, g.wo, g.xi, g.lambda).lobes;
+            ReferenceResult r = convolve_reference(p, g.wo, g.xi, g.lambda);
+            unconverged += !r.converged;
+            evaluations += r.evaluations;
+            return r.lobes;
         }));
+        std::printf("reference: %ld of %ld unconverged (subdivision limit or budget of evaluations), %.3g evaluations "
+                    "of S a sample\n",
+                    unconverged.load(), m, double(evaluations.load()) / double(m));
+    }
     std::printf("%s\n",
                 bad ? "FAILED: NaN, Inf or negative values (inputs above)" : "clean: no NaN, Inf or negative value");
     return bad ? 1 : 0;

@@ -30,6 +30,7 @@ TEST(Reference, ConvergedToOneInTenThousand) {
         ReferenceResult normal = convolve_reference(p, wo, xi, c.lambda);
         ReferenceSettings tight;
         tight.rel_tol = 1e-7;
+        tight.max_evaluations = 1L << 40; // the tolerance alone ends it
         ReferenceResult fine = convolve_reference(p, wo, xi, c.lambda, tight);
         EXPECT_TRUE(normal.converged);
         double total = fine.lobes.total().g;
@@ -37,6 +38,28 @@ TEST(Reference, ConvergedToOneInTenThousand) {
         for (int l = 0; l < 3; ++l)
             EXPECT_NEAR(normal.lobes.lobe(l).g, fine.lobes.lobe(l).g, 1e-4 * total)
                 << lobe_name(l) << " lambda " << c.lambda;
+    }
+}
+
+// The budget of evaluations ends a quadrature that cannot converge: a viewer 0.01 degree from the fibre
+// axis under the widest light from the other pole took 10^8 evaluations (166 s) before its piece limits
+// ended it, unconverged. With the default budget it stops at about 2 x 10^6, says it did not converge,
+// and its value is finite: its total was within 2e-5 of the unbudgeted one's (in 9 such extreme samples within
+// 3e-4; measured 2026-12-17 with a scratch program, as the unbudgeted runs take minutes).
+TEST(Reference, TheBudgetEndsAQuadratureThatCannotConverge) {
+    FiberParams p;
+    p.eta = 1.45552;
+    p.alpha_R_deg = 10.5063;
+    p.beta_R_deg = 4.77623;
+    p.sigma_a = {0.0, 20.0, 7.2217};
+    const glm::dvec3 wo = fiber_direction(deg(-89.99), 0.3), xi = fiber_direction(deg(89.99), 0.3);
+    ReferenceResult r = convolve_reference(p, wo, xi, 2.0);
+    EXPECT_FALSE(r.converged);
+    EXPECT_LE(r.evaluations, 2'100'000);
+    EXPECT_GT(r.evaluations, 1'000'000);
+    for (int l = 0; l < 3; ++l) {
+        ASSERT_TRUE(test::finite(r.lobes.lobe(l))) << lobe_name(l);
+        EXPECT_GE(r.lobes.lobe(l).x, 0.0) << lobe_name(l);
     }
 }
 
