@@ -23,7 +23,9 @@ namespace {
 
 // The libraries that Mesa and glvnd load at run time (dlopen) and may unload again.
 bool is_driver_library(const char* path) {
-    for (const char* part : {"_dri.so", "mesa", "gallium", "libLLVM", "glapi", "libGLX", "libEGL", "libGLdispatch"})
+    static const char* const parts[] = {"_dri.so", "mesa",   "gallium", "libLLVM",
+                                        "glapi",   "libGLX", "libEGL",  "libGLdispatch"};
+    for (const char* part : parts)
         if (std::strstr(path, part)) return true;
     return false;
 }
