@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "gpu/sanitizer_driver_pins.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -74,6 +75,7 @@ GLFWwindow* open_43_core_window(int width, int height, bool visible, const std::
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
     GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+    pin_gl_drivers_for_leak_reports(); // before a failure's glfwTerminate can unload the driver
     if (!window) fail("GLFW cannot open a window with an OpenGL 4.3 core context");
     return window;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gpu/headless_contexts.h"
+#include "gpu/sanitizer_driver_pins.h"
 #include "input_error.h"
 
 namespace hairshade {
@@ -117,6 +118,7 @@ public:
         if (display == EGL_NO_DISPLAY) fail("eglGetPlatformDisplayEXT");
         EGLint major = 0, minor = 0;
         if (!eglInitialize(display, &major, &minor)) fail("eglInitialize");
+        pin_gl_drivers_for_leak_reports(); // the driver is loaded now, and stays so even if no context comes
         DisplayUsers::add(display);
         version_15_ = major > 1 || (major == 1 && minor >= 5);
     }
