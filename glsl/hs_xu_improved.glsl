@@ -116,6 +116,7 @@ vec3 hs_xu_azimuthal_improved(int p, HsFiber f, HsAzimuthalSample a) {
 
 // Gauss-Hermite nodes and weights for the weight e^{-x^2}, three points.
 const float HS_GH3_X = 1.2247448714f;
+const float HS_XU_LAYER_EPS = 0.1f; // rad, about 5.7 deg
 const float HS_GH3_W_SIDE = 0.2954089752f;
 const float HS_GH3_W_CENTRE = 1.1816359006f;
 
@@ -155,25 +156,40 @@ vec3 hs_xu_lobe_improved(int p, HsFiber f, HsXuGeometry geo) {
     }
     vec3 e0 = hs_xu_exponent(t, geo.theta_j, geo.theta_o, kappa, mu_m, var_m);
     float sigma = inversesqrt(max(-e0.z, 1e-6f));
+    // The far pole's layer: with the viewer within HS_XU_LAYER_EPS of the fibre axis, cos^2 theta_i / cos^2 theta_d
+    // drops from about 4 to 0 within 90 deg - |theta_o| of the far pole; when the rule's far node lies beyond that
+    // pole, the product is one-sided there, and a three-point Gauss-Laguerre rule in the distance u from the pole,
+    // about e^{-u / h} with h from the smooth part's slope and curvature at the pole, replaces Gauss-Hermite.
+    float far_pole = geo.theta_o >= 0.0f ? -HS_HALF_PI : HS_HALF_PI;
+    float into = -sign(far_pole); // from the far pole into the domain
+    float eps = HS_HALF_PI - abs(geo.theta_o);
+    bool layer = eps < HS_XU_LAYER_EPS && (t - into * 1.7320508f * sigma - far_pole) * into < 0.0f;
+    float slope = -into * (-kappa * sin(far_pole - geo.theta_j) - (far_pole - mu_m) / var_m); // -dE_s/du at u = 0
+    float curvature = kappa * cos(far_pole - geo.theta_j) + 1.0f / var_m;                   // -d2E_s/du2
+    float h = 1.0f / (max(slope, 0.0f) + 2.0f * sqrt(max(curvature, 1e-6f))); // within 4% for e^{-s u - c u^2 / 2}, s >= -1.5 sqrt(c)
     HsAzimuthalSample a;
     a.phi = geo.phi;
     a.phi_sum = geo.phi_sum;
     vec3 sum = vec3(0.0f);
     for (int k = 0; k < 3; ++k) {
         float x = float(k - 1) * HS_GH3_X;
-        float theta_i = t + 1.4142136f * sigma * x;
+        float xl = k == 0 ? 0.4157746f : (k == 1 ? 2.2942804f : 6.2899451f);
+        float wl = k == 0 ? 0.7110930f : (k == 1 ? 0.2785177f : 0.0103893f);
+        float theta_i = layer ? far_pole + into * xl * h : t + 1.4142136f * sigma * x;
         float inside = abs(theta_i) < HS_HALF_PI ? 1.0f : 0.0f;
         theta_i = clamp(theta_i, -edge, edge);
         float cos_i = cos(theta_i);
-        // the exact integrand over the rule's Gaussian weight e^{-x^2}, relative to the peak
+        // the exact integrand over the rule's weight (e^{-x^2}, or e^{-x} by the pole), relative to the peak
         float log_w = hs_xu_exponent(theta_i, geo.theta_j, geo.theta_o, kappa, mu_m, var_m).x - e0.x;
-        float weight = inside * (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
+        float weight = layer ? wl * exp(min(log_w + xl, 80.0f))
+                             : inside * (k == 1 ? HS_GH3_W_CENTRE : HS_GH3_W_SIDE) * exp(min(log_w + x * x, 80.0f));
         a.kappa = geo.kappa_j * cos_i * geo.cos_j;
         a.theta_d = 0.5f * (geo.theta_o - theta_i);
         sum += hs_xu_azimuthal_improved(p, f, a) * weight;
     }
     // M_p's normalisation 1 / (sqrt(2 pi) beta) in theta_h is 2 / (sqrt(2 pi) 2 beta) in theta_i
-    float scale = exp(e0.x) * 1.4142136f * sigma * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
+    float width = layer ? h : 1.4142136f * sigma;
+    float scale = exp(e0.x) * width * 2.0f / (HS_SQRT_TWO_PI * 2.0f * hs_lobe_beta(f, p));
     return scale * sum;
 }
 

@@ -44,3 +44,8 @@ target_link_libraries(hairshade_children_bench PRIVATE hairshade_engine)
 add_executable(hairshade_extremes_sweep extremes_sweep.cpp)
 target_link_libraries(hairshade_extremes_sweep PRIVATE hairshade_engine)
 target_include_directories(hairshade_extremes_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+
+# hairshade_fibre_axis_sweep: the improved xu variant against the reference with the viewer near the fibre axis
+# (scripts/stability_analysis.md); a few minutes.
+add_executable(hairshade_fibre_axis_sweep fibre_axis_sweep.cpp)
+target_link_libraries(hairshade_fibre_axis_sweep PRIVATE hairshade_engine)

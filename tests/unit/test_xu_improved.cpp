@@ -92,37 +92,32 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
     }
 }
 
-// The improved variant's own failure (scripts/reports/stability.md, scripts/stability_analysis.md): the viewer near
-// the fibre axis. R's lobe centre 2 alpha_R - theta_o lies beyond the far pole, and as theta_o -> 90 the factor
-// cos^2 theta_i / cos^2 theta_d falls to zero only in a layer of width 90 - theta_o next to that pole. Newton's peak
-// lands in the layer, and the rule takes the layer's width and loses the bulk of the product's mass.
-// Measured (against the reference):
-// - the maps' cells: +0.9% and +6.6% at theta_o 89, -82% and +18% at 89.9, -97% and +138% at 90 (the seed there:
-//   -51%, -69%);
-// - a wide light (lambda 1) from any direction: within 6% at 85; -66% to -92% from 89 on (from 88 on for lights
-//   at the far pole).
-// Pinned so that a fix shows.
-TEST(XuImproved, ViewerExactlyOnTheFibreAxisFails) {
+// The improved variant's former failure (scripts/stability_analysis.md): the viewer near the fibre axis. R's lobe
+// centre 2 alpha_R - theta_o lies beyond the far pole, and as theta_o -> 90 the factor cos^2 theta_i / cos^2 theta_d
+// falls to zero only in a layer of width 90 - theta_o next to that pole. Newton's peak landed in the layer, the
+// Gauss-Hermite rule took the layer's width and lost the bulk of the product's mass: -97% and +138% on the axis,
+// -66% to -92% for a wide light from 89 degrees on. Now, when the rule's far node lies beyond the far pole and the
+// viewer is within 0.1 rad of the axis, a Gauss-Laguerre rule about the pole integrates the one-sided product
+// (hs_xu_lobe_improved). Measured: +1.5% and +1.4% on the axis, +2.3% a degree off, +2.1% to +2.9% for the wide
+// light at 89 and within 2.1% at 85 (it was within 6%).
+TEST(XuImproved, ViewerOnTheFibreAxisIsWithinAFewPercent) {
     const Cell on_axis{FiberParams{}, 90, -90, 0, 0.1}, across{FiberParams{}, 90, -80, 90, 0.3};
     const Cell near_axis{FiberParams{}, 89, -80, 90, 0.3};
     double a = signed_error(improved_at(on_axis), reference_at(on_axis));
     double b = signed_error(improved_at(across), reference_at(across));
     double c = signed_error(improved_at(near_axis), reference_at(near_axis));
     std::printf("[ xu improved ] on the fibre axis: %+.4f, %+.4f; one degree off: %+.4f\n", a, b, c);
-    EXPECT_GE(a, -1.0);
-    EXPECT_LE(a, -0.9);
-    EXPECT_GE(b, 1.2);
-    EXPECT_LE(b, 1.6);
-    EXPECT_LT(std::abs(c), 0.1);
+    EXPECT_LT(std::abs(a), 0.05);
+    EXPECT_LT(std::abs(b), 0.05);
+    EXPECT_LT(std::abs(c), 0.05);
     for (double xi : {-60.0, 0.0, 60.0}) {
         const Cell wide_near{FiberParams{}, 89, xi, 180, 1.0}, wide_valid{FiberParams{}, 85, xi, 180, 1.0};
         double near = signed_error(improved_at(wide_near), reference_at(wide_near));
         double valid = signed_error(improved_at(wide_valid), reference_at(wide_valid));
         std::printf("[ xu improved ] lambda 1 from theta_xi %+.0f: %+.4f at theta_o 89, %+.4f at 85\n", xi, near,
                     valid);
-        EXPECT_LT(near, -0.5) << xi;
-        EXPECT_GT(near, -0.95) << xi;
-        EXPECT_LT(std::abs(valid), 0.06) << xi;
+        EXPECT_LT(std::abs(near), 0.05) << xi;
+        EXPECT_LT(std::abs(valid), 0.05) << xi;
     }
 }
 
