@@ -1,5 +1,6 @@
 // GLSL only: the radiance leaving a hair sample towards the eye, by the method the program was built
-// for (HS_REFERENCE defined: the exact model over a slice of environment directions; else xu).
+// for (HS_REFERENCE defined: the exact model over a slice of environment directions; HS_DIRECTIONAL,
+// HS_KAJIYA_KAY: the baselines of glsl/hs_baselines.glsl under the SRBF lights; else xu or the table).
 #ifndef HAIR_RADIANCE_GLSL
 #define HAIR_RADIANCE_GLSL
 #include "hs_bindings.glsl"
@@ -9,6 +10,9 @@
 #include "hs_density_gl.glsl"
 #include "hs_srbf.glsl"
 #include "hs_display.glsl"
+#if defined(HS_DIRECTIONAL) || defined(HS_KAJIYA_KAY)
+#include "hs_baselines.glsl"
+#endif
 
 // the scene's parameters, radians: one std140 block (gpu::FiberBlock in engine/render/gpu_layout.h)
 layout(std140, binding = HS_BINDING_FIBER) uniform HsFiberBlock { HsFiber u_fiber; };
@@ -169,7 +173,11 @@ vec3 hs_hair_radiance(HsFiber f, HsFrame fr, vec3 wo, vec3 world) {
         if (u_view == 1)
             sum += vec3(t * hs_luminance(l.radiance.rgb) * hs_srbf_integral(l.xi_lambda.w) * u_inverse_power);
         else {
-#ifdef HS_XU_IMPROVED
+#if defined(HS_DIRECTIONAL)
+            sum += t * hs_shade_srbf_directional(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains);
+#elif defined(HS_KAJIYA_KAY)
+            sum += t * hs_shade_srbf_kajiya_kay(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains);
+#elif defined(HS_XU_IMPROVED)
             sum += t * hs_shade_srbf_xu_improved(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains);
 #else
             sum += t * hs_shade_srbf_xu(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, u_lobe_gains, HS_XU_M);

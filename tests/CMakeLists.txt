@@ -37,6 +37,7 @@ hairshade_test_binary(hairshade_unit_tests unit
   unit/test_xu.cpp
   unit/test_xu_fit_tables.cpp
   unit/test_xu_improved.cpp
+  unit/test_baselines.cpp
   unit/test_dual_scattering.cpp
   unit/test_convolution_table.cpp
   unit/test_reference.cpp
@@ -95,6 +96,7 @@ hairshade_test_binary(hairshade_cli_tests cli
   cli/test_pathtrace_cli.cpp
   faults/test_killed_writes.cpp
   cli/test_colour_cli.cpp
+  cli/test_baseline_methods_cli.cpp
 )
 
 # a process that rewrites one file for ever, for the tests that kill writers mid-write

@@ -240,10 +240,12 @@ void Panel::lobes_and_views_section() {
 void Panel::rendering_section() {
     if (!ImGui::CollapsingHeader("Rendering")) return;
     RenderSettings& s = editor_.settings();
-    const ShadingMethod method_of[] = {ShadingMethod::Xu, ShadingMethod::Reference, ShadingMethod::Table};
-    int method = s.method == ShadingMethod::Xu ? 0 : (s.method == ShadingMethod::Reference ? 1 : 2);
-    const char* methods[] = {"xu (Xu et al. 2011)", "reference (exact, slow)", "table (Ren et al. 2010)"};
-    if (ImGui::Combo("method", &method, methods, 3)) guarded([&] { editor_.set_method(method_of[method]); });
+    const ShadingMethod method_of[] = {ShadingMethod::Xu, ShadingMethod::Reference, ShadingMethod::Table,
+                                       ShadingMethod::Directional, ShadingMethod::KajiyaKay};
+    int method = int(std::find(std::begin(method_of), std::end(method_of), s.method) - std::begin(method_of));
+    const char* methods[] = {"xu (Xu et al. 2011)", "reference (exact, slow)", "table (Ren et al. 2010)",
+                             "directional (baseline)", "kajiya-kay (baseline)"};
+    if (ImGui::Combo("method", &method, methods, 5)) guarded([&] { editor_.set_method(method_of[method]); });
     help_marker(
         "the reference sums the exact model over the environment's directions: minutes a frame on llvmpipe at full "
         "size; it shows its progress and Esc or Cancel stops it. Lower the viewport scale or the directions first.");

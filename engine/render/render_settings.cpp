@@ -16,7 +16,9 @@ ShadingMethod parse_method(const std::string& name) {
     if (name == "xu") return ShadingMethod::Xu;
     if (name == "reference") return ShadingMethod::Reference;
     if (name == "table") return ShadingMethod::Table;
-    throw InputError("unknown shading method '" + name + "' (known: xu, reference, table)");
+    if (name == "directional") return ShadingMethod::Directional;
+    if (name == "kajiya-kay") return ShadingMethod::KajiyaKay;
+    throw InputError("unknown shading method '" + name + "' (known: xu, reference, table, directional, kajiya-kay)");
 }
 
 const char* method_name(ShadingMethod m) {
@@ -27,6 +29,10 @@ const char* method_name(ShadingMethod m) {
         return "reference";
     case ShadingMethod::Table:
         return "table";
+    case ShadingMethod::Directional:
+        return "directional";
+    case ShadingMethod::KajiyaKay:
+        return "kajiya-kay";
     }
     return "xu";
 }
@@ -49,7 +55,10 @@ const char* path_name(ShadingPath p) { return p == ShadingPath::Deferred ? "defe
 
 int loop_budget_items(ShadingMethod method, int quadrature_intervals, int shades, bool shadows) {
     constexpr double kLoopLimit = 65535.0, kSafety = 1.5;
-    double cost = shades_srbf_lights(method) ? 300.0 * std::max(1, quadrature_intervals) : (shadows ? 150.0 : 80.0);
+    // the baselines take xu's cost at m = 1: the exact S's root finding (directional) is far below it
+    bool baseline = method == ShadingMethod::Directional || method == ShadingMethod::KajiyaKay;
+    double cost = shades_srbf_lights(method) ? 300.0 * std::max(1, baseline ? 1 : quadrature_intervals)
+                                             : (shadows ? 150.0 : 80.0);
     return std::max(1, int(kLoopLimit / (kSafety * cost * std::max(1, shades))));
 }
 
@@ -77,10 +86,11 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec() {
         {"width", &R::width, closed(1, 16384), "px", "image width"},
         {"height", &R::height, closed(1, 16384), "px", "image height"},
         {"samples", &R::samples, closed(1, 32), "", "MSAA samples a pixel (at most the GL's GL_MAX_SAMPLES)", 1, 8},
-        {"method", choice_field<&R::method, method_name, 3>(), any_value(), "",
+        {"method", choice_field<&R::method, method_name, 5>(), any_value(), "",
          "xu: Xu et al. 2011's approximation under the SRBF lights; reference: the exact model summed over the "
          "environment's directions (slow); table: Ren et al. 2010's convolution table under the SRBF lights (xu "
-         "for painted strands and eccentric fibres)"},
+         "for painted strands and eccentric fibres); directional and kajiya-kay: baselines, each SRBF light as a "
+         "directional light of its power through the exact S, or Kajiya-Kay's tangent model (glsl/hs_baselines.glsl)"},
         {"quadrature_intervals", &R::quadrature_intervals, closed(2, 8), "",
          "m, the intervals of xu's quadrature (seed §3.2)", 2, 8},
         {"reference_directions", &R::reference_directions, closed(6, 1572864), "",

@@ -13,17 +13,21 @@ namespace hairshade {
 
 // Xu: Xu et al. 2011's approximation under the SRBF lights; Reference: the exact model summed over the
 // environment's directions; Table: Ren et al. 2010's convolution table under the same SRBF lights (xu for
-// painted strands and eccentric fibres, which the table does not hold).
-enum class ShadingMethod { Xu, Reference, Table };
+// painted strands and eccentric fibres, which the table does not hold); Directional and KajiyaKay: the two cheap
+// baselines under the same SRBF lights (glsl/hs_baselines.glsl: each light as a directional light of its power
+// through the exact S; Kajiya-Kay's tangent model), for the speed/accuracy chart (scripts/pareto_report.py).
+enum class ShadingMethod { Xu, Reference, Table, Directional, KajiyaKay };
 // Deferred: a visibility pass keeps each MSAA sample's front strand and a full-screen pass shades each
 // pixel once. Forward: strands are shaded as they are rasterised (after a depth pre-pass, or without
 // one), the comparison path.
 enum class ShadingPath { Deferred, Forward };
 ShadingPath parse_path(const std::string& name); // "deferred" | "forward"
 const char* path_name(ShadingPath p);
-ShadingMethod parse_method(const std::string& name); // "xu" | "reference" | "table"; InputError otherwise
+// "xu" | "reference" | "table" | "directional" | "kajiya-kay"; InputError otherwise
+ShadingMethod parse_method(const std::string& name);
 const char* method_name(ShadingMethod m);
-// Xu and Table shade the SRBF lights (their slices, power, effective transmittance); Reference the directions.
+// Xu, Table and the baselines shade the SRBF lights (their slices, power, effective transmittance); Reference the
+// directions.
 inline bool shades_srbf_lights(ShadingMethod m) { return m != ShadingMethod::Reference; }
 // What the shading pass shows: the shaded hair, or (a debug view) the self-shadowing transmittance alone,
 // as the light-power weighted mean over the lights (xu) or directions (reference), grey, no background.

@@ -222,8 +222,8 @@ TEST(RenderCli, HelpComesFromTheSpecs) {
     CliRun r = run_hairshade("render --help", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const std::string& h = r.out;
-    EXPECT_NE(h.find("{xu,reference,table,pathtrace}"), std::string::npos) << h;
-    EXPECT_NE(h.find("one of xu, reference, table (render.method"), std::string::npos) << h;
+    EXPECT_NE(h.find("{xu,reference,table,directional,kajiya-kay,pathtrace}"), std::string::npos) << h;
+    EXPECT_NE(h.find("one of xu, reference, table, directional, kajiya-kay (render.method"), std::string::npos) << h;
     EXPECT_NE(h.find("image width in pixels, 1 .. 16384 (render.width"), std::string::npos) << h;
     EXPECT_NE(h.find("image height in pixels, 1 .. 16384 (render.height"), std::string::npos) << h;
     EXPECT_NE(h.find("`hairshade settings`"), std::string::npos) << "--set points at the keys' listing: " << h;

@@ -71,10 +71,11 @@ std::set<std::string> reachable(const TargetGraph& g, const std::string& t) {
 
 // The files directly under engine/ belong to a layer by what they hold.
 const std::map<std::string, std::string> kTopLevelHeaders = {
-    {"input_error.h", "base"}, // the error type of every layer
-    {"constants.h", "base"},   // kPi and its multiples
-    {"progress.h", "base"},    // the progress callback and its printer
-    {"glsl_mirror.h", "math"}, // glsl/'s math compiled as C++
+    {"input_error.h", "base"},           // the error type of every layer
+    {"constants.h", "base"},             // kPi and its multiples
+    {"progress.h", "base"},              // the progress callback and its printer
+    {"glsl_mirror.h", "math"},           // glsl/'s math compiled as C++
+    {"glsl_mirror_baselines.h", "math"}, // glsl/hs_baselines.glsl compiled as C++ (tests only)
     {"lobes.h", "math"},
 };
 

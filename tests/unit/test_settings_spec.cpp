@@ -230,7 +230,7 @@ TEST(SettingsSpec, MessagesSayTheRangeAndTheValue) {
     EXPECT_EQ(message("render", {{"lod_min_width_px", 17}}),
               "render.lod_min_width_px must be 0 (off) .. 16 px (got 17)");
     EXPECT_EQ(message("render", {{"method", "magic"}}),
-              "render.method must be one of xu, reference, table (got 'magic')");
+              "render.method must be one of xu, reference, table, directional, kajiya-kay (got 'magic')");
     EXPECT_EQ(message("render", {{"tone_curve", 2}}), "render.tone_curve must be a string (got 2)");
     EXPECT_EQ(message("camera", {{"distance", 0}}), "camera.distance must be positive (got 0)");
     EXPECT_EQ(message("camera", {{"target", {1, 2}}}), "camera.target must be [x, y, z] (got [1,2])");

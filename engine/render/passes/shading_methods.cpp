@@ -12,7 +12,15 @@ namespace hairshade {
 GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu, bool dual,
                                XuVariant variant) {
     if (m == ShadingMethod::Reference) return reference_.get();
+    if (m == ShadingMethod::KajiyaKay) return kajiya_kay_.get();
     const size_t d = dual ? 1 : 0;
+    if (m == ShadingMethod::Directional) {
+        if (!directional_[d])
+            directional_[d] = std::make_unique<LazyProgram>(vertex_, fragment_,
+                                                            dual ? std::vector<std::string>{"HS_DIRECTIONAL", "HS_DUAL"}
+                                                                 : std::vector<std::string>{"HS_DIRECTIONAL"});
+        return directional_[d]->get();
+    }
     if (m == ShadingMethod::Table && !table_needs_xu) {
         if (!table_[d])
             table_[d] = std::make_unique<LazyProgram>(vertex_, fragment_,

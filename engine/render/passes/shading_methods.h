@@ -20,11 +20,13 @@ namespace hairshade {
 // HS_TABLE_XU and HS_XU_M too where the scene has strands the table does not hold (GpuScene::table_needs_xu:
 // painted strands, eccentric fibres), which that variant shades by xu. Each of xu's and the table's also with
 // HS_DUAL (shading.multiple_scattering: dual scattering after the lobes); without it that code is compiled out.
-// xu's improved variant (xu.variant) is HS_XU_IMPROVED instead of HS_XU_M.
+// xu's improved variant (xu.variant) is HS_XU_IMPROVED instead of HS_XU_M. The baselines' are HS_DIRECTIONAL (with
+// HS_DUAL too where multiple scattering is on) and HS_KAJIYA_KAY (never HS_DUAL: its diffuse term stands for it).
 class MethodPrograms {
 public:
     MethodPrograms(const std::string& vertex_file, const std::string& fragment_file)
-        : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}) {}
+        : vertex_(vertex_file), fragment_(fragment_file), reference_(vertex_file, fragment_file, {"HS_REFERENCE"}),
+          kajiya_kay_(vertex_file, fragment_file, {"HS_KAJIYA_KAY"}) {}
     GlProgram& get(ShadingMethod m, int quadrature_intervals, bool table_needs_xu = false, bool dual = false,
                    XuVariant variant = XuVariant::Seed);
 
@@ -33,7 +35,8 @@ private:
     // [dual][m], m = 0 for the improved variant (HS_XU_IMPROVED), which has no m
     std::array<std::array<std::unique_ptr<LazyProgram>, kMaxQuadratureIntervals + 1>, 2> xu_, table_xu_;
     LazyProgram reference_;
-    std::array<std::unique_ptr<LazyProgram>, 2> table_; // [dual]
+    std::array<std::unique_ptr<LazyProgram>, 2> table_, directional_; // [dual]
+    LazyProgram kajiya_kay_;
 };
 
 // The uniforms of glsl/hair_radiance.glsl besides the view's and the slice's: lobe gains, m, shadows,
