@@ -185,11 +185,12 @@ def program_of(sets, scene):
             scene if m == "table" else "")
 
 
-def measure(renderer, work, tag, scene, name, extra, repeat, reuse, slow_ms=15000.0):
-    """Renders a configuration: an untimed frame where its shading program is not built yet (llvmpipe compiles it
-    in the frame), then `repeat` timed ones (one where the first takes over slow_ms). Returns (image, [ms], cached)."""
+def measure(renderer, work, tag, scene, name, extra, reuse, key_repeat):
+    """Renders a configuration's image: an untimed frame first where its shading program is not built yet in this
+    process (llvmpipe compiles it in the frame), then one frame, its time kept (the references' time; the others are
+    timed in rounds afterwards). Returns (image, [ms], cached)."""
     sets = sets_of(extra)
-    k = key_of(scene.read_text(), sets, repeat)
+    k = key_of(scene.read_text(), sets, key_repeat)
     base = work / "configs" / f"{tag}_{k}"
     base.parent.mkdir(parents=True, exist_ok=True)
     if reuse and Path(str(base) + ".npy").exists() and Path(str(base) + ".json").exists():
@@ -199,7 +200,7 @@ def measure(renderer, work, tag, scene, name, extra, repeat, reuse, slow_ms=1500
         frame = renderer.render(str(scene), set=sets)
         COMPILED.add(program_of(sets, tag))
         img = frame.linear
-    while len(ms) < repeat and not (ms and ms[0] >= slow_ms):
+    while len(ms) < 1:
         frame = renderer.render(str(scene), set=sets)
         ms.append(frame.stats["wall_ms"])
         img = frame.linear
@@ -327,7 +328,7 @@ def main():
             name, family, knob, value, extra = cfg
             print(f"pareto_report:   {name} ...", end="", flush=True)
             try:
-                img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.repeat, args.reuse)
+                img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.reuse, args.repeat)
             except ValueError as e:  # the engine's input error: reported, the configuration left out
                 print(f" failed: {e}", flush=True)
                 return False
@@ -366,6 +367,24 @@ def main():
         for cfg in combos[:args.neighbours]:
             if run(cfg):
                 score(results[-1])
+        # the times: `repeat` rounds over every configuration but the references, one frame each a round, so that the
+        # load of the shared machine, which changes over minutes, falls on them alike (references: their one frame)
+        timed = [r for r in results if r["family"] != "reference"]
+        tkey = key_of(sc["path"].read_text(), [sets_of(r["extra"]) for r in timed], args.repeat)
+        tfile = work / "timing" / f"{sc['tag']}_{tkey}.json"
+        tfile.parent.mkdir(parents=True, exist_ok=True)
+        if args.reuse and tfile.exists():
+            rounds = json.loads(tfile.read_text())
+        else:
+            rounds = {r["name"]: [] for r in timed}
+            for k in range(args.repeat):
+                print(f"pareto_report:   timing round {k + 1} of {args.repeat} ...", flush=True)
+                for r in timed:
+                    rounds[r["name"]].append(renderer.render(str(sc["path"]), set=sets_of(r["extra"])).stats["wall_ms"])
+            tfile.write_text(json.dumps(rounds))
+        for r in timed:
+            r["ms"] = rounds[r["name"]]
+            r["frame_ms"] = float(np.median(r["ms"]))
         front = pareto([(r["frame_ms"], r["l1"]) for r in results])
         front_ref = pareto([(r["frame_ms"], r["l1_ref"]) for r in results if r["name"] != ref_name])
         nonref = [r for r in results if r["name"] != ref_name]
@@ -381,7 +400,8 @@ def main():
                          "rms_truth": r["rms"], "block_l1_truth": r["block"], "l1_ref": r["l1_ref"],
                          "rms_ref": r["rms_ref"], "block_l1_ref": r["block_ref"], "front_truth": r["front"],
                          "front_ref": r.get("front_ref", False), "reference": results_ref})
-        figures.append((sc, [dict((k, v) for k, v in r.items() if k != "img") for r in results]))
+        figures.append((sc, [dict([(k, v) for k, v in r.items() if k != "img"] + [("reference_name", ref_name)])
+                             for r in results]))
         # after every scene, so that a run cut short leaves the scenes it finished
         write_outputs(args, out_dir, scenes[:si + 1], rows, figures, time.time() - started, load0, os.getloadavg(),
                       len(scenes))
@@ -408,28 +428,33 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
     # the picture: one panel a scene (time against relative L1 to the truth, the front joined and named), and the
     # N axis against ASG 2013's anchor
     n = len(figures)
-    cols_p = min(3, n) if n > 1 else 1
-    rows_p = (n + cols_p - 1) // cols_p + 1
-    fig, axes = plt.subplots(rows_p, cols_p, figsize=(5.2 * cols_p, 3.9 * rows_p), squeeze=False)
+    cols_p = 4 if n > 1 else 2  # two scenes a row: against the truth, against the reference
+    rows_p = (2 * n + cols_p - 1) // cols_p + 1
+    fig, axes = plt.subplots(rows_p, cols_p, figsize=(4.6 * cols_p, 3.6 * rows_p), squeeze=False)
     for k, (sc, res) in enumerate(figures):
-        ax = axes[k // cols_p][k % cols_p]
-        for fam, (colour, marker) in FAMILY_STYLE.items():
-            pts = [r for r in res if r["family"] == fam]
-            if pts:
-                ax.scatter([r["frame_ms"] for r in pts], [100 * r["l1"] for r in pts], c=colour, marker=marker, s=22,
-                           label=fam, alpha=0.8)
-        fr = sorted([r for r in res if r["front"]], key=lambda r: r["frame_ms"])
-        ax.plot([r["frame_ms"] for r in fr], [100 * r["l1"] for r in fr], "k-", lw=0.8)
-        for r in fr:
-            ax.annotate(r["name"].replace(" (base)", ""), (r["frame_ms"], 100 * r["l1"]), fontsize=6,
-                        xytext=(3, 3), textcoords="offset points")
-        ax.set_xscale("log")
-        ax.set_title(f"{sc['tag']} (truth ±{sc['truth_estimate'][1]:.2f}% blocks)", fontsize=8)
-        ax.set_xlabel("frame ms (llvmpipe, median)", fontsize=7)
-        ax.set_ylabel("relative L1 vs path-traced truth, %", fontsize=7)
-        ax.tick_params(labelsize=6)
-        if k == 0:
-            ax.legend(fontsize=6)
+        for side, (err, front_key, what) in enumerate([("l1", "front", "path-traced truth"),
+                                                        ("l1_ref", "front_ref", "reference")]):
+            ax = axes[(2 * k + side) // cols_p][(2 * k + side) % cols_p]
+            shown = [r for r in res if not (side == 1 and r["name"] == r.get("reference_name"))
+                     and np.isfinite(r[err])]
+            for fam, (colour, marker) in FAMILY_STYLE.items():
+                pts = [r for r in shown if r["family"] == fam]
+                if pts:
+                    ax.scatter([r["frame_ms"] for r in pts], [100 * r[err] for r in pts], c=colour, marker=marker,
+                               s=22, label=fam, alpha=0.8)
+            fr = sorted([r for r in shown if r.get(front_key)], key=lambda r: r["frame_ms"])
+            ax.plot([r["frame_ms"] for r in fr], [100 * r[err] for r in fr], "k-", lw=0.8)
+            for r in fr:
+                ax.annotate(r["name"].replace(" (base)", ""), (r["frame_ms"], 100 * r[err]), fontsize=6,
+                            xytext=(3, 3), textcoords="offset points")
+            ax.set_xscale("log")
+            ax.set_title(f"{sc['tag']} vs {what}" + (f" (±{sc['truth_estimate'][1]:.2f}% blocks)" if side == 0 else
+                                                      f" ({res[0].get('reference_name', '')})"), fontsize=7)
+            ax.set_xlabel("frame ms (llvmpipe, median)", fontsize=7)
+            ax.set_ylabel(f"relative L1 vs {what}, %", fontsize=7)
+            ax.tick_params(labelsize=6)
+            if k == 0 and side == 0:
+                ax.legend(fontsize=6)
     # the N axis: xu's error against the reference and the truth by light count, ASG 2013's anchor beside it
     ax = axes[-1][0]
     by_n = {}
@@ -449,7 +474,7 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
     ax.set_ylabel("error, %", fontsize=7)
     ax.legend(fontsize=6)
     ax.tick_params(labelsize=6)
-    for k in range(n, (rows_p - 1) * cols_p):
+    for k in range(2 * n, (rows_p - 1) * cols_p):
         axes[k // cols_p][k % cols_p].axis("off")
     for k in range(1, cols_p):
         axes[-1][k].axis("off")
@@ -489,8 +514,10 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
           "with a hair, a map and a colour, no background. ![chart](speed_accuracy.png)", ""]
     md += ["**Measures.** Frame time: the Python module's frame wall time (visibility + shading + display; the hair, "
            "the lights' fit and the self-shadowing are built before it), median of "
-           f"{args.repeat} frames after one untimed frame where the configuration's program was not built yet in "
-           "the process (a timed frame over 15 s: that frame alone). Error over the pixels the truth covers (hair and head): relative L1, relative RMS and the "
+           f"{args.repeat} frames taken in {args.repeat} rounds over the scene's configurations (one frame each a "
+           "round, so that the shared machine's load, which changes over minutes, falls on all alike), after a first "
+           "frame for the image (and an untimed one before it where the program was not built yet in the process); "
+           "the references' time is that one frame's (their program's compile in the first's). Error over the pixels the truth covers (hair and head): relative L1, relative RMS and the "
            "relative L1 of 8×8 block means (the shading with sub-pixel coverage averaged out). No packaged "
            "perceptual measure was at hand (no FLIP, LPIPS or scikit-image on this machine; pip and Debian "
            "python3 packages checked), so the block L1 is the third measure. The truth: `render --method "
