@@ -267,6 +267,7 @@ def main():
     ap.add_argument("--import-truths", default=None,
                     help="take the truths of the default hair from ground_truth_report.py's --work folder where it has "
                          "them (their estimates from scripts/reports/ground_truth.md)")
+    ap.add_argument("--note", default="", help="a paragraph for the report's header (what a reduced run left out)")
     ap.add_argument("--scene-list", default=None,
                     help="only these scenes (comma-separated tags, e.g. studio_default_brown), in this order")
     ap.add_argument("--out", default=None, help="where the csv, md and png go (default scripts/reports; --quick: --work)")
@@ -341,6 +342,7 @@ def main():
             run(cfg)
         ref_name = max((r for r in results if r["family"] == "reference"), key=lambda r: r["value"])["name"]
         ref_img = next(r["img"] for r in results if r["name"] == ref_name)
+        sc["reference"] = ref_name
 
         def score(r):
             r["frame_ms"] = float(np.median(r["ms"]))
@@ -512,6 +514,8 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
           + (f"**Cut short: {len(scenes)} of the {planned} scenes planned.** " if len(scenes) < planned else "")
           + f"{len(scenes)} scenes, {args.size}, each the default scene (camera, head, self-shadowing, dual scattering) "
           "with a hair, a map and a colour, no background. ![chart](speed_accuracy.png)", ""]
+    if args.note:
+        md += [args.note, ""]
     md += ["**Measures.** Frame time: the Python module's frame wall time (visibility + shading + display; the hair, "
            "the lights' fit and the self-shadowing are built before it), median of "
            f"{args.repeat} frames taken in {args.repeat} rounds over the scene's configurations (one frame each a "
@@ -533,13 +537,15 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
            "directions listed; the baselines `directional` (each SRBF light a directional light of its power "
            "through the exact S, dual scattering as xu's) and `kajiya-kay` (docs/rendering.md); then up to "
            f"{args.neighbours} pairs of the front's xu knobs combined (named a + b).", ""]
-    md += ["## The truth a scene", "", "| scene | spp | estimate a pixel | estimate over 8×8 blocks | seconds | made by |",
-           "|---|---:|---:|---:|---:|---|"]
+    md += ["## The truth and the reference a scene", "",
+           "| scene | truth spp | estimate a pixel | estimate over 8×8 blocks | seconds | made by | the reference compared |",
+           "|---|---:|---:|---:|---:|---|---|"]
     for sc in scenes:
         e = sc["truth_estimate"]
         made = ("this script" if sc["truth_source"] == "rendered by this script" else
                 f"`ground_truth_report.py` (`{Path(sc['truth_source']).name}`; estimates from ground_truth.md)")
-        md.append(f"| {sc['tag']} | {sc['truth_spp']} | {e[0]:.2f}% | {e[1]:.2f}% | {sc['truth_seconds']:.0f} | {made} |")
+        md.append(f"| {sc['tag']} | {sc['truth_spp']} | {e[0]:.2f}% | {e[1]:.2f}% | {sc['truth_seconds']:.0f} | {made} "
+                  f"| {sc.get('reference', '')} |")
     md += ["", "## Every configuration, medians over the scenes", "",
            "| configuration | scenes | frame ms | L1 vs truth | RMS vs truth | 8×8 block L1 vs truth | L1 vs reference "
            "| on the front (truth) | on the front (reference) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
