@@ -20,6 +20,7 @@ add_executable(hairshade
   editor/band_planner.cpp
   editor/brush.cpp
   editor/editor.cpp
+  editor/budget_control.cpp
   editor/editor_frame.cpp
   editor/editor_progressive.cpp
   editor/editor_scene.cpp

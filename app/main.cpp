@@ -10,6 +10,7 @@
 #include "input_error.h"
 #include "render/camera.h"
 #include "render/render_settings.h"
+#include "scene/budget_settings.h"
 #include "render/self_shadowing.h"
 #include "render_command.h"
 #include "scattering/fiber_params.h"
@@ -53,6 +54,7 @@ int list_settings() {
            "which render and edit use without --scene, sets some.\n\n";
     std::cout << "key                          type   default   valid                       meaning\n";
     print_settings("render", hairshade::render_settings_spec());
+    print_settings("render", hairshade::budget_settings_spec());
     print_settings("camera", hairshade::camera_settings_spec());
     print_settings("shadows", hairshade::shadow_settings_spec());
     print_settings("shading", hairshade::shading_settings_spec());

@@ -92,6 +92,12 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
         "--shadows", o.shadows,
         "self-shadowing on (the effective transmittance of each light; the same as --set shadows.enabled=true)");
     cmd->add_flag("--quiet", o.quiet, "no progress on stderr");
+    cmd->add_option("--budget", o.budget,
+                    "error budget E, a relative L1 over the hair in [0, 1] (0.05 = 5%; render.error_budget): render "
+                    "the cheapest configuration whose probe render (the scene at 96 pixels wide) stays within E of "
+                    "the scene's full configuration, choosing the lights, method, shades, m, level of detail, lobes, "
+                    "multiple scattering and shadow grid; prints what it chose, the probe's error and time. 0: the "
+                    "full configuration (no probe); without it, the scene's render.error_budget");
     cmd->add_option("--spp", o.spp,
                     "pathtrace: samples a pixel, 1 .. 1000000 (default 16); the even and odd samples make two "
                     "half images whose difference over the hair is the printed error estimate");
@@ -142,6 +148,7 @@ nlohmann::json scene_with_options(const RenderOptions& o) {
     if (o.shadows) j["shadows"]["enabled"] = true;
     if (o.width > 0) j["render"]["width"] = o.width;
     if (o.height > 0) j["render"]["height"] = o.height;
+    if (!o.budget.empty()) apply_override(j, "render.error_budget=" + o.budget);
     for (const std::string& s : o.overrides) apply_override(j, s);
     return j;
 }
@@ -168,8 +175,10 @@ int run_render(const RenderOptions& o) {
     ProgressFn fit_progress = o.quiet ? ProgressFn() : stderr_progress("fitting SRBF lights");
     // the context first: choosing the number of lights (lights.count "auto") renders
     std::unique_ptr<GlContext> context = make_context(o.backend, 64, 64);
-    Scene scene = build_scene(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress,
-                              light_count_by_rendering());
+    std::string budget_line;
+    Scene scene =
+        build_scene_within_budget(j, directory_of(o.scene.empty() ? default_scene_path() : o.scene), fit_progress,
+                                  o.quiet ? ProgressFn() : stderr_progress("error budget"), &budget_line);
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "hairshade: warning: %s\n", w.c_str());
     const RenderSettings& rs = scene.render;
     HairRenderer renderer;
@@ -193,6 +202,7 @@ int run_render(const RenderOptions& o) {
         std::printf("frame: wall %.1f ms (no GPU time: %s)\n", st.wall_ms,
                     software_gl(gl.renderer) ? "a software rasteriser's timer queries do not measure it"
                                              : "this driver has no timer queries");
+    if (!budget_line.empty()) std::printf("%s\n", budget_line.c_str());
     std::printf("lights: %s\n", scene.lights_description.c_str());
     std::printf("head: %s\n", scene.head_description.c_str());
     if (scene.shadows.enabled) {

@@ -21,6 +21,7 @@ struct RenderOptions {
     std::string out;
     bool shadows = false;
     bool quiet = false;
+    std::string budget; // --budget E: render.error_budget (text, checked as the scene key is)
     // --method pathtrace only (text, checked by the path tracer: a bad value is exit 2 naming it)
     std::string spp, max_depth, seed, threads, pixel_filter;
 };

@@ -126,6 +126,8 @@ add_library(hairshade_scene STATIC
   scene/settings_json.cpp
   scene/scene.cpp
   scene/scene_upload.cpp
+  scene/budget_settings.cpp
+  scene/error_budget.cpp
 )
 target_link_libraries(hairshade_scene PUBLIC hairshade_render)
 target_compile_definitions(hairshade_scene PRIVATE HAIRSHADE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

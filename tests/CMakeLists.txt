@@ -85,6 +85,7 @@ hairshade_test_binary(hairshade_gpu_tests gpu
   gpu/test_frame_reuse.cpp
   gpu/test_pathtrace_vs_reference.cpp
   gpu/test_head_gpu.cpp
+  gpu/test_error_budget.cpp
 )
 
 hairshade_test_binary(hairshade_cli_tests cli

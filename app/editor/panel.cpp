@@ -106,6 +106,8 @@ void Panel::edit(const std::function<void(Appearance&)>& change) {
 
 void Panel::draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
                  const ProgressFn& progress) {
+    // the error budget's search: a probe render a frame, outside the ImGui frame (it renders)
+    if (budget_.running()) commands.push_back([this] { budget_.step(editor_); });
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(kWidth, std::max(50.0f, window_height - status_height)));
     ImGui::Begin("hairshade", nullptr,
@@ -276,6 +278,20 @@ void Panel::rendering_section() {
     changed |= float_slider("ribbon width", s.width_scale, render_settings_spec(), "width_scale", "%.2f");
     changed |= int_slider("reference directions", s, "reference_directions");
     if (changed) guarded([&] { editor_.settings_changed(); });
+    budget_control();
+}
+
+void Panel::budget_control() {
+    ImGui::SliderFloat("error budget", &budget_percent_, 0.0f, 20.0f, "%.1f%%");
+    help_marker("render.error_budget: the cheapest configuration (lights, method, shades, m, level of detail, lobes, "
+                "multiple scattering, shadow grid) whose probe render (the view at 96 pixels wide) stays within this "
+                "relative L1 of the configuration now; one probe render a UI frame. 0 gives the configuration back.");
+    ImGui::BeginDisabled(budget_.running());
+    if (ImGui::Button("Choose within budget"))
+        guarded([&] { budget_.start(editor_, double(budget_percent_) / 100.0); });
+    ImGui::EndDisabled();
+    if (budget_.running()) ImGui::ProgressBar(float(budget_.fraction_done()), ImVec2(-1.0f, 0.0f));
+    if (!budget_.line().empty()) ImGui::TextWrapped("%s", budget_.line().c_str());
 }
 
 void Panel::lights_section(std::vector<PanelCommand>& commands) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "budget_control.h"
 #include "editor.h"
 #include "hair_options.h"
 #include "hair/melanin.h"
@@ -27,6 +28,7 @@ private:
     void fibre_section();
     void lobes_and_views_section();
     void rendering_section();
+    void budget_control(); // the error budget and its Choose button, in the Rendering section
     void lights_section(std::vector<PanelCommand>& commands);
     void hair_section(std::vector<PanelCommand>& commands);
     void hair_options_controls(bool from_file);
@@ -41,6 +43,8 @@ private:
     bool melanin_synced_ = false;
     float dye_[3] = {0.0f, 0.0f, 0.0f}; // the dye the melanin control adds
     int light_count_ = 0;
+    float budget_percent_ = 5.0f; // the Rendering section's error budget, in percent
+    BudgetControl budget_;        // its search, a probe render each draw while it runs
     float rotation_ = 0.0f;
     std::string env_path_, hair_path_, preset_path_ = "preset.json", screenshot_path_ = "screenshot.png";
     int screenshot_size_[2] = {1280, 960};

@@ -184,6 +184,13 @@ const std::map<std::string, ActionRule>& rules() {
           [](const json& a) {
               return has_extension(a["window_screenshot"], {".png", ".exr"}) ? "" : "needs a .png or .exr file";
           }}},
+        {"budget",
+         {{},
+          [](const json& a) {
+              return a["budget"].is_number() && a["budget"].get<double>() >= 0.0 && a["budget"].get<double>() <= 1.0
+                         ? ""
+                         : "needs a relative L1 in [0, 1] (0.05 = 5%)";
+          }}},
         {"wait", {{}, [](const json& a) { return whole(a["wait"], 0, 100000) ? "" : "needs a number of frames"; }}},
         {"wait_ms", {{}, [](const json& a) { return whole(a["wait_ms"], 0, 3600000) ? "" : "needs milliseconds"; }}},
         {"panel", {{}, [](const json& a) { return a["panel"].is_boolean() ? "" : "needs true or false"; }}},

@@ -138,6 +138,9 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         editor.screenshot(script_.resolve(v.get<std::string>()), w, h, progress);
     } else if (n == "window_screenshot") {
         loop.window_screenshot = script_.resolve(v.get<std::string>());
+    } else if (n == "budget") {
+        budget_.run_to_end(editor, v.get<double>()); // every probe render within this action
+        std::printf("script: %s\n", budget_.line().c_str());
     } else if (n == "wait") {
         wait_frames_ = v.get<long>();
     } else if (n == "wait_ms") {

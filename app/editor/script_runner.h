@@ -5,6 +5,7 @@
 #include <utility>
 #include <string>
 
+#include "budget_control.h"
 #include "editor.h"
 #include "script.h"
 
@@ -35,6 +36,7 @@ private:
     size_t next_ = 0;
     long wait_frames_ = 0;
     std::chrono::steady_clock::time_point wait_until_{};
+    BudgetControl budget_; // the "budget" action's, run to its end within the action
 };
 
 } // namespace hairshade

@@ -177,13 +177,15 @@ Frame Renderer::render(const py::object& scene, const py::object& set, const py:
             }
             std::lock_guard<std::mutex> turn(gl_turn());
             context_->make_current();
+            std::string budget; // render.error_budget's choice, as `render` prints it
             const Scene built =
-                build_scene(j, base_dir, fn, light_count_by_rendering(), has_hair ? &hair_arrays : nullptr);
+                build_scene_within_budget(j, base_dir, fn, fn, &budget, has_hair ? &hair_arrays : nullptr);
             const FrameStats st = render_scene_frame(*renderer_, shadowing_, built, fn, fn);
             frame.linear = renderer_->read_linear();
             frame.display = renderer_->read_display();
             py::gil_scoped_acquire gil;
             frame.stats = stats_of(built, &st, renderer_.get(), context_->kind(), &context_->info());
+            if (!budget.empty()) frame.stats["budget"] = budget;
         });
     }
     report.rethrow();

@@ -1,45 +1,109 @@
-// The light-count choice: a probe head rendered by the reference once and by xu for each N.
+// The probe render (a subject rendered by the reference once and by any configuration after), and the
+// light-count choice on it: a probe head rendered by xu for each N.
 #include "render/choose_lights.h"
 
+#include <chrono>
+#include <map>
+#include <utility>
+
 #include "hair/procedural.h"
-#include "render/hair_renderer.h"
 #include "fit/fit_cache.h"
 
 namespace hairshade {
 
 struct HairErrorProbe::Impl {
+    ProbeSubject subject;
     HairRenderer renderer;
-    Camera camera;
-    RenderSettings settings;
+    // one a light count and shadow resolution: the trials go back and forth between a few of them
+    std::map<std::pair<size_t, int>, std::unique_ptr<SelfShadowing>> shadowing;
     Image reference;
+    double reference_ms = 0.0;
+
+    void shadow_for(const std::vector<SrbfLight>& lights, const ShadowOptions& shadows) {
+        if (shadows.enabled) {
+            std::unique_ptr<SelfShadowing>& sh = shadowing[{lights.size(), shadows.resolution}];
+            if (!sh) sh = std::make_unique<SelfShadowing>();
+            sh->update(subject.hair, lights, shadows, {}, &subject.head);
+            renderer.set_shadowing(&sh->volume(), &sh->grid(), shadows.extinction);
+        } else {
+            renderer.set_shadowing(nullptr, nullptr, 0.0f);
+        }
+    }
 };
+
+namespace {
+
+ProbeSubject procedural_probe(const EnvironmentMap& map, const FiberParams& params, int width,
+                              int reference_directions) {
+    ProceduralHair probe;
+    probe.strands = 1500, probe.segments = 16, probe.radius = 0.04f, probe.wave = 0.6f;
+    ProbeSubject s;
+    s.hair = generate_hair(probe);
+    s.params = params;
+    s.camera.yaw_deg = 25.0f, s.camera.pitch_deg = 8.0f;
+    s.settings.width = width, s.settings.height = width * 3 / 4, s.settings.background = false; // the hair alone
+    frame_bounds(s.camera, bounds_of(s.hair), float(s.settings.width) / float(s.settings.height));
+    s.reference_directions = cube_directions(map, reference_directions);
+    return s;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+} // namespace
 
 HairErrorProbe::HairErrorProbe(const EnvironmentMap& map, const FiberParams& params, int width,
                                int reference_directions)
+    : HairErrorProbe(procedural_probe(map, params, width, reference_directions), {}) {}
+
+HairErrorProbe::HairErrorProbe(ProbeSubject subject, const std::vector<SrbfLight>& reference_lights)
     : impl_(std::make_unique<Impl>()) {
-    ProceduralHair probe;
-    probe.strands = 1500, probe.segments = 16, probe.radius = 0.04f, probe.wave = 0.6f;
-    StrandSet hair = generate_hair(probe);
     Impl& p = *impl_;
-    p.camera.yaw_deg = 25.0f, p.camera.pitch_deg = 8.0f;
-    p.settings.width = width, p.settings.height = width * 3 / 4, p.settings.background = false; // the hair alone
-    frame_bounds(p.camera, bounds_of(hair), float(p.settings.width) / float(p.settings.height));
-    p.renderer.set_hair(hair);
-    p.renderer.set_params(params);
-    p.renderer.set_reference_directions(cube_directions(map, reference_directions));
-    RenderSettings ref = p.settings;
+    p.subject = std::move(subject);
+    p.renderer.set_hair(p.subject.hair);
+    p.renderer.set_head(p.subject.head);
+    p.renderer.set_params(p.subject.params);
+    if (p.subject.reference_directions.empty()) return;
+    auto t = std::chrono::steady_clock::now();
+    p.renderer.set_reference_directions(p.subject.reference_directions);
+    RenderSettings ref = p.subject.settings;
     ref.method = ShadingMethod::Reference;
-    p.renderer.render(p.camera, ref);
+    ref.shadows = p.subject.shadows.enabled && !reference_lights.empty();
+    if (ref.shadows) {
+        p.renderer.set_lights(reference_lights);
+        p.shadow_for(reference_lights, p.subject.shadows);
+    }
+    p.renderer.render(p.subject.camera, ref);
     p.reference = p.renderer.read_linear();
+    p.reference_ms = ms_since(t);
 }
 
 HairErrorProbe::~HairErrorProbe() = default;
 
 double HairErrorProbe::error_with(const std::vector<SrbfLight>& lights) {
-    impl_->renderer.set_lights(lights);
-    impl_->renderer.render(impl_->camera, impl_->settings);
-    return relative_difference(impl_->renderer.read_linear(), impl_->reference).l1;
+    ProbeRender r = render(impl_->subject.settings, lights, impl_->subject.shadows);
+    return relative_difference(r.image, impl_->reference).l1;
 }
+
+ProbeRender HairErrorProbe::render(const RenderSettings& settings, const std::vector<SrbfLight>& lights,
+                                   const ShadowOptions& shadows) {
+    Impl& p = *impl_;
+    auto t = std::chrono::steady_clock::now();
+    p.renderer.set_lights(lights);
+    p.shadow_for(lights, shadows);
+    RenderSettings s = settings;
+    s.shadows = shadows.enabled;
+    ProbeRender r;
+    r.stats = p.renderer.render(p.subject.camera, s);
+    r.image = p.renderer.read_linear();
+    r.ms = ms_since(t);
+    return r;
+}
+
+const Image& HairErrorProbe::reference() const { return impl_->reference; }
+double HairErrorProbe::reference_ms() const { return impl_->reference_ms; }
+const ProbeSubject& HairErrorProbe::subject() const { return impl_->subject; }
 
 LightCountChoice choose_light_count(const EnvironmentMap& map, const FiberParams& params, double budget,
                                     const SrbfFitOptions& fit_options, const LightTrialFn& progress,

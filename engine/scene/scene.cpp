@@ -17,6 +17,7 @@
 #include "hair/point_modifiers.h"
 #include "hair/variation.h"
 #include "input_error.h"
+#include "scene/budget_settings.h"
 #include "scene/params_json.h"
 #include "scene/settings_json.h"
 #include "fit/fit_cache.h"
@@ -41,7 +42,11 @@ const std::set<std::string> kProceduralKeys = {"style",  "strands", "segments", 
 const std::set<std::string> kLightKeys = {"preset",       "count", "file",      "srbf",   "env",
                                           "rotation_deg", "seed",  "fit_width", "repair", "budget"};
 const std::set<std::string> kCameraKeys = setting_keys(camera_settings_spec());
-const std::set<std::string> kRenderKeys = setting_keys(render_settings_spec());
+const std::set<std::string> kRenderKeys = [] {
+    std::set<std::string> keys = setting_keys(render_settings_spec());
+    keys.insert("error_budget"); // budget_settings.h: the probe's, not the renderer's
+    return keys;
+}();
 const std::set<std::string> kShadowKeys = setting_keys(shadow_settings_spec());
 const std::set<std::string> kHeadKeys = {"enabled", "file", "albedo"};
 const std::set<std::string> kShadingKeys = setting_keys(shading_settings_spec());
@@ -413,6 +418,7 @@ void build_camera(Scene& s, const json& j) {
 void build_render(Scene& s, const json& j) {
     check_keys(j, kRenderKeys, "render");
     settings_from_json(j, render_settings_spec(), "render", s.render);
+    error_budget_of(json{{"render", j}}); // checked here; render and the editor read it again
 }
 
 // Zinke et al. 2008's dual scattering (shading.multiple_scattering), kept in the render settings.

@@ -18,6 +18,7 @@
 #include "render/camera.h"
 #include "render/render_settings.h"
 #include "render/self_shadowing.h"
+#include "scene/budget_settings.h"
 
 namespace hairshade {
 namespace {
@@ -63,6 +64,40 @@ TEST(RenderCli, WritesATinyPng) {
     float lo = 1.0f, hi = 0.0f;
     for (float v : img.pixels) lo = std::min(lo, v), hi = std::max(hi, v);
     EXPECT_GT(hi - lo, 0.1f) << "a flat image";
+}
+
+// --budget E probes the scene, prints what it chose, the probe's error and time, and renders that; the same scene
+// again takes the cached choice; --budget 0 is the full configuration without a probe. (The studio preset's 8
+// lights: no fit to wait for.)
+TEST(RenderCli, BudgetPrintsItsChoiceCachesItAndZeroIsTheFullConfiguration) {
+    const fs::path dir = fresh_dir("budget");
+    const fs::path scene = dir.parent_path() / "budget_scene.json";
+    std::ofstream(scene) << R"({"lights": {"preset": "studio", "count": 8}, "shadows": {"enabled": true},
+                               "shading": {"multiple_scattering": true}, "camera": {"yaw_deg": 25, "pitch_deg": 8}})";
+    const fs::path cache = dir.parent_path() / "budget_cache";
+    fs::remove_all(cache);
+    const std::string env = "HAIRSHADE_CACHE_DIR=" + cache.string();
+    const std::string lights = "--scene " + scene.string() + " ";
+    CliRun r = run_render(lights + "--budget 0.05 --out " + (dir / "b.png").string(), dir, env);
+    expect_rendered(r, dir / "b.png");
+    EXPECT_NE(r.out.find("budget 5.0%: probe error "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("; chose "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("renders in "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("chose the full configuration"), std::string::npos) << r.out; // a cheaper one exists
+    EXPECT_NE(r.err.find("probe error"), std::string::npos) << r.err;                  // a line a trial
+    const fs::path again_dir = fresh_dir("budget_again");
+    CliRun again = run_render(lights + "--budget 0.05 --out " + (again_dir / "b.png").string(), again_dir, env);
+    expect_rendered(again, again_dir / "b.png");
+    EXPECT_NE(again.out.find("(cached: "), std::string::npos) << again.out;
+    EXPECT_EQ(again.err.find("probe error"), std::string::npos) << again.err;
+    EXPECT_EQ(read_image((dir / "b.png").string()).pixels, read_image((again_dir / "b.png").string()).pixels);
+    const fs::path full_dir = fresh_dir("budget_full");
+    CliRun full = run_render(lights + "--budget 0 --out " + (full_dir / "f.png").string(), full_dir, env);
+    expect_rendered(full, full_dir / "f.png");
+    EXPECT_NE(full.out.find("budget 0: the full configuration (no probe)"), std::string::npos) << full.out;
+    EXPECT_EQ(full.err.find("probe error"), std::string::npos) << full.err;
+    EXPECT_NE(full.out.find("8 SRBF lights"), std::string::npos) << full.out;
+    fs::remove_all(cache);
 }
 
 // Method table (Ren et al. 2010's convolution table) renders, close to xu's image (the table is built
@@ -184,6 +219,11 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"zero_width", "--width 0 --out OUT/x.png", "--width"},
         {"unknown_method", "--method ren --out OUT/x.png", "--method"},
         {"unknown_method_key", "--set render.method=ren --out OUT/x.png", "ren"},
+        // --budget E is render.error_budget: a relative L1 in [0, 1]
+        {"negative_budget", "--budget=-0.1 --out OUT/x.png", "render.error_budget must be"},
+        {"budget_over_one", "--budget 1.5 --out OUT/x.png", "render.error_budget must be"},
+        {"nan_budget", "--budget nan --out OUT/x.png", "render.error_budget"},
+        {"text_budget", "--budget lots --out OUT/x.png", "render.error_budget"},
         // Mesa then reports 3.3 for every context it makes, so EGL and OSMesa both fail the 4.3 core check
         {"no_gl43_context", "--out OUT/x.png", "no usable OpenGL 4.3 context", "MESA_GL_VERSION_OVERRIDE=3.3"},
         // the forward path's reference method sums passes over the pre-pass depth (the deferred path has its own)
@@ -264,6 +304,7 @@ TEST(RenderCli, SettingsListsEveryKeyWithItsDefaultAndRange) {
     CliRun r = run_hairshade("settings", dir);
     ASSERT_EQ(r.code, 0) << r.err;
     expect_listed(r.out, "render", render_settings_spec());
+    expect_listed(r.out, "render", budget_settings_spec()); // render.error_budget
     expect_listed(r.out, "camera", camera_settings_spec());
     expect_listed(r.out, "shadows", shadow_settings_spec());
     EXPECT_NE(r.out.find("render.samples               int    4         1 .. 32"), std::string::npos) << r.out;
