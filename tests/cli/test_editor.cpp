@@ -169,6 +169,28 @@ TEST(Editor, XuVariantSwitchesAndARenderEditKeepsIt) {
     EXPECT_TRUE(identical(improved, improved_again));
 }
 
+// The error budget in the editor (the script's form of the Rendering section's control): a choice for the view
+// as it is, applied and printed; budget 0 gives the configuration back, the image as before bit for bit.
+TEST(Editor, ErrorBudgetChoosesAppliesAndGivesBack) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    const fs::path dir = fresh_dir("budget");
+    CliRun r = run_script(dir, R"([
+      {"panel": false},
+      {"screenshot": "full.png"},
+      {"budget": 0.2},
+      {"screenshot": "budget.png"},
+      {"budget": 0},
+      {"screenshot": "back.png"}
+    ])");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("script: budget 20.0%: probe error "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("chose the full configuration"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("script: budget 0: the full configuration"), std::string::npos) << r.out;
+    Image full = load(dir / "full.png"), budget = load(dir / "budget.png"), back = load(dir / "back.png");
+    EXPECT_FALSE(identical(full, budget)) << "the choice changed nothing";
+    EXPECT_TRUE(identical(full, back)) << "budget 0 did not give the configuration back";
+}
+
 TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
     const fs::path dir = fresh_dir("paint");
