@@ -88,7 +88,7 @@ def main():
                 sized = base + ["--width", w, "--height", h]
                 out, err, probe_total = run(sized + ["--budget", args.budget, "--out", f"{tmp}/budget.exr"])
                 line = next(l for l in out.splitlines() if l.startswith("budget "))
-                chose = line.split("; chose ", 1)[1]
+                chose = re.sub(r" \(cached: .*\)$", "", line.split("; chose ", 1)[1])  # a cached choice says so
                 keys = [] if chose == "the full configuration" else chose.split(" ")
                 probe_error = float(re.search(r"probe error ([\d.]+)%", line).group(1)) / 100
                 probe_s = float(re.search(r"renders in ([\d.]+) s", line).group(1))
