@@ -118,6 +118,7 @@ add_library(hairshade_render STATIC
   render/passes/display_pass.cpp
   render/passes/picking_pass.cpp
   render/passes/row_work_pass.cpp
+  render/refinement_band.cpp
 )
 target_link_libraries(hairshade_render PUBLIC hairshade_gpu hairshade_fit)
 

@@ -2,7 +2,7 @@
 # The editor's latencies on the bundled default scene in a 1280x800 window under Xvfb: for each method
 # (xu, table) and viewport scale (1, 0.5), two parameter edits, a camera orbit of 10 degrees and an exposure
 # edit: each one's first frame, refined frame and longest UI frame while refining, as the script action
-# `report` prints them (first_frame_ms, refined_ms, ui_frame_max_ms). Needs a build (scripts/build.sh) and
+# `report` prints them (first_frame_ms, refined_ms, ui_frame_max_ms, ui_frame_after_first_max_ms). Needs a build (scripts/build.sh) and
 # xvfb-run. Part of scripts/render_speed_report.sh.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -54,6 +54,9 @@ struct FrameReport {
     double first_frame_ms = -1.0;
     double refined_ms = -1.0;
     double ui_frame_max_ms = 0.0; // the longest UI frame (loop iteration) of the last refinement
+    // the same without the frame that showed the edit's first frame (which first_frame_ms times): the frames
+    // while the image refines
+    double ui_frame_after_first_max_ms = 0.0;
     int refine_frames = 0;        // the UI frames (panel drawn, input taken) it took
     int table_parts = 0;          // the parts its convolution table was built in (method table; 0: not rebuilt)
     double frame_ms() const { return stats.gpu_timed ? stats.gpu_ms : stats.wall_ms; }
@@ -261,7 +264,7 @@ private:
     Image error_xu_; // the error view's xu image, waiting for its reference
     std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
     bool first_frame_pending_ = false, refined_pending_ = false;
-    double ui_frame_max_ms_ = 0.0;
+    double ui_frame_max_ms_ = 0.0, ui_frame_after_first_max_ms_ = 0.0;
     double display_ms_ = 10.0; // the display pass that ends a slice, as last measured (an llvmpipe guess before)
     int refine_ui_frames_ = 0;
     std::optional<RefinementOptions> forced_options_;

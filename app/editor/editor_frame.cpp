@@ -108,6 +108,9 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
         if (dirty_) {
             dirty_ = false;
             plan_stages();
+            if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+                std::fprintf(stderr, "planned: %zu stages: %.1f ms\n", stages_.size(),
+                             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         // steps until the budget of a UI frame is spent; an edit's first frame is shown at once
         for (int steps = 1; !stages_.empty(); ++steps) {
@@ -179,6 +182,7 @@ void Editor::frame_shown(std::chrono::steady_clock::time_point when) {
     if (refined_pending_ && unrefined_edit_) {
         report_.refined_ms = ms(*unrefined_edit_);
         report_.ui_frame_max_ms = ui_frame_max_ms_;
+        report_.ui_frame_after_first_max_ms = ui_frame_after_first_max_ms_;
         report_.refine_frames = refine_ui_frames_;
         report_.table_parts = table_parts_;
         unrefined_edit_.reset();

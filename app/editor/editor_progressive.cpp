@@ -8,6 +8,7 @@
 #include "editor.h"
 #include "false_colour.h"
 #include "input_error.h"
+#include "render/passes/row_work_pass.h"
 
 namespace hairshade {
 
@@ -68,7 +69,7 @@ void Editor::plan_stages() {
     edit_in_frame_ = edit;
     stages_.clear();
     stage_begun_ = false;
-    ui_frame_max_ms_ = 0.0;
+    ui_frame_max_ms_ = 0.0, ui_frame_after_first_max_ms_ = 0.0;
     refine_ui_frames_ = 0;
     table_parts_ = 0;
     int w = viewport_pixels_w(viewport_scale_), h = viewport_pixels_h(viewport_scale_);
@@ -123,7 +124,8 @@ void Editor::begin_stage(Stage& st) {
     RefinementOptions first;
     first.items_per_step = st.kind == StageKind::Preview ? 1 : 0;
     renderer_.begin_refinement(camera_, s, forced_options_ && st.kind != StageKind::Preview ? *forced_options_ : first);
-    band_planner_.begin(int(s.method), s.width, renderer_.refinement_row_shades());
+    const RowWork& work = renderer_.refinement_row_work();
+    band_planner_.begin(int(s.method), s.width, work.shades, work.unit_columns);
     if (st.kind == StageKind::Preview) {
         // as many of the brightest lights as the budget allows, over one band
         double one = std::max(band_planner_.predict_slice(1), 1e-6);
@@ -142,7 +144,7 @@ void Editor::begin_stage(Stage& st) {
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
         std::fprintf(stderr, "begin: stage %d %dx%d, %d items a step, %d bands: %.1f ms (%.2g ms a shade)\n",
                      int(st.kind), s.width, s.height, renderer_.refinement().items_per_step,
-                     int(renderer_.pending_band_starts().size()) - 1, ms_since(t0), band_planner_.ms_per_shade());
+                     int(renderer_.pending_band_list().size()), ms_since(t0), band_planner_.ms_per_shade());
     stage_begun_ = true;
     stage_steps_ = 0;
 }
@@ -238,15 +240,15 @@ bool Editor::run_stage_step() {
     int done = std::max(0, rs.steps_done - 1), bands = std::max(1, rs.bands);
     int band = done % bands, slice_first = (done / bands) * rs.items_per_step;
     int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
-    int row_begin = rs.band_starts.empty() ? 0 : rs.band_starts[size_t(band)];
-    int row_end = rs.band_starts.empty() ? st.settings.height : rs.band_starts[size_t(band) + 1];
+    RefinementBand area = size_t(band) < rs.band_list.size() ? rs.band_list[size_t(band)]
+                                                             : band_planner_.whole(0, st.settings.height);
     // a slice's last step ends with the display pass, timed apart: the bands' cost without it
-    band_planner_.learn(row_begin, row_end, items, shown ? std::max(0.0, step_ms - rs.display_ms) : step_ms);
+    band_planner_.learn(area, items, shown ? std::max(0.0, step_ms - rs.display_ms) : step_ms);
     if (shown) display_ms_ = rs.display_ms;
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
-        std::fprintf(stderr, "step: stage %d %dx%d, %d items x rows %d-%d: %.1f ms (predicted %.1f)%s\n", int(st.kind),
-                     st.settings.width, st.settings.height, items, row_begin, row_end, step_ms, predicted,
-                     shown ? " (shown)" : "");
+        std::fprintf(stderr, "step: stage %d %dx%d, %d items x rows %d-%d columns %d-%d: %.1f ms (predicted %.1f)%s\n",
+                     int(st.kind), st.settings.width, st.settings.height, items, area.row_begin, area.row_end,
+                     area.x_begin, area.x_end, step_ms, predicted, shown ? " (shown)" : "");
     ++stage_steps_;
     bool last = !rs.active || (st.max_steps > 0 && stage_steps_ >= st.max_steps);
     if (!last && st.kind != StageKind::Preview && !forced_options_ && rs.steps_done % bands == 0)
@@ -271,7 +273,9 @@ void Editor::plan_next_slice(const Stage& st) {
     if (!rs.active || band_planner_.height() != st.settings.height) return;
     int slice_first = (rs.steps_done / std::max(1, rs.bands)) * rs.items_per_step;
     int items = std::max(1, std::min(rs.items_per_step, rs.item_count - slice_first));
-    renderer_.set_refinement_band_starts(band_planner_.plan(items, kBandBudgetMs));
+    // bands of kBandBudgetMs; a unit of dense rows over a whole step's budget is cut by columns (a UI frame
+    // is a step and the window's draw, about 14 ms on llvmpipe)
+    renderer_.set_refinement_band_list(band_planner_.plan(items, kBandBudgetMs, kStepBudgetMs));
 }
 
 bool Editor::next_step_shows() const {
@@ -294,12 +298,12 @@ double Editor::next_step_ms() const {
     int bands = std::max(1, rs.bands), band = rs.steps_done % bands;
     int slice_first = (rs.steps_done / bands) * rs.items_per_step;
     int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
-    const std::vector<int>& starts =
-        band == 0 && !renderer_.pending_band_starts().empty() ? renderer_.pending_band_starts() : rs.band_starts;
-    if (size_t(band) + 1 >= starts.size()) return 0.0;
+    const std::vector<RefinementBand>& list =
+        band == 0 && !renderer_.pending_band_list().empty() ? renderer_.pending_band_list() : rs.band_list;
+    if (size_t(band) >= list.size()) return 0.0;
     // a slice's last band ends with the display pass
-    double display = size_t(band) + 2 == starts.size() ? display_ms_ : 0.0;
-    return band_planner_.predict(starts[size_t(band)], starts[size_t(band) + 1], items) + display;
+    double display = size_t(band) + 1 == list.size() ? display_ms_ : 0.0;
+    return band_planner_.predict(list[size_t(band)], items) + display;
 }
 
 bool Editor::cancel_refinement() {
@@ -353,6 +357,8 @@ RefinementLine Editor::refinement_line() const {
 void Editor::ui_frame_took(double ms) {
     if (stages_.empty() && !refined_pending_) return;
     ui_frame_max_ms_ = std::max(ui_frame_max_ms_, ms);
+    bool shows_first_frame = first_frame_pending_ && edit_in_frame_; // frame_shown() follows in this frame
+    if (!shows_first_frame) ui_frame_after_first_max_ms_ = std::max(ui_frame_after_first_max_ms_, ms);
     ++refine_ui_frames_;
 }
 

@@ -213,6 +213,8 @@ int EditorWindow::run() {
             update_viewport_rect(); // the panel may have been hidden
         }
         run_commands();
+        if (std::getenv("HAIRSHADE_EDIT_STEPS") && ms_since(iteration_start) > 5.0)
+            std::fprintf(stderr, "events, script and commands: %.1f ms\n", ms_since(iteration_start));
         // while the frame refines, the window is redrawn when the input or the image changed, or every
         // kRedrawMs: a UI frame on a software GL costs about as much as a step, and the steps go on between
         bool draw = !editor_.refining() || input_changed() || editor_.image_uploads() != drawn_uploads_ ||

@@ -27,7 +27,8 @@ namespace hairshade {
 //   {"window_screenshot": "out.png"}          the whole window, panel included (the default framebuffer)
 //   {"wait": frames}   {"wait_ms": ms} (the window keeps taking input meanwhile)   {"panel": true|false}   {"viewport_scale": 0.05 .. 1}   {"report": "label"}
 //       (report prints the status line and, for the last edit, first_frame_ms (edit -> its coarse first
-//       frame on screen), refined_ms (edit -> the refined frame), ui_frame_max_ms while it refined)
+//       frame on screen), refined_ms (edit -> the refined frame), ui_frame_max_ms while it refined, and
+//       ui_frame_after_first_max_ms, the same without the frame that showed the first frame)
 //   {"refinement": {"items_per_step": 1, "bands": 4, "steps_per_frame": 1}} | "auto"
 //       the progressive frame's steps (tests, measurements); "auto": by the measured cost and time budget
 // Relative paths are relative to the script's folder.

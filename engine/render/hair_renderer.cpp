@@ -155,10 +155,10 @@ struct HairRenderer::Impl {
     };
     std::optional<Refinement> refinement;
     RefinementState refinement_state;
-    std::vector<int> pending_band_starts; // set_refinement_bands(_starts), from the next slice
+    std::vector<RefinementBand> pending_bands; // set_refinement_band*, from the next slice
 
     void end_refinement() {
-        pending_band_starts.clear();
+        pending_bands.clear();
         if (refinement && refinement_state.active) current->shaded.reset(); // a partial image
         refinement.reset();
         refinement_state.active = false;
@@ -403,9 +403,10 @@ struct HairRenderer::Impl {
         if (!warmed_steps.count(key) && r.plan.total > 0) {
             f.timed = false;
             int rows = std::min(s.height, kBandRows);
-            std::vector<std::array<int, 4>> band{{0, 0, s.width, rows}}; // the empty pixels' program as well
-            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, false, 0, rows, band);
-            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, true, 0, rows, band);
+            std::vector<std::array<int, 4>> rect{{0, 0, s.width, rows}}; // the empty pixels' program as well
+            RefinementBand band{0, rows, 0, s.width};
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, false, band, rect);
+            deferred_shading.run_step(f, t.targets, scene, r.plan, 0, 1, true, band, rect);
             glFinish();
             warmed_steps.insert(key);
         }
@@ -417,7 +418,7 @@ struct HairRenderer::Impl {
         refinement_state.item_count = r.plan.total;
         refinement_state.items_per_step = r.plan.chunk;
         refinement_state.bands = r.options.bands;
-        refinement_state.band_starts = equal_band_starts(r.options.bands, s.height);
+        refinement_state.band_list = equal_bands(r.options.bands, s.width, s.height);
         refinement_state.lights = r.plan.lights;
         refinement = std::move(r);
         return refinement_state.step_count;
@@ -433,6 +434,14 @@ struct HairRenderer::Impl {
         for (int b = 0; b <= bands; ++b)
             starts[size_t(b)] = std::min(height, kBandRows * int(int64_t(units) * b / bands));
         return starts;
+    }
+    static std::vector<RefinementBand> full_width_bands(const std::vector<int>& starts, int width) {
+        std::vector<RefinementBand> out;
+        for (size_t b = 0; b + 1 < starts.size(); ++b) out.push_back({starts[b], starts[b + 1], 0, width});
+        return out;
+    }
+    static std::vector<RefinementBand> equal_bands(int bands, int width, int height) {
+        return full_width_bands(equal_band_starts(bands, height), width);
     }
 
     double power_before(int items) const {
@@ -470,20 +479,20 @@ struct HairRenderer::Impl {
         int bands = r.options.bands;
         bool slice_completed = false;
         for (int i = 0; i < steps && st.steps_done < st.step_count; ++i) {
-            if (!pending_band_starts.empty() && st.steps_done % bands == 0) { // at a slice's start
+            if (!pending_bands.empty() && st.steps_done % bands == 0) { // at a slice's start
                 int slices_done = st.steps_done / bands;
-                st.band_starts = std::move(pending_band_starts);
-                pending_band_starts.clear();
-                r.options.bands = bands = int(st.band_starts.size()) - 1;
+                st.band_list = std::move(pending_bands);
+                pending_bands.clear();
+                r.options.bands = bands = int(st.band_list.size());
                 st.steps_done = slices_done * bands;
                 st.step_count = r.slices * bands;
                 st.bands = bands;
             }
             int slice = st.steps_done / bands, band = st.steps_done % bands;
             int first = slice * r.plan.chunk, count = std::max(0, std::min(r.plan.chunk, r.plan.total - first));
-            int row_begin = st.band_starts[size_t(band)], row_end = st.band_starts[size_t(band) + 1];
-            deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, row_begin, row_end,
-                                      work.rects(t.targets.width, row_begin, row_end, kBandRows));
+            const RefinementBand& area = st.band_list[size_t(band)];
+            deferred_shading.run_step(f, t.targets, scene, r.plan, first, count, slice > 0, area,
+                                      work.rects(t.targets.width, area, kBandRows));
             ++st.steps_done;
             if (band == bands - 1) {
                 slice_completed = true;
@@ -621,7 +630,8 @@ bool HairRenderer::only_display(const Camera& camera, const RenderSettings& sett
 }
 void HairRenderer::set_refinement_bands(int bands) {
     if (impl_->refinement && impl_->refinement_state.active && bands >= 1)
-        impl_->pending_band_starts = Impl::equal_band_starts(bands, impl_->refinement->settings.height);
+        impl_->pending_bands = Impl::equal_bands(bands, impl_->refinement->settings.width,
+                                                 impl_->refinement->settings.height);
 }
 void HairRenderer::set_refinement_band_starts(const std::vector<int>& starts) {
     if (!impl_->refinement || !impl_->refinement_state.active) return;
@@ -633,16 +643,27 @@ void HairRenderer::set_refinement_band_starts(const std::vector<int>& starts) {
         throw std::invalid_argument("refinement bands must start at row 0, end at the image's height (" +
                                     std::to_string(height) + "), ascend, and start at multiples of " +
                                     std::to_string(kRefinementBandRows) + " rows");
-    impl_->pending_band_starts = starts;
+    impl_->pending_bands = Impl::full_width_bands(starts, impl_->refinement->settings.width);
 }
-const std::vector<uint32_t>& HairRenderer::refinement_row_shades() {
-    static const std::vector<uint32_t> none;
+void HairRenderer::set_refinement_band_list(const std::vector<RefinementBand>& bands) {
+    if (!impl_->refinement || !impl_->refinement_state.active) return;
+    const RenderSettings& s = impl_->refinement->settings;
+    if (!bands_tile_the_image(bands, s.width, s.height, kRefinementBandRows))
+        throw std::invalid_argument("refinement bands must cover the " + std::to_string(s.width) + "x" +
+                                    std::to_string(s.height) + " image once, row bands from the bottom starting at "
+                                    "multiples of " + std::to_string(kRefinementBandRows) +
+                                    " rows, each cut into columns from left to right");
+    impl_->pending_bands = bands;
+}
+const RowWork& HairRenderer::refinement_row_work() {
+    static const RowWork none;
     Impl& m = *impl_;
     if (!m.refinement || !m.refinement_state.active) return none;
     TargetSet& t = *m.current;
     int shades = std::clamp(m.refinement->settings.max_shades, 1, std::max(1, t.targets.samples));
-    return m.row_work_of(t, shades).shades;
+    return m.row_work_of(t, shades);
 }
+const std::vector<uint32_t>& HairRenderer::refinement_row_shades() { return refinement_row_work().shades; }
 std::vector<std::array<int, 4>> HairRenderer::refinement_band_rects(int row_begin, int row_end) {
     Impl& m = *impl_;
     TargetSet& t = *m.current;
@@ -650,7 +671,7 @@ std::vector<std::array<int, 4>> HairRenderer::refinement_band_rects(int row_begi
     int shades = std::clamp(m.refinement->settings.max_shades, 1, std::max(1, t.targets.samples));
     return m.row_work_of(t, shades).rects(t.targets.width, row_begin, row_end, kRefinementBandRows);
 }
-const std::vector<int>& HairRenderer::pending_band_starts() const { return impl_->pending_band_starts; }
+const std::vector<RefinementBand>& HairRenderer::pending_band_list() const { return impl_->pending_bands; }
 const RefinementState& HairRenderer::refinement() const { return impl_->refinement_state; }
 FrameStats HairRenderer::refinement_stats() const {
     return impl_->refinement ? impl_->refinement->stats : FrameStats{};

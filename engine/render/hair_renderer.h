@@ -11,6 +11,7 @@
 #include "image/image.h"
 #include "progress.h"
 #include "render/picked_sample.h"
+#include "render/refinement_band.h"
 #include "render/camera.h"
 #include "srbf/srbf_lights.h"
 #include "image/env_sampling.h"
@@ -66,7 +67,7 @@ struct RefinementState {
     int item_count = 0;
     int items_per_step = 0;       // lights (directions) a step shades
     int bands = 1;                // the steps of a slice
-    std::vector<int> band_starts; // the slice's bands: band b covers rows [band_starts[b], band_starts[b + 1])
+    std::vector<RefinementBand> band_list; // the slice's bands: its step b shades band_list[b]
     bool lights = true;           // the items are lights (false: the reference's directions)
     double power_shaded = 0.0;    // the fraction of the items' luminance power in the image so far, 0 .. 1
     double display_ms = 0.0;      // the last display pass at a slice's end (finished), part of that step's time
@@ -76,6 +77,8 @@ struct RefinementState {
 // luminance), stable among equals. Sorting changes a one-shot frame only by float summation order.
 void sort_by_power(std::vector<SrbfLight>& lights);
 void sort_by_power(std::vector<EnvDirection>& directions);
+
+struct RowWork; // render/passes/row_work_pass.h
 
 class HairRenderer {
 public:
@@ -151,17 +154,21 @@ public:
     // the image's height, ascending, the others multiples of kRefinementBandRows (std::invalid_argument
     // otherwise). Ignored without a refinement.
     void set_refinement_band_starts(const std::vector<int>& starts);
+    // Bands of any rows and columns from the next slice on, covering the image once (bands_tile_the_image:
+    // std::invalid_argument otherwise): dense rows cut by columns. Ignored without a refinement.
+    void set_refinement_band_list(const std::vector<RefinementBand>& bands);
     static constexpr int kRefinementBandRows = 4; // software rasterisers shade blocks of 4 x 4 pixels
     // The progressive frame's work per image row, bottom row first (the bands' rows): the shades the
     // deferred pass gives its pixels (distinct front strands, at most max_shades a pixel), counted by a
     // pass over the visibility target (a few ms) once per visibility; empty without a refinement.
     const std::vector<uint32_t>& refinement_row_shades();
+    const RowWork& refinement_row_work(); // the same count, with each row's columns (empty without a refinement)
     // Rectangles {x, y, width, height} of the rows [row_begin, row_end) (bottom row 0) that hold every pixel
     // with a shade, from the same count; a step shades only these, the band's other pixels having no hair
     // in any sample. The whole band without a refinement.
     std::vector<std::array<int, 4>> refinement_band_rects(int row_begin, int row_end);
-    // The band starts the next slice takes (set_refinement_band*), empty when it keeps the current ones.
-    const std::vector<int>& pending_band_starts() const;
+    // The bands the next slice takes (set_refinement_band*), empty when it keeps the current ones.
+    const std::vector<RefinementBand>& pending_band_list() const;
     const RefinementState& refinement() const;
     FrameStats refinement_stats() const; // the progressive frame's stats (shading and wall time summed)
 

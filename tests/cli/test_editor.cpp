@@ -435,6 +435,10 @@ TEST(Editor, AnEditRefinesProgressivelyWithThePanelDrawnBetweenSteps) {
     // three lights one at a time over four bands: twelve steps, one a loop iteration (the events polled
     // between them, the window redrawn on input, on a new image or every 100 ms)
     EXPECT_GE(report_figure(r.out, "eta", "refine_frames"), 12.0) << r.out;
+    // the longest UI frame after the first frame: one of the frames while refining, no longer than the longest
+    double after_first = report_figure(r.out, "eta", "ui_frame_after_first_max_ms");
+    EXPECT_GT(after_first, 0.0) << r.out;
+    EXPECT_LE(after_first, report_figure(r.out, "eta", "ui_frame_max_ms")) << r.out;
     EXPECT_EQ(report_figure(r.out, "eta", "visibility_ran"), 0.0) << "a parameter edit ran the visibility pass";
     EXPECT_NE(r.out.find("edit -> first frame"), std::string::npos) << r.out;
     // the refined window frame is the one-shot frame, up to float summation order (one 8-bit step): the

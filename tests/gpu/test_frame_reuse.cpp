@@ -12,6 +12,7 @@
 #include "image/env_sampling.h"
 #include "render/camera.h"
 #include "render/hair_renderer.h"
+#include "render/passes/row_work_pass.h"
 #include "srbf/srbf_lights.h"
 
 namespace hairshade {
@@ -223,7 +224,9 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     r.set_refinement_band_starts({0, 4, 20, height});
     r.refine();
     EXPECT_EQ(r.refinement().bands, 3);
-    EXPECT_EQ(r.refinement().band_starts, (std::vector<int>{0, 4, 20, height}));
+    int width = state_.settings.width;
+    EXPECT_EQ(r.refinement().band_list,
+              (std::vector<RefinementBand>{{0, 4, 0, width}, {4, 20, 0, width}, {20, height, 0, width}}));
     r.refine(2); // the first slice done
     r.set_refinement_band_starts({0, height});
     r.refine();
@@ -231,6 +234,25 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     EXPECT_EQ(r.refinement().steps_done, 2) << "the next slice's step, counted in its bands";
     while (r.refinement().active) r.refine();
     expect_within_summation_order(r.read_linear(), one_shot, "xu, bands of 4, 16 and the rest, then one");
+
+    // dense rows cut by columns (the editor's planner does so where one band of rows would exceed a UI
+    // frame): rows 0-3 whole, rows 4-23 in three columns, the rest whole; the same image
+    edit_and_undo();
+    r.begin_refinement(state_.camera, state_.settings, o);
+    EXPECT_THROW(r.set_refinement_band_list({{0, 4, 0, width}, {4, height, 8, width}}), std::invalid_argument)
+        << "columns 0-7 of rows 4.. left out";
+    EXPECT_THROW(r.set_refinement_band_list({{0, height, 0, width / 2}, {0, height, width / 2 - 4, width}}),
+                 std::invalid_argument)
+        << "columns shaded twice";
+    int third = width / 3;
+    std::vector<RefinementBand> cut{
+        {0, 4, 0, width}, {4, 24, 0, third}, {4, 24, third, 2 * third}, {4, 24, 2 * third, width}, {24, height, 0, width}};
+    r.set_refinement_band_list(cut);
+    r.refine();
+    EXPECT_EQ(r.refinement().bands, 5);
+    EXPECT_EQ(r.refinement().band_list, cut);
+    while (r.refinement().active) r.refine();
+    expect_within_summation_order(r.read_linear(), one_shot, "xu, rows 4-23 cut into three columns");
 
     // the work per row: the pixels' shades (distinct front strands, at most max_shades), nothing where no
     // hair is, and the sum no more than samples x pixels
@@ -245,6 +267,16 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
     EXPECT_GT(total, 0u);
     EXPECT_LE(total, uint64_t(shades) * uint64_t(state_.settings.width) * uint64_t(height));
     EXPECT_GT(empty_rows, 0) << "the hair does not fill the frame's height";
+    // the same shades per unit of 4 rows and column: each unit's columns sum to its rows
+    const RowWork& work = r.refinement_row_work();
+    ASSERT_EQ(work.width, width);
+    ASSERT_EQ(work.unit_columns.size(), size_t((height + 3) / 4) * size_t(width));
+    for (int u = 0; u * 4 < height; ++u) {
+        uint64_t by_rows = 0, by_columns = 0;
+        for (int y = 4 * u; y < std::min(height, 4 * u + 4); ++y) by_rows += rows[size_t(y)];
+        for (int x = 0; x < width; ++x) by_columns += work.unit_columns[size_t(u) * size_t(width) + size_t(x)];
+        EXPECT_EQ(by_rows, by_columns) << "unit " << u;
+    }
     // the hair's rows from the linear image: a row with hair in it has shades
     std::vector<std::array<int, 4>> rects = r.refinement_band_rects(0, height);
     long long rect_area = 0;

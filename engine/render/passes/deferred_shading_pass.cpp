@@ -24,12 +24,12 @@ GlProgram& prepare(MethodPrograms& programs, FrameContext& f, const FrameTargets
 } // namespace
 
 void DeferredShadingPass::run_step(FrameContext& f, const FrameTargets& targets, const GpuScene& scene,
-                                   const ShadingSlices::Plan& plan, int first, int count, bool add, int row_begin,
-                                   int row_end, const std::vector<std::array<int, 4>>& rects) {
+                                   const ShadingSlices::Plan& plan, int first, int count, bool add,
+                                   const RefinementBand& band, const std::vector<std::array<int, 4>>& rects) {
     const RenderSettings& s = f.settings;
-    int rows = std::max(0, row_end - row_begin);
+    int rows = std::max(0, band.row_end - band.row_begin), columns = std::max(0, band.x_end - band.x_begin);
     int background = !add && s.background && s.view == RenderView::Shaded ? 1 : 0;
-    bool whole = rects.size() == 1 && rects[0] == std::array<int, 4>{0, row_begin, targets.width, rows};
+    bool whole = rects.size() == 1 && rects[0] == std::array<int, 4>{band.x_begin, band.row_begin, columns, rows};
     if (!add && !whole) { // the band's pixels without hair, under the rectangles as well (they are shaded next)
         glBindFramebuffer(GL_FRAMEBUFFER, targets.linear_fbo.get());
         glDisable(GL_DEPTH_TEST);
@@ -38,7 +38,7 @@ void DeferredShadingPass::run_step(FrameContext& f, const FrameTargets& targets,
         f.set_view_uniforms(empty);
         empty.set("u_samples", f.stats.samples);
         empty.set("u_background", background);
-        glScissor(0, row_begin, targets.width, rows);
+        glScissor(band.x_begin, band.row_begin, columns, rows);
         glEnable(GL_SCISSOR_TEST);
         f.draw_fullscreen(); // ends with the scissor test off
     }

@@ -43,6 +43,15 @@ std::vector<std::array<int, 4>> RowWork::rects(int width, int row_begin, int row
     return out;
 }
 
+std::vector<std::array<int, 4>> RowWork::rects(int width, const RefinementBand& band, int unit_rows) const {
+    std::vector<std::array<int, 4>> out;
+    for (const std::array<int, 4>& r : rects(width, band.row_begin, band.row_end, unit_rows)) {
+        int x0 = std::max(r[0], band.x_begin), x1 = std::min(r[0] + r[2], band.x_end);
+        if (x1 > x0) out.push_back({x0, r[1], x1 - x0, r[3]});
+    }
+    return out;
+}
+
 RowWork RowWorkPass::count(const FrameTargets& t, GLuint vertex_array, int max_shades) {
     RowWork rows;
     if (!t.vis_tangent || t.width < 1 || t.height < 1) return rows;
@@ -72,11 +81,15 @@ RowWork RowWorkPass::count(const FrameTargets& t, GLuint vertex_array, int max_s
     rows.shades.assign(size_t(t.height), 0u);
     rows.x_begin.assign(size_t(t.height), t.width);
     rows.x_end.assign(size_t(t.height), 0);
+    rows.width = t.width;
+    int units = (t.height + RowWork::kUnitRows - 1) / RowWork::kUnitRows;
+    rows.unit_columns.assign(size_t(units) * size_t(t.width), 0u);
     for (int y = 0; y < t.height; ++y) // GL's rows, bottom-up as the read gives them
         for (int x = 0; x < t.width; ++x) {
             uint32_t n = uint32_t(shades[size_t(y) * size_t(t.width) + size_t(x)]);
             if (n == 0u) continue;
             rows.shades[size_t(y)] += n;
+            rows.unit_columns[size_t(y / RowWork::kUnitRows) * size_t(t.width) + size_t(x)] += n;
             rows.x_begin[size_t(y)] = std::min(rows.x_begin[size_t(y)], x);
             rows.x_end[size_t(y)] = x + 1;
         }

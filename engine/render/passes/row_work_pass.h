@@ -6,6 +6,7 @@
 
 #include "gpu/lazy_program.h"
 #include "render/frame_targets.h"
+#include "render/refinement_band.h"
 
 namespace hairshade {
 
@@ -14,13 +15,20 @@ namespace hairshade {
 // [x_begin, x_end) between its first and last pixel with a shade (x_end <= x_begin: none; the other pixels
 // have no hair in any sample).
 struct RowWork {
+    static constexpr int kUnitRows = 4; // the rows a unit of unit_columns sums (the refinement's band unit)
     std::vector<uint32_t> shades;
     std::vector<int> x_begin, x_end;
+    // Per unit of kUnitRows rows from row 0, per column: the shades summed over the unit's rows (unit u's
+    // columns at [u * width, (u + 1) * width)); what a band of dense rows cut by columns costs.
+    std::vector<uint32_t> unit_columns;
+    int width = 0;
     bool empty() const { return shades.empty(); }
     // Rectangles {x, y, width, height} that hold every pixel with a shade of the rows [row_begin, row_end):
     // each run of `unit_rows` rows from row_begin its columns' extent, neighbours merged while the merge
     // adds at most a quarter to their area. The whole band when the work is not counted.
     std::vector<std::array<int, 4>> rects(int width, int row_begin, int row_end, int unit_rows) const;
+    // The same rectangles cut to the columns [x_begin, x_end) (those left empty dropped).
+    std::vector<std::array<int, 4>> rects(int width, const RefinementBand& band, int unit_rows) const;
 };
 
 class RowWorkPass {
