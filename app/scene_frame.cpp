@@ -1,8 +1,6 @@
 // A built scene's GL frame: the steps `hairshade render` and the Python module's Renderer take alike.
 #include "scene_frame.h"
 
-#include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -24,11 +22,7 @@ namespace {
 constexpr const char* kBudgetCacheVersion = "budget-v1";
 
 std::string budget_cache_path(const nlohmann::json& j) {
-    uint64_t h = 1469598103934665603ull; // FNV-1a
-    for (char c : std::string(kBudgetCacheVersion) + j.dump()) h = (h ^ uint8_t(c)) * 1099511628211ull;
-    char name[48];
-    std::snprintf(name, sizeof name, "budget_%016llx.json", static_cast<unsigned long long>(h));
-    return default_fit_cache_dir() + "/" + name;
+    return default_fit_cache_dir() + "/budget_" + text_cache_key(std::string(kBudgetCacheVersion) + j.dump()) + ".json";
 }
 
 std::optional<nlohmann::json> cached_choice(const std::string& path) {
@@ -43,30 +37,31 @@ std::optional<nlohmann::json> cached_choice(const std::string& path) {
 
 Scene build_scene_within_budget(nlohmann::json& j, const std::string& base_dir, const ProgressFn& fit_progress,
                                 const ProgressFn& budget_progress, std::string* summary, const StrandSet* hair_arrays) {
-    Scene scene = build_scene(j, base_dir, fit_progress, light_count_by_rendering(), hair_arrays);
     const float budget = error_budget_of(j);
     std::string line;
     if (j.contains("render") && j["render"].contains("error_budget") && budget == 0.0f)
         line = "budget 0: the full configuration (no probe)";
+    // a choice cached for this very JSON (written only where the method shades SRBF lights): applied before
+    // the one build
+    const std::string cache = budget > 0.0f ? budget_cache_path(j) : std::string();
+    if (std::optional<nlohmann::json> c = budget > 0.0f ? cached_choice(cache) : std::nullopt) {
+        for (const std::string& a : (*c)["assignments"].get<std::vector<std::string>>()) apply_override(j, a);
+        if (summary) *summary = (*c)["summary"].get<std::string>() + " (cached: " + cache + ")";
+        return build_scene(j, base_dir, fit_progress, light_count_by_rendering(), hair_arrays);
+    }
+    Scene scene = build_scene(j, base_dir, fit_progress, light_count_by_rendering(), hair_arrays);
     if (budget > 0.0f && !shades_srbf_lights(scene.render.method)) {
         line = "budget: not applied (it chooses among the SRBF methods; the reference is exact)";
     } else if (budget > 0.0f) {
-        const std::string cache = budget_cache_path(j);
-        std::vector<std::string> assignments;
-        if (std::optional<nlohmann::json> c = cached_choice(cache)) {
-            assignments = (*c)["assignments"].get<std::vector<std::string>>();
-            line = (*c)["summary"].get<std::string>() + " (cached: " + cache + ")";
-        } else {
-            BudgetChoice choice =
-                choose_within_budget(scene, j.value("lights", nlohmann::json::object()), budget, budget_progress);
-            assignments = choice.assignments();
-            line = choice.summary();
-            try {
-                std::filesystem::create_directories(default_fit_cache_dir());
-                write_file_atomically(cache, nlohmann::json{{"assignments", assignments}, {"summary", line}}.dump(),
-                                      "error budget cache");
-            } catch (const std::exception&) { // a cache that cannot be written only costs the next probe
-            }
+        BudgetChoice choice =
+            choose_within_budget(scene, j.value("lights", nlohmann::json::object()), budget, budget_progress);
+        std::vector<std::string> assignments = choice.assignments();
+        line = choice.summary();
+        try {
+            std::filesystem::create_directories(default_fit_cache_dir());
+            write_file_atomically(cache, nlohmann::json{{"assignments", assignments}, {"summary", line}}.dump(),
+                                  "error budget cache");
+        } catch (const std::exception&) { // a cache that cannot be written only costs the next probe
         }
         if (!assignments.empty()) {
             for (const std::string& a : assignments) apply_override(j, a);

@@ -27,7 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
+from report_images import read_rgb
 import matplotlib
 
 matplotlib.use("Agg")
@@ -46,12 +46,7 @@ def sigma_a(eumelanin):
 
 
 def read(path):
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        sys.exit(f"ground_truth_report: cannot read {path}")
-    px = inp.read_image(format="float")
-    inp.close()
-    return np.asarray(px)[:, :, :3]
+    return read_rgb(path, "ground_truth_report")
 
 
 def render(out, scene, sets, extra=(), reuse=False):

@@ -37,7 +37,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
+from report_images import read_rgb
 import matplotlib
 
 matplotlib.use("Agg")
@@ -58,12 +58,7 @@ def sigma_a(eumelanin):
 
 
 def read_exr(path):
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        sys.exit(f"pareto_report: cannot read {path}")
-    px = inp.read_image(format="float")
-    inp.close()
-    return np.asarray(px)[:, :, :3].astype(np.float64)
+    return read_rgb(path, "pareto_report")
 
 
 def key_of(*parts):

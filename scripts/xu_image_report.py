@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-import OpenImageIO as oiio
+from report_images import read_rgb
 import matplotlib
 
 matplotlib.use("Agg")
@@ -44,10 +44,7 @@ def parse_args():
 
 
 def read_exr(path):
-    img = oiio.ImageBuf(str(path))
-    if img.has_error:
-        sys.exit(f"cannot read {path}: {img.geterror()}")
-    return img.get_pixels(oiio.FLOAT)[:, :, :3].astype(np.float64)
+    return read_rgb(path, "xu_image_report")
 
 
 def render(binary, size, extra, out):

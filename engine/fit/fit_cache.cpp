@@ -84,6 +84,14 @@ std::string default_fit_cache_dir() {
     return "/tmp/hairshade-fits";
 }
 
+std::string text_cache_key(const std::string& text) {
+    Fnv1a f;
+    f.add(text.data(), text.size());
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(f.h));
+    return hex;
+}
+
 std::string fit_cache_key(const EnvironmentMap& map, const SrbfFitOptions& o) {
     Fnv1a f;
     f.add(kCacheFormat);

@@ -12,6 +12,8 @@ std::string default_fit_cache_dir();
 
 // The cache key: 16 hex digits of a 64-bit FNV-1a hash over the texels, size, rotation and options.
 std::string fit_cache_key(const EnvironmentMap& map, const SrbfFitOptions& options);
+// The same hash of a text (16 hex digits): a key for other caches in the same folder.
+std::string text_cache_key(const std::string& text);
 
 // The cached fit when there is a readable one, else a new fit written to the cache (atomically; a cache
 // that cannot be written is not an error). `from_cache` says which.
