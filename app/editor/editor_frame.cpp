@@ -132,6 +132,7 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
         }
     } catch (...) {
         stages_.clear(); // the loop decides what to change; no retry of the same frame
+        counting_rows_ = false;
         stage_begun_ = false;
         throw;
     }
@@ -139,6 +140,7 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
 
 void Editor::render_whole_frame(const ProgressFn& progress) {
     stages_.clear();
+    counting_rows_ = false;
     resolve_framing();
     std::optional<std::chrono::steady_clock::time_point> edit = edit_pending_;
     edit_pending_.reset();

@@ -68,6 +68,7 @@ void Editor::plan_stages() {
     if (edit && !unrefined_edit_) unrefined_edit_ = edit;
     edit_in_frame_ = edit;
     stages_.clear();
+    counting_rows_ = false;
     stage_begun_ = false;
     ui_frame_max_ms_ = 0.0, ui_frame_after_first_max_ms_ = 0.0;
     refine_ui_frames_ = 0;
@@ -207,9 +208,27 @@ bool Editor::run_table_build_step() {
     return false;
 }
 
-// A part of the frame's visibility pass, sized by the measured cost of a segment.
+// A part of the frame's visibility pass, sized by the measured cost of a segment; once drawn, a part of the
+// count of its rows' work (which the frame's first step would otherwise take at once: 30-40 ms at 890x800 on
+// llvmpipe), sized by the measured cost of a row.
 bool Editor::run_visibility_step(const Stage& st) {
     auto t0 = std::chrono::steady_clock::now();
+    if (counting_rows_) {
+        int rows = std::max(BandPlanner::kUnitRows, int(kBandBudgetMs / std::max(row_count_ms_per_row_, 1e-4)));
+        int before = renderer_.row_work_rows_counted();
+        bool counted = renderer_.count_row_work_some(st.settings, rows);
+        double ms = ms_since(t0);
+        int drawn = renderer_.row_work_rows_counted() - before;
+        if (drawn >= 16) row_count_ms_per_row_ = 0.5 * row_count_ms_per_row_ + 0.5 * ms / double(drawn);
+        if (std::getenv("HAIRSHADE_EDIT_STEPS"))
+            std::fprintf(stderr, "rows' work: %d rows: %.1f ms%s\n", drawn, ms, counted ? " (counted)" : "");
+        if (counted) {
+            counting_rows_ = false;
+            stages_.pop_front();
+            stage_begun_ = false;
+        }
+        return false;
+    }
     size_t segments = size_t(std::max(1000.0, kBandBudgetMs / std::max(visibility_ms_per_segment_, 1e-6)));
     size_t before = renderer_.visibility_segments_done();
     bool done = renderer_.draw_visibility_some(camera_, st.settings, segments);
@@ -218,10 +237,9 @@ bool Editor::run_visibility_step(const Stage& st) {
     if (drawn >= 1000) visibility_ms_per_segment_ = 0.5 * visibility_ms_per_segment_ + 0.5 * ms / double(drawn);
     if (std::getenv("HAIRSHADE_EDIT_STEPS") && (drawn > 0 || ms > 1.0))
         std::fprintf(stderr, "visibility: %zu segments: %.1f ms%s\n", drawn, ms, done ? " (complete)" : "");
-    if (done) {
-        stages_.pop_front();
-        stage_begun_ = false;
-    }
+    // drawn: its rows counted from the next step on (at once when that costs nothing: nothing was drawn)
+    if (done) counting_rows_ = true;
+    if (done && ms < 1.0) return run_visibility_step(st);
     return false;
 }
 
@@ -310,6 +328,7 @@ bool Editor::cancel_refinement() {
     if (stages_.empty()) return false;
     bool slow = view_ == DebugView::Error || settings_.method == ShadingMethod::Reference;
     stages_.clear();
+    counting_rows_ = false;
     stage_begun_ = false;
     unrefined_edit_.reset();
     if (slow) {
@@ -333,6 +352,12 @@ RefinementLine Editor::refinement_line() const {
     l.total = int(lights ? renderer_.light_count() : renderer_.direction_count());
     l.done = stage_begun_ ? rs.items_done : 0;
     std::string items = lights ? "lights" : "directions";
+    if (st.kind == StageKind::Visibility && counting_rows_) {
+        l.what = "visibility: rows counted";
+        l.total = st.settings.height;
+        l.done = renderer_.row_work_rows_counted();
+        return l;
+    }
     if (st.kind == StageKind::Visibility) {
         l.what = "visibility: segments";
         l.total = int(scene_.hair.segment_count());

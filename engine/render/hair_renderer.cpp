@@ -451,12 +451,30 @@ struct HairRenderer::Impl {
     }
 
     // The rows' work of this target set's visibility, counted once per visibility and shades a pixel.
+    // (What count_row_work_some left to count is counted now.)
     const RowWork& row_work_of(TargetSet& t, int shades) {
-        if (t.row_work.empty() || t.row_shades_max != shades) {
-            t.row_work = row_work.count(t.targets, scene.hair.vertex_array(), shades);
+        if (t.row_shades_max != shades) t.row_work = RowWork{};
+        if (!t.row_work.complete()) {
+            row_work.count_rows(t.targets, scene.hair.vertex_array(), shades, t.targets.height, t.row_work);
             t.row_shades_max = shades;
         }
         return t.row_work;
+    }
+
+    bool count_row_work_some(const RenderSettings& s, int rows) {
+        if (s.path != ShadingPath::Deferred) return true;
+        int samples = clamped_samples(s);
+        TargetSet& t = targets_for(s, samples);
+        if (!t.visibility) return true; // nothing drawn to count
+        int shades = std::clamp(s.max_shades, 1, std::max(1, t.targets.samples));
+        if (t.row_shades_max != shades) t.row_work = RowWork{};
+        if (t.row_work.complete()) return true;
+        t.row_shades_max = shades;
+        int counted = t.row_work.shades.empty() ? 0 : t.row_work.rows_counted;
+        row_work.count_rows(t.targets, scene.hair.vertex_array(), shades, counted + std::max(rows, 1), t.row_work);
+        glFinish(); // the part's time is spent now
+        throw_on_gl_error("counting the rows' work");
+        return t.row_work.complete();
     }
 
     bool refine(int steps) {
@@ -598,6 +616,14 @@ bool HairRenderer::draw_visibility_some(const Camera& camera, const RenderSettin
     return impl_->draw_visibility_some(camera, settings, segments);
 }
 size_t HairRenderer::visibility_segments_done() const { return impl_->partial_visibility ? impl_->partial_done : 0; }
+
+bool HairRenderer::count_row_work_some(const RenderSettings& settings, int rows) {
+    return impl_->count_row_work_some(settings, rows);
+}
+int HairRenderer::row_work_rows_counted() const {
+    if (!impl_->current || impl_->current->row_work.shades.empty()) return 0;
+    return impl_->current->row_work.rows_counted;
+}
 
 bool HairRenderer::table_stale() const { return impl_->scene.conv_table.stale(); }
 bool HairRenderer::build_table_some(int rows) {

@@ -143,6 +143,11 @@ public:
     // table frame builds it, about 0.4 s on llvmpipe), and its build in parts for the editor, between UI
     // frames: the next `rows` of table_build_rows() drawn, the last part read back and uploaded; true when
     // built. A progressive frame in flight goes on.
+    // The progressive frame's work per row (refinement_row_shades) counted ahead, in parts, for the editor:
+    // the next `rows` rows of the visibility that draw_visibility_some completed for `settings`; true when all
+    // are counted (at once when nothing is drawn or it was counted before). begin_refinement counts the rest.
+    bool count_row_work_some(const RenderSettings& settings, int rows);
+    int row_work_rows_counted() const; // of the current targets (0 before any)
     bool table_stale() const;
     bool build_table_some(int rows);
     static int table_build_rows();

@@ -405,5 +405,44 @@ TEST_F(FrameReuse, TheVisibilityPassInPartsEqualsTheOneShotPass) {
     EXPECT_EQ(r.visibility_segments_done(), 1000u) << "begun again";
 }
 
+// The editor counts the rows' work of a visibility drawn in parts in parts too (30-40 ms at once at 890x800 on
+// llvmpipe): the same count as begin_refinement's at once.
+TEST_F(FrameReuse, TheRowsWorkCountedInPartsEqualsTheCountAtOnce) {
+    Camera turned = state_.camera;
+    turned.yaw_deg += 10.0f;
+    HairRenderer parts, at_once;
+    for (HairRenderer* r : {&parts, &at_once}) {
+        r->set_hair(hair_);
+        upload(*r, state_);
+        r->render(state_.camera, state_.settings);
+    }
+    while (!parts.draw_visibility_some(turned, state_.settings, size_t(1) << 30)) {
+    }
+    const int height = state_.settings.height, rows = 7;
+    int calls = 1;
+    while (!parts.count_row_work_some(state_.settings, rows)) {
+        ++calls;
+        EXPECT_EQ(parts.row_work_rows_counted(), std::min(height, rows * (calls - 1)));
+        ASSERT_LE(calls, height) << "the count ends";
+    }
+    EXPECT_EQ(calls, (height + rows - 1) / rows);
+    EXPECT_EQ(parts.row_work_rows_counted(), height);
+    EXPECT_TRUE(parts.count_row_work_some(state_.settings, rows)) << "counted: done at once";
+    size_t visibility = parts.visibility_runs();
+    at_once.begin_refinement(turned, state_.settings);
+    parts.begin_refinement(turned, state_.settings);
+    EXPECT_EQ(parts.visibility_runs(), visibility) << "the visibility drawn in parts is kept";
+    const RowWork &a = parts.refinement_row_work(), &b = at_once.refinement_row_work();
+    ASSERT_TRUE(a.complete());
+    ASSERT_TRUE(b.complete());
+    EXPECT_EQ(a.shades, b.shades);
+    EXPECT_EQ(a.x_begin, b.x_begin);
+    EXPECT_EQ(a.x_end, b.x_end);
+    EXPECT_EQ(a.unit_columns, b.unit_columns);
+    uint64_t total = 0;
+    for (uint32_t n : a.shades) total += n;
+    EXPECT_GT(total, 0u) << "the turned view has hair";
+}
+
 } // namespace
 } // namespace hairshade

@@ -54,7 +54,25 @@ std::vector<std::array<int, 4>> RowWork::rects(int width, const RefinementBand& 
 
 RowWork RowWorkPass::count(const FrameTargets& t, GLuint vertex_array, int max_shades) {
     RowWork rows;
-    if (!t.vis_tangent || t.width < 1 || t.height < 1) return rows;
+    count_rows(t, vertex_array, max_shades, t.height, rows);
+    return rows;
+}
+
+void RowWorkPass::count_rows(const FrameTargets& t, GLuint vertex_array, int max_shades, int row_end, RowWork& rows) {
+    if (!t.vis_tangent || t.width < 1 || t.height < 1) return;
+    if (rows.width != t.width || int(rows.shades.size()) != t.height || rows.rows_counted <= 0) {
+        rows = RowWork{};
+        rows.shades.assign(size_t(t.height), 0u);
+        rows.x_begin.assign(size_t(t.height), t.width);
+        rows.x_end.assign(size_t(t.height), 0);
+        rows.width = t.width;
+        int units = (t.height + RowWork::kUnitRows - 1) / RowWork::kUnitRows;
+        rows.unit_columns.assign(size_t(units) * size_t(t.width), 0u);
+    }
+    int row_begin = rows.rows_counted;
+    row_end = std::min(row_end, t.height);
+    if (row_end <= row_begin) return;
+    int count = row_end - row_begin;
     if (width_ != t.width || height_ != t.height || !shades_fbo_) {
         shades_tex_ = render_target_texture(GL_R32F, t.width, t.height);
         shades_fbo_ = framebuffer_of(shades_tex_, "row work target");
@@ -68,32 +86,28 @@ RowWork RowWorkPass::count(const FrameTargets& t, GLuint vertex_array, int max_s
     glViewport(0, 0, t.width, t.height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
+    glScissor(0, row_begin, t.width, count);
+    glEnable(GL_SCISSOR_TEST);
     glBindVertexArray(vertex_array);
     glActiveTexture(GL_TEXTURE0 + HS_UNIT_VISIBILITY_TANGENT);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, t.vis_tangent.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    std::vector<float> shades(size_t(t.width) * size_t(t.height));
+    glDisable(GL_SCISSOR_TEST);
+    std::vector<float> shades(size_t(t.width) * size_t(count));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, shades.data());
+    glReadPixels(0, row_begin, t.width, count, GL_RED, GL_FLOAT, shades.data());
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    rows.shades.assign(size_t(t.height), 0u);
-    rows.x_begin.assign(size_t(t.height), t.width);
-    rows.x_end.assign(size_t(t.height), 0);
-    rows.width = t.width;
-    int units = (t.height + RowWork::kUnitRows - 1) / RowWork::kUnitRows;
-    rows.unit_columns.assign(size_t(units) * size_t(t.width), 0u);
-    for (int y = 0; y < t.height; ++y) // GL's rows, bottom-up as the read gives them
+    for (int y = row_begin; y < row_end; ++y) // GL's rows, bottom-up as the read gives them
         for (int x = 0; x < t.width; ++x) {
-            uint32_t n = uint32_t(shades[size_t(y) * size_t(t.width) + size_t(x)]);
+            uint32_t n = uint32_t(shades[size_t(y - row_begin) * size_t(t.width) + size_t(x)]);
             if (n == 0u) continue;
             rows.shades[size_t(y)] += n;
             rows.unit_columns[size_t(y / RowWork::kUnitRows) * size_t(t.width) + size_t(x)] += n;
             rows.x_begin[size_t(y)] = std::min(rows.x_begin[size_t(y)], x);
             rows.x_end[size_t(y)] = x + 1;
         }
-    return rows;
+    rows.rows_counted = row_end;
 }
 
 } // namespace hairshade

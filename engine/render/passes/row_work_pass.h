@@ -22,7 +22,9 @@ struct RowWork {
     // columns at [u * width, (u + 1) * width)); what a band of dense rows cut by columns costs.
     std::vector<uint32_t> unit_columns;
     int width = 0;
-    bool empty() const { return shades.empty(); }
+    int rows_counted = 0; // rows [0, rows_counted) counted (RowWorkPass::count_rows); the rest to count
+    bool complete() const { return !shades.empty() && rows_counted >= int(shades.size()); }
+    bool empty() const { return !complete(); } // not (wholly) counted: no rows' work to go by
     // Rectangles {x, y, width, height} that hold every pixel with a shade of the rows [row_begin, row_end):
     // each run of `unit_rows` rows from row_begin its columns' extent, neighbours merged while the merge
     // adds at most a quarter to their area. The whole band when the work is not counted.
@@ -35,6 +37,9 @@ class RowWorkPass {
 public:
     // `vertex_array`: any (the draw reads no attributes).
     RowWork count(const FrameTargets& targets, GLuint vertex_array, int max_shades);
+    // The same in parts: the rows [rows.rows_counted, row_end) counted into `rows` (begun afresh when it is
+    // not of this target's size or has no rows counted), so that the editor spreads a count over UI frames.
+    void count_rows(const FrameTargets& targets, GLuint vertex_array, int max_shades, int row_end, RowWork& rows);
 
 private:
     LazyProgram program_{"fullscreen.vert", "row_work.frag"};
