@@ -267,7 +267,9 @@ private:
     std::optional<std::chrono::steady_clock::time_point> unrefined_edit_;
     bool first_frame_pending_ = false, refined_pending_ = false;
     double ui_frame_max_ms_ = 0.0, ui_frame_after_first_max_ms_ = 0.0;
-    double display_ms_ = 10.0; // the display pass that ends a slice, as last measured (an llvmpipe guess before)
+    // the display pass that ends a slice, ms a pixel as last measured (an llvmpipe guess before: 20 ms at
+    // 890x800); a pixel's, because the preview's small frame and the full frame alternate
+    double display_ms_per_pixel_ = 2.8e-5;
     int refine_ui_frames_ = 0;
     std::optional<RefinementOptions> forced_options_;
     int steps_per_frame_ = 0;

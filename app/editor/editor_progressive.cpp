@@ -262,7 +262,8 @@ bool Editor::run_stage_step() {
                                                              : band_planner_.whole(0, st.settings.height);
     // a slice's last step ends with the display pass, timed apart: the bands' cost without it
     band_planner_.learn(area, items, shown ? std::max(0.0, step_ms - rs.display_ms) : step_ms);
-    if (shown) display_ms_ = rs.display_ms;
+    if (shown)
+        display_ms_per_pixel_ = rs.display_ms / std::max(1.0, double(st.settings.width) * double(st.settings.height));
     if (std::getenv("HAIRSHADE_EDIT_STEPS"))
         std::fprintf(stderr, "step: stage %d %dx%d, %d items x rows %d-%d columns %d-%d: %.1f ms (predicted %.1f)%s\n",
                      int(st.kind), st.settings.width, st.settings.height, items, area.row_begin, area.row_end,
@@ -320,7 +321,8 @@ double Editor::next_step_ms() const {
         band == 0 && !renderer_.pending_band_list().empty() ? renderer_.pending_band_list() : rs.band_list;
     if (size_t(band) >= list.size()) return 0.0;
     // a slice's last band ends with the display pass
-    double display = size_t(band) + 1 == list.size() ? display_ms_ : 0.0;
+    const RenderSettings& s = stages_.front().settings;
+    double display = size_t(band) + 1 == list.size() ? display_ms_per_pixel_ * double(s.width) * double(s.height) : 0.0;
     return band_planner_.predict(list[size_t(band)], items) + display;
 }
 
