@@ -293,6 +293,7 @@ private:
     std::shared_ptr<const std::vector<glm::vec4>> uploaded_paint_;
     bool paint_changed_ = false;
     std::shared_ptr<std::vector<glm::vec4>> stroke_; // the paint a stroke writes (a copy of the live paint)
+    void prepare_dabs();                             // the viewport frame's visibility to pick from, for the dabs after
     size_t dab(glm::vec2 window_px);                 // one dab of the brush at a window point: the points it changed
     glm::vec2 stroke_last_{0.0f};
     size_t painted_last_ = 0;

@@ -236,14 +236,18 @@ void Editor::screenshot(const std::string& path, int width, int height, const Pr
 
 // ---- painting
 
-size_t Editor::dab(glm::vec2 window_px) {
-    last_dab_ = window_px;
+void Editor::prepare_dabs() {
     // the visibility buffer of the viewport's frame at full size (kept while the view is unchanged): begun
-    // as a progressive frame, which ends the one in flight (its stage begins again)
+    // as a progressive frame, which ends the one in flight (its stage begins again). About 5 ms on llvmpipe:
+    // once for the dabs of one input event (no frame runs between them), not once a dab
     resolve_framing();
     renderer_.begin_refinement(camera_,
                                frame_settings(viewport_pixels_w(viewport_scale_), viewport_pixels_h(viewport_scale_)));
     stage_begun_ = false;
+}
+
+size_t Editor::dab(glm::vec2 window_px) {
+    last_dab_ = window_px;
     int fw = renderer_.frame_width(), fh = renderer_.frame_height();
     if (fw < 1 || fh < 1) return 0;
     float sx = float(fw) / float(viewport_.width), sy = float(fh) / float(viewport_.height);
@@ -262,6 +266,7 @@ void Editor::begin_stroke(glm::vec2 window_px) {
     live_.paint = stroke_;
     painted_last_ = 0;
     stroke_last_ = window_px;
+    prepare_dabs();
     size_t changed = dab(window_px);
     painted_last_ += changed;
     if (changed) paint_changed_ = true, mark_dirty();
@@ -270,6 +275,7 @@ void Editor::begin_stroke(glm::vec2 window_px) {
 void Editor::continue_stroke(glm::vec2 window_px) {
     if (!stroke_) return begin_stroke(window_px);
     size_t changed = 0;
+    prepare_dabs();
     for (glm::vec2 d : stroke_dabs(stroke_last_, window_px, brush.radius_px)) changed += dab(d);
     stroke_last_ = window_px;
     painted_last_ += changed;
