@@ -3,7 +3,9 @@
 // of 2 x 10^6 evaluations, ~3 s, near the fibre axis), every parameter over its valid
 // range and edges and directions along the fibre axis (tests/unit/extremes_sampler.h, as the 10^4 suite
 // test). Prints, per method, the samples, NaN/Inf and negative counts and the time; exits 1 on any bad value.
-// Usage: hairshade_extremes_sweep [N [M [threads]]]
+// Usage: hairshade_extremes_sweep [N [M [threads [first]]]]: `first` (a multiple of 1000) starts the reference at
+// that sample, so that the 10^4 reference samples can be run in parts (each chunk of 1000 has its own seed:
+// parts [0, 3000) and [3000, 10000) are the samples of one run over [0, 10000)). N = 0 skips S, xu and table.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -27,11 +29,11 @@ struct Result {
     double seconds = 0.0;
 };
 
-// Runs sample(i, rng) for i in [0, n) on `threads` workers, each chunk of 1000 with its own seeded rng.
+// Runs sample(i, rng) for i in [first, n) on `threads` workers, each chunk of 1000 with its own seeded rng.
 Result sweep(const char* name, long n, int threads,
-             const std::function<Lobes(long, std::mt19937&, FiberParams&, test::Geometry&)>& sample) {
+             const std::function<Lobes(long, std::mt19937&, FiberParams&, test::Geometry&)>& sample, long first = 0) {
     Result r;
-    std::atomic<long> next{0};
+    std::atomic<long> next{first};
     std::mutex m;
     auto start = std::chrono::steady_clock::now();
     auto worker = [&] {
@@ -92,50 +94,61 @@ int main(int argc, char** argv) {
     const long n = argc > 1 ? std::atol(argv[1]) : 1000000;
     const long m = argc > 2 ? std::atol(argv[2]) : 10000;
     const int threads = argc > 3 ? std::atoi(argv[3]) : int(std::max(1u, std::thread::hardware_concurrency()));
-    std::printf("# extremes sweep: %ld samples of S, xu and table, %ld of the reference, %d threads\n", n, m, threads);
+    const long first = argc > 4 ? std::atol(argv[4]) : 0;
+    if (first < 0 || first % 1000 != 0 || (m > 0 && first >= m)) {
+        std::fprintf(stderr, "hairshade_extremes_sweep: first must be a multiple of 1000 below M\n");
+        return 2;
+    }
+    std::printf("# extremes sweep: %ld samples of S, xu and table, the reference's samples [%ld, %ld), %d threads\n", n,
+                first, m, threads);
     std::printf("%-10s %10s %11s %9s %10s\n", "method", "samples", "NaN or Inf", "negative", "seconds");
     long bad = 0;
     auto add = [&](const Result& r) { bad += r.non_finite + r.negative; };
-    add(sweep("S", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-        p = test::random_extreme_params(rng);
-        g = geometry(rng);
-        return marschner_S(p, g.xi, g.wo);
-    }));
-    add(sweep("xu", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-        p = test::random_extreme_params(rng);
-        g = geometry(rng);
-        return convolve_xu(p, g.wo, g.xi, g.lambda);
-    }));
-    // 40 random circular sets as small tables (the shader's lookup code and xu source), n / 40 lookups each
-    constexpr int kTables = 40;
-    std::vector<ConvolutionTable> tables;
-    std::vector<FiberParams> table_params;
-    std::mt19937 table_rng(1807);
-    for (int k = 0; k < kTables; ++k) {
-        table_params.push_back(test::random_extreme_params(table_rng, true));
-        tables.push_back(
-            build_convolution_table(table_params.back(), ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, threads));
+    if (n > 0) {
+        add(sweep("S", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+            p = test::random_extreme_params(rng);
+            g = geometry(rng);
+            return marschner_S(p, g.xi, g.wo);
+        }));
+        add(sweep("xu", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+            p = test::random_extreme_params(rng);
+            g = geometry(rng);
+            return convolve_xu(p, g.wo, g.xi, g.lambda);
+        }));
+        // 40 random circular sets as small tables (the shader's lookup code and xu source), n / 40 lookups each
+        constexpr int kTables = 40;
+        std::vector<ConvolutionTable> tables;
+        std::vector<FiberParams> table_params;
+        std::mt19937 table_rng(1807);
+        for (int k = 0; k < kTables; ++k) {
+            table_params.push_back(test::random_extreme_params(table_rng, true));
+            tables.push_back(
+                build_convolution_table(table_params.back(), ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, threads));
+        }
+        add(sweep("table", n, threads, [&](long i, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+            const int k = int(i % kTables);
+            p = table_params[size_t(k)];
+            g = geometry(rng);
+            return tables[size_t(k)].lookup(g.wo, g.xi, g.lambda);
+        }));
     }
-    add(sweep("table", n, threads, [&](long i, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-        const int k = int(i % kTables);
-        p = table_params[size_t(k)];
-        g = geometry(rng);
-        return tables[size_t(k)].lookup(g.wo, g.xi, g.lambda);
-    }));
     if (m > 0) {
         // the quadrature stops unconverged at its budget of evaluations (ReferenceSettings): counted, not a failure
         std::atomic<long> unconverged{0}, evaluations{0};
-        add(sweep("reference", m, threads, [&](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-            p = test::random_extreme_params(rng);
-            g = geometry(rng);
-            ReferenceResult r = convolve_reference(p, g.wo, g.xi, g.lambda);
-            unconverged += !r.converged;
-            evaluations += r.evaluations;
-            return r.lobes;
-        }));
+        add(sweep(
+            "reference", m, threads,
+            [&](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+                p = test::random_extreme_params(rng);
+                g = geometry(rng);
+                ReferenceResult r = convolve_reference(p, g.wo, g.xi, g.lambda);
+                unconverged += !r.converged;
+                evaluations += r.evaluations;
+                return r.lobes;
+            },
+            first));
         std::printf("reference: %ld of %ld unconverged (subdivision limit or budget of evaluations), %.3g evaluations "
                     "of S a sample\n",
-                    unconverged.load(), m, double(evaluations.load()) / double(m));
+                    unconverged.load(), m - first, double(evaluations.load()) / double(m - first));
     }
     std::printf("%s\n",
                 bad ? "FAILED: NaN, Inf or negative values (inputs above)" : "clean: no NaN, Inf or negative value");

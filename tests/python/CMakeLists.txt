@@ -1,5 +1,5 @@
 # The Python module's tests (pytest, Debian's python3), one ctest a file, label python.
-set(python_tests render arrays errors queries progress_threads examples)
+set(python_tests render arrays errors queries progress_threads examples paint)
 foreach(name ${python_tests})
   add_test(NAME python.${name}
            COMMAND ${HAIRSHADE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
