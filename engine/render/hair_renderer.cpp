@@ -464,8 +464,12 @@ struct HairRenderer::Impl {
     bool count_row_work_some(const RenderSettings& s, int rows) {
         if (s.path != ShadingPath::Deferred) return true;
         int samples = clamped_samples(s);
-        TargetSet& t = targets_for(s, samples);
-        if (!t.visibility) return true; // nothing drawn to count
+        TargetSet* found = nullptr; // the set draw_visibility_some drew (no other is made or reset for it)
+        for (TargetSet& t : sets)
+            if (t.targets.width == s.width && t.targets.height == s.height && t.targets.samples == samples) found = &t;
+        if (!found || !found->visibility) return true; // nothing drawn to count
+        TargetSet& t = *found;
+        current = found;
         int shades = std::clamp(s.max_shades, 1, std::max(1, t.targets.samples));
         if (t.row_shades_max != shades) t.row_work = RowWork{};
         if (t.row_work.complete()) return true;
