@@ -7,8 +7,9 @@ import pytest
 import hairshade
 from conftest import cli_render, write_scene
 
-# The GL methods, and the path tracer (its own options through pathtrace=, the CLI's --spp ...).
-METHODS = ["xu", "table", "reference", "pathtrace"]
+# The GL methods (the two baselines of issue 16 too), and the path tracer (its own options through pathtrace=,
+# the CLI's --spp ...).
+METHODS = ["xu", "table", "reference", "directional", "kajiya-kay", "pathtrace"]
 
 
 def method_scene(tiny, method):
