@@ -114,6 +114,10 @@ public:
     void set_viewport_scale(float s); // 0.05 .. 1
     void set_preview(bool on);        // half the viewport scale (while the camera or a slider is dragged)
     float error_full_scale() const { return error_full_scale_; }
+    // The method the error view compares with the reference: the current one, xu when that is the reference.
+    static ShadingMethod error_view_method(ShadingMethod m) {
+        return m == ShadingMethod::Reference ? ShadingMethod::Xu : m;
+    }
     void set_error_full_scale(float s); // top of the error view's colour ramp (relative difference), 0.001 .. 10
 
     // ---- lights, environment, hair, shadows

@@ -74,9 +74,10 @@ Editor::Rendered Editor::render_view(const RenderSettings& s, const ProgressFn& 
         if (for_viewport) error_l1_ = -1.0;
         return out;
     }
-    // the error view: xu and the reference without background, the reference kept while nothing changes
+    // the error view: the method (xu for the reference) and the reference without background, the reference
+    // kept while nothing changes
     RenderSettings xu = s, reference = s;
-    xu.method = s.method == ShadingMethod::Table ? ShadingMethod::Table : ShadingMethod::Xu, xu.background = false;
+    xu.method = error_view_method(s.method), xu.background = false;
     reference.method = ShadingMethod::Reference, reference.background = false;
     // the viewport's reference serves a screenshot of the same size too (same camera, same state)
     bool cached = error_reference_version_ == image_version_ && error_reference_.width == s.width &&

@@ -84,7 +84,7 @@ void Editor::plan_stages() {
 
     if (error_view_now) {
         RenderSettings xu = frame_settings(w, h), reference = xu;
-        xu.method = ShadingMethod::Xu, xu.background = false;
+        xu.method = error_view_method(xu.method), xu.background = false;
         reference.method = ShadingMethod::Reference, reference.background = false;
         bool cached =
             error_reference_version_ == image_version_ && error_reference_.width == w && error_reference_.height == h;
@@ -373,7 +373,7 @@ RefinementLine Editor::refinement_line() const {
         return l;
     }
     if (st.kind == StageKind::ErrorXu)
-        l.what = "error view: xu " + items;
+        l.what = std::string("error view: ") + method_name(st.settings.method) + " " + items;
     else if (st.kind == StageKind::ErrorReference)
         l.what = "error view: reference " + items;
     else

@@ -1,4 +1,4 @@
-// The error view: xu's image against the reference's, per pixel relative difference in false colour.
+// The error view: the method's image (xu's, table's, a baseline's) against the reference's, per pixel relative difference in false colour.
 #pragma once
 #include "image/image.h"
 
@@ -6,7 +6,7 @@ namespace hairshade {
 
 struct ErrorView {
     Image colours; // display RGB in [0, 1]: the colour ramp over the hair, dark grey where neither image has hair
-    double hair_l1 = 0.0; // relative L1 of xu against the reference over the hair pixels
+    double hair_l1 = 0.0; // relative L1 of the method against the reference over the hair pixels
     double worst = 0.0;   // the largest per-pixel relative difference
     size_t hair_pixels = 0;
 };

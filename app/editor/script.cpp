@@ -81,9 +81,10 @@ const std::map<std::string, ActionRule>& rules() {
         {"method",
          {{},
           [](const json& a) {
-              return a["method"] == "xu" || a["method"] == "table" || a["method"] == "reference"
+              static const std::set<std::string> methods = {"xu", "table", "reference", "directional", "kajiya-kay"};
+              return a["method"].is_string() && methods.count(a["method"].get<std::string>())
                          ? ""
-                         : "needs \"xu\", \"table\" or \"reference\"";
+                         : "needs \"xu\", \"table\", \"reference\", \"directional\" or \"kajiya-kay\"";
           }}},
         {"lobe",
          {{"on", "gain"},

@@ -13,7 +13,7 @@ namespace hairshade {
 //   {"pan": [dx, dy]}  window pixels;         {"frame": true}  frame the hair again
 //   {"shadows": true}                         self-shadowing on or off (waits for it)
 //   {"view": "shaded"|"R"|"TT"|"TRT"|"transmittance"|"error"|"multiple scattering"}
-//   {"method": "xu"|"table"|"reference"}
+//   {"method": "xu"|"table"|"reference"|"directional"|"kajiya-kay"}
 //   {"lobe": "R"|"TT"|"TRT", "on": false, "gain": 1.0}   ("on" and "gain" each optional)
 //   {"exposure": stops}   {"melanin": [eumelanin, pheomelanin]}
 //   {"lights": N}                             refit N SRBF lights (waits for the fit)

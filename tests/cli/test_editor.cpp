@@ -363,6 +363,9 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
       {"screenshot": "r_only.png"},
       {"view": "multiple scattering"},
       {"screenshot": "ms_only.png"},
+      {"method": "kajiya-kay"},
+      {"view": "error"},
+      {"screenshot": "error_kajiya_kay.png"},
       {"view": "shaded"},
       {"method": "reference"},
       {"screenshot": "reference.png"},
@@ -391,6 +394,11 @@ TEST(Editor, ErrorViewAndReferenceMethodRender) {
         for (int x = 40; x < 88; ++x) sum_xu += xu.at(x, y, 1), sum_ms += ms_only.at(x, y, 1);
     EXPECT_LT(sum_ms, sum_xu);
     EXPECT_GT(sum_ms, 0.0);
+    // the error view compares the method shown: Kajiya-Kay's errors are not xu's (the same hair, the same grey
+    // where there is none)
+    Image error_kk = load(dir / "error_kajiya_kay.png");
+    EXPECT_GT(differing(error, error_kk, 40, 30, 88, 66), 500u);
+    EXPECT_EQ(differing(error, error_kk, 0, 0, 12, 12), 0u);
     // the reference sees the same hair: same background, different shading
     EXPECT_EQ(differing(xu, reference, 0, 0, 12, 12), 0u);
     EXPECT_GT(differing(xu, reference, 40, 30, 88, 66), 100u);
