@@ -22,8 +22,8 @@ public:
     void begin(int method, int width, const std::vector<uint32_t>& row_shades,
                const std::vector<uint32_t>& unit_columns = {});
 
-    double predict(const RefinementBand& band, int items) const; // ms a step will take
-    double predict_slice(int items) const;                       // ms the slice over the whole image will take
+    double predict(const RefinementBand& band, int items) const;  // ms a step will take
+    double predict_slice(int items) const;                        // ms the slice over the whole image will take
     void learn(const RefinementBand& band, int items, double ms); // a step's measured time
     // Bands (HairRenderer::set_refinement_band_list) for a slice of `items` a step, each predicted at most
     // `budget_ms` where whole units of rows allow: full-width bands of units of rows. A unit that alone would

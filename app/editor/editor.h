@@ -57,8 +57,8 @@ struct FrameReport {
     // the same without the frame that showed the edit's first frame (which first_frame_ms times): the frames
     // while the image refines
     double ui_frame_after_first_max_ms = 0.0;
-    int refine_frames = 0;        // the UI frames (panel drawn, input taken) it took
-    int table_parts = 0;          // the parts its convolution table was built in (method table; 0: not rebuilt)
+    int refine_frames = 0; // the UI frames (panel drawn, input taken) it took
+    int table_parts = 0;   // the parts its convolution table was built in (method table; 0: not rebuilt)
     double frame_ms() const { return stats.gpu_timed ? stats.gpu_ms : stats.wall_ms; }
 };
 
@@ -261,8 +261,8 @@ private:
     int table_parts_ = 0;                      // of the refinement in flight
     bool run_visibility_step(const Stage& st); // a part of the visibility pass, of about kBandBudgetMs
     double visibility_ms_per_segment_ = 2e-3;  // measured (llvmpipe: about 0.85e-3 ms a segment)
-    double row_count_ms_per_row_ = 0.1;         // the rows' work counted after it (llvmpipe: 0.04 ms a row at 890)
-    bool counting_rows_ = false;                // the visibility stage's visibility is drawn, its rows being counted
+    double row_count_ms_per_row_ = 0.1;        // the rows' work counted after it (llvmpipe: 0.04 ms a row at 890)
+    bool counting_rows_ = false;               // the visibility stage's visibility is drawn, its rows being counted
     BandPlanner band_planner_;
     std::deque<Stage> stages_;
     bool stage_begun_ = false;

@@ -110,8 +110,9 @@ void Editor::render_viewport(const ProgressFn& progress, double budget_ms) {
             dirty_ = false;
             plan_stages();
             if (std::getenv("HAIRSHADE_EDIT_STEPS"))
-                std::fprintf(stderr, "planned: %zu stages: %.1f ms\n", stages_.size(),
-                             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                std::fprintf(
+                    stderr, "planned: %zu stages: %.1f ms\n", stages_.size(),
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         // steps until the budget of a UI frame is spent; an edit's first frame is shown at once
         for (int steps = 1; !stages_.empty(); ++steps) {

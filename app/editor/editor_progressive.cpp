@@ -258,8 +258,8 @@ bool Editor::run_stage_step() {
     int done = std::max(0, rs.steps_done - 1), bands = std::max(1, rs.bands);
     int band = done % bands, slice_first = (done / bands) * rs.items_per_step;
     int items = std::max(0, std::min(rs.items_per_step, rs.item_count - slice_first));
-    RefinementBand area = size_t(band) < rs.band_list.size() ? rs.band_list[size_t(band)]
-                                                             : band_planner_.whole(0, st.settings.height);
+    RefinementBand area =
+        size_t(band) < rs.band_list.size() ? rs.band_list[size_t(band)] : band_planner_.whole(0, st.settings.height);
     // a slice's last step ends with the display pass, timed apart: the bands' cost without it
     band_planner_.learn(area, items, shown ? std::max(0.0, step_ms - rs.display_ms) : step_ms);
     if (shown)

@@ -167,13 +167,14 @@ void ScriptRunner::run(const ScriptAction& a, Editor& editor, LoopRequests& loop
         std::printf("report %s: %s\n", v.get<std::string>().c_str(), editor.status_line().c_str());
         const Camera& c = editor.camera();
         std::printf("report %s: frame_ms=%.1f gpu_timed=%d wall_ms=%.1f first_frame_ms=%.1f refined_ms=%.1f "
-                    "ui_frame_max_ms=%.1f ui_frame_after_first_max_ms=%.1f refine_frames=%d table_parts=%d shading_passes=%d visibility_ran=%d width=%d "
+                    "ui_frame_max_ms=%.1f ui_frame_after_first_max_ms=%.1f refine_frames=%d table_parts=%d "
+                    "shading_passes=%d visibility_ran=%d width=%d "
                     "height=%d yaw_deg=%.2f "
                     "pitch_deg=%.2f distance=%.3f undo=%zu redo=%zu\n",
                     v.get<std::string>().c_str(), f.frame_ms(), f.stats.gpu_timed ? 1 : 0, f.stats.wall_ms,
-                    f.first_frame_ms, f.refined_ms, f.ui_frame_max_ms, f.ui_frame_after_first_max_ms, f.refine_frames, f.table_parts,
-                    f.stats.shading_passes, f.stats.visibility_ran ? 1 : 0, f.width, f.height, c.yaw_deg, c.pitch_deg,
-                    c.distance, editor.undo_count(), editor.redo_count());
+                    f.first_frame_ms, f.refined_ms, f.ui_frame_max_ms, f.ui_frame_after_first_max_ms, f.refine_frames,
+                    f.table_parts, f.stats.shading_passes, f.stats.visibility_ran ? 1 : 0, f.width, f.height, c.yaw_deg,
+                    c.pitch_deg, c.distance, editor.undo_count(), editor.redo_count());
         std::printf("report %s: rss_kb=%ld gl_objects=%ld\n", v.get<std::string>().c_str(), resident_kb(),
                     gl_live_objects.load());
         std::fflush(stdout);

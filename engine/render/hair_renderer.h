@@ -65,12 +65,12 @@ struct RefinementState {
     int steps_done = 0, step_count = 0;
     int items_done = 0; // items shaded over the whole image (lights 24 of 40)
     int item_count = 0;
-    int items_per_step = 0;       // lights (directions) a step shades
-    int bands = 1;                // the steps of a slice
+    int items_per_step = 0;                // lights (directions) a step shades
+    int bands = 1;                         // the steps of a slice
     std::vector<RefinementBand> band_list; // the slice's bands: its step b shades band_list[b]
-    bool lights = true;           // the items are lights (false: the reference's directions)
-    double power_shaded = 0.0;    // the fraction of the items' luminance power in the image so far, 0 .. 1
-    double display_ms = 0.0;      // the last display pass at a slice's end (finished), part of that step's time
+    bool lights = true;                    // the items are lights (false: the reference's directions)
+    double power_shaded = 0.0;             // the fraction of the items' luminance power in the image so far, 0 .. 1
+    double display_ms = 0.0; // the last display pass at a slice's end (finished), part of that step's time
 };
 
 // The order a progressive frame wants: the brightest first (luminance x SRBF integral; for directions their

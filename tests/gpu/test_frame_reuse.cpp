@@ -245,8 +245,11 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
                  std::invalid_argument)
         << "columns shaded twice";
     int third = width / 3;
-    std::vector<RefinementBand> cut{
-        {0, 4, 0, width}, {4, 24, 0, third}, {4, 24, third, 2 * third}, {4, 24, 2 * third, width}, {24, height, 0, width}};
+    std::vector<RefinementBand> cut{{0, 4, 0, width},
+                                    {4, 24, 0, third},
+                                    {4, 24, third, 2 * third},
+                                    {4, 24, 2 * third, width},
+                                    {24, height, 0, width}};
     r.set_refinement_band_list(cut);
     r.refine();
     EXPECT_EQ(r.refinement().bands, 5);
@@ -416,8 +419,7 @@ TEST_F(FrameReuse, TheRowsWorkCountedInPartsEqualsTheCountAtOnce) {
         upload(*r, state_);
         r->render(state_.camera, state_.settings);
     }
-    while (!parts.draw_visibility_some(turned, state_.settings, size_t(1) << 30)) {
-    }
+    while (!parts.draw_visibility_some(turned, state_.settings, size_t(1) << 30)) {}
     const int height = state_.settings.height, rows = 7;
     int calls = 1;
     while (!parts.count_row_work_some(state_.settings, rows)) {

@@ -96,9 +96,9 @@ TEST(BandPlanner, CutsAUnitOfRowsOverTheBudgetByColumns) {
     std::vector<uint32_t> rows(64, 0u);
     for (int r = 24; r < 40; ++r) rows[size_t(r)] = 600u;
     p.begin(0, 100, rows, middle_unit_columns(100));
-    p.guess(0, 1e-3); // known: the first guess is replaced
+    p.guess(0, 1e-3);                                            // known: the first guess is replaced
     for (int i = 0; i < 12; ++i) p.learn(p.whole(0, 8), 2, 1.0); // the overhead: 1 ms
-    p.learn(p.whole(0, 64), 2, 1.0 + 1e-3 * 9600.0 * 2); // the cost of a shade: 1e-3 ms
+    p.learn(p.whole(0, 64), 2, 1.0 + 1e-3 * 9600.0 * 2);         // the cost of a shade: 1e-3 ms
     ASSERT_NEAR(p.ms_per_shade(), 1e-3, 1e-4);
     ASSERT_NEAR(p.overhead_ms(), 1.0, 0.2);
     // a unit of hair rows: 2,400 shades x 2 items x 1e-3 = 4.8 ms + 1 ms, over a budget of 3 ms: cut by columns
