@@ -665,15 +665,7 @@ void HairRenderer::set_refinement_bands(int bands) {
 }
 void HairRenderer::set_refinement_band_starts(const std::vector<int>& starts) {
     if (!impl_->refinement || !impl_->refinement_state.active) return;
-    int height = impl_->refinement->settings.height;
-    bool valid = starts.size() >= 2 && starts.front() == 0 && starts.back() == height;
-    for (size_t b = 1; valid && b < starts.size(); ++b)
-        valid = starts[b] > starts[b - 1] && (b + 1 == starts.size() || starts[b] % kRefinementBandRows == 0);
-    if (!valid)
-        throw std::invalid_argument("refinement bands must start at row 0, end at the image's height (" +
-                                    std::to_string(height) + "), ascend, and start at multiples of " +
-                                    std::to_string(kRefinementBandRows) + " rows");
-    impl_->pending_bands = Impl::full_width_bands(starts, impl_->refinement->settings.width);
+    set_refinement_band_list(Impl::full_width_bands(starts, impl_->refinement->settings.width));
 }
 void HairRenderer::set_refinement_band_list(const std::vector<RefinementBand>& bands) {
     if (!impl_->refinement || !impl_->refinement_state.active) return;

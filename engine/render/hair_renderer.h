@@ -157,7 +157,7 @@ public:
     void set_refinement_bands(int bands);
     // Bands of any heights from the next slice on: rows [starts[b], starts[b + 1]), starts[0] = 0, the last
     // the image's height, ascending, the others multiples of kRefinementBandRows (std::invalid_argument
-    // otherwise). Ignored without a refinement.
+    // otherwise: the full-width bands set_refinement_band_list checks). Ignored without a refinement.
     void set_refinement_band_starts(const std::vector<int>& starts);
     // Bands of any rows and columns from the next slice on, covering the image once (bands_tile_the_image:
     // std::invalid_argument otherwise): dense rows cut by columns. Ignored without a refinement.
