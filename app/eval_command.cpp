@@ -38,7 +38,9 @@ struct Query {
     glm::dvec3 wi{0.0}, wo{0.0}, xi{0.0};
     double lambda = 0.0;
     int m = kDefaultQuadratureIntervals;
-    XuVariant variant = XuVariant::Seed; // "variant" with method xu
+    // "variant" with method xu (its closed form; default seed) or table (the closed form the table is built
+    // from; default improved, as the renderer's default xu.variant builds it)
+    XuVariant variant = XuVariant::Seed;
     double tolerance = ReferenceSettings{}.rel_tol;
 };
 
@@ -114,8 +116,10 @@ Query parse_query(const json& q, const std::string& where) {
             throw InputError(where + ".m: expected an integer");
         r.m = int(number_in(q, "m", where, 2, kMaxQuadratureIntervals)); // m = 1 has no interior point: always 0
     }
+    if (r.method == Method::Table) r.variant = XuVariant::Improved;
     if (q.contains("variant")) {
-        if (r.method != Method::Xu) throw InputError(where + ".variant: only with \"method\": \"xu\"");
+        if (r.method == Method::Reference)
+            throw InputError(where + ".variant: only with \"method\": \"xu\" or \"table\"");
         if (!q["variant"].is_string() || (q["variant"] != "seed" && q["variant"] != "improved"))
             throw InputError(where + ".variant: expected \"seed\" or \"improved\"");
         r.variant = q["variant"] == "improved" ? XuVariant::Improved : XuVariant::Seed;
@@ -134,15 +138,15 @@ json lobes_json(const Lobes& l) {
 
 const char* method_text(Method m) { return m == Method::Xu ? "xu" : (m == Method::Table ? "table" : "reference"); }
 
-// One query's answer; `converged` is false when the reference ran out of quadrature pieces. `table` is
-// the convolution table of p (method table), built before the queries run.
-Lobes evaluate(const FiberParams& p, const Query& q, const ConvolutionTable* table, bool& converged) {
+// One query's answer; `converged` is false when the reference ran out of quadrature pieces. `tables` are
+// the convolution tables of p (method table) by XuVariant, those the queries use built before they run.
+Lobes evaluate(const FiberParams& p, const Query& q, const ConvolutionTable* tables, bool& converged) {
     converged = true;
     if (q.op == Op::S) return marschner_S(p, q.wi, q.wo);
     if (q.method == Method::Xu && q.variant == XuVariant::Improved)
         return convolve_xu_improved(p, q.wo, q.xi, q.lambda);
     if (q.method == Method::Xu) return convolve_xu(p, q.wo, q.xi, q.lambda, q.m);
-    if (q.method == Method::Table) return table->lookup(q.wo, q.xi, q.lambda);
+    if (q.method == Method::Table) return tables[int(q.variant)].lookup(q.wo, q.xi, q.lambda);
     ReferenceSettings s;
     s.rel_tol = q.tolerance;
     ReferenceResult r = convolve_reference(p, q.wo, q.xi, q.lambda, s);
@@ -198,16 +202,21 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
     for (size_t i = 0; i < request["queries"].size(); ++i)
         queries.push_back(parse_query(request["queries"][i], "queries[" + std::to_string(i) + "]"));
 
-    int slow = 0, tabled = 0;
-    for (const Query& q : queries) slow += is_reference(q), tabled += q.op == Op::Convolve && q.method == Method::Table;
-    // method table: Ren et al. 2010's convolution table of these parameters, as the renderer builds it
-    ConvolutionTable table;
-    if (tabled > 0) {
+    int slow = 0, tabled[2] = {0, 0};
+    for (const Query& q : queries) {
+        slow += is_reference(q);
+        if (q.op == Op::Convolve && q.method == Method::Table) ++tabled[int(q.variant)];
+    }
+    // method table: Ren et al. 2010's convolution table of these parameters, as the renderer builds it from
+    // each variant the queries name
+    ConvolutionTable tables[2];
+    for (XuVariant v : {XuVariant::Seed, XuVariant::Improved}) {
+        if (tabled[int(v)] == 0) continue;
         if (params.eccentricity != 1.0)
             throw InputError("method \"table\" is for circular fibres (eccentricity 1, got " +
                              std::to_string(params.eccentricity) + "): use \"xu\" for eccentric fibres");
-        table = build_convolution_table(params, ConvolutionTableSource::Xu, shader_convolution_table_size(),
-                                        kConvolutionTableIntervals, std::max(1, threads));
+        tables[int(v)] = build_convolution_table(params, table_source_of(v), shader_convolution_table_size(),
+                                                 kConvolutionTableIntervals, std::max(1, threads));
     }
     std::vector<Lobes> results(queries.size());
     std::vector<char> converged(queries.size(), 1);
@@ -219,7 +228,7 @@ void run_eval(std::istream& in, std::ostream& out, std::ostream& err, EvalFormat
         for (size_t i = next++; i < queries.size(); i = next++) {
             try {
                 bool ok = true;
-                results[i] = evaluate(params, queries[i], &table, ok);
+                results[i] = evaluate(params, queries[i], tables, ok);
                 converged[i] = ok;
             } catch (...) { // rethrown on the calling thread after the join
                 std::lock_guard<std::mutex> lock(failure_mutex);

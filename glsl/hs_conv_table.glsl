@@ -18,9 +18,9 @@
 // HS_CT_LAMBDA_MAX down to HS_CT_LAMBDA_MIN, interpolated linearly in 1/lambda (the seed's fourth axis).
 // Sizes chosen by the measured error (tests/bench/conv_table_study.cpp, scripts/reports/convolution_table.md).
 const int HS_CT_H_SIZE = 64;
-const int HS_CT_D_SIZE = 24;
-const int HS_CT_PHI_SIZE = 32;
-const int HS_CT_LAMBDA_NODES = 10;
+const int HS_CT_D_SIZE = 48;
+const int HS_CT_PHI_SIZE = 24;
+const int HS_CT_LAMBDA_NODES = 14;
 const float HS_CT_LAMBDA_MIN = 0.03f;
 const float HS_CT_LAMBDA_MAX = 4.0f;
 
@@ -62,6 +62,15 @@ vec3 hs_ct_node_angles(int i, int j, int k, ivec4 sizes) {
     float d = (float(j) / float(sizes.y - 1) - 0.5f) * HS_PI;
     float dphi = float(k) / float(sizes.z - 1) * HS_PI;
     return vec3(clamp(h + d, -HS_HALF_PI, HS_HALF_PI), clamp(h - d, -HS_HALF_PI, HS_HALF_PI), dphi);
+}
+
+// Whether texel (i, j) of the (theta_h', theta_d') plane is never read: a lookup (|theta_h'| + |theta_d'| <=
+// pi/2) reads texels within one cell of it, so the corners beyond are never read (about 40% of the texels; the
+// builders leave them 0 and skip their cost).
+bool hs_ct_texel_unread(int i, int j, ivec4 sizes) {
+    float cell_h = HS_PI / float(sizes.x - 1), cell_d = HS_PI / float(sizes.y - 1);
+    float h = (float(i) / float(sizes.x - 1) - 0.5f) * HS_PI, d = (float(j) / float(sizes.y - 1) - 0.5f) * HS_PI;
+    return abs(h) + abs(d) > HS_HALF_PI + cell_h + cell_d + 1e-6f;
 }
 
 // The z-block of (node, lobe) in the one 3D texture that holds the table: block = node * 3 + lobe.

@@ -108,7 +108,7 @@ void Editor::plan_stages() {
         return;
     }
     // method table after a parameter edit: xu's first frame while the table is built in parts
-    bool table_build = full.method == ShadingMethod::Table && renderer_.table_stale();
+    bool table_build = full.method == ShadingMethod::Table && renderer_.table_stale(full.xu_variant);
     if (table_build) coarse.method = ShadingMethod::Xu;
     if (pw < w || ph < h || preview_ || table_build) stages_.push_back(stage_of(StageKind::Preview, coarse, true, 1));
     if (!preview_ && table_build) stages_.push_back(stage_of(StageKind::TableBuild, full, false));
@@ -194,7 +194,7 @@ bool Editor::run_table_build_step() {
     auto t0 = std::chrono::steady_clock::now();
     int rows = std::max(1, int(kBandBudgetMs / std::max(table_ms_per_row_, 1e-3)));
     int before = renderer_.table_build_rows_done();
-    bool built = renderer_.build_table_some(rows);
+    bool built = renderer_.build_table_some(stages_.front().settings.xu_variant, rows);
     ++table_parts_;
     double ms = ms_since(t0);
     int drawn = built ? HairRenderer::table_build_rows() - before : renderer_.table_build_rows_done() - before;

@@ -114,12 +114,19 @@ py::dict S(const py::object& wi, const py::object& wo, const py::object& params,
 }
 
 py::dict convolve(const py::object& wo, const py::object& xi, const py::object& lambda, const std::string& method,
-                  const py::object& params, int m, const std::string& variant, double tolerance, int threads) {
+                  const py::object& params, int m, const py::object& variant_arg, double tolerance, int threads) {
     const FiberParams p = params_of(params);
     if (method != "xu" && method != "reference" && method != "table")
         throw InputError("method: unknown method '" + method + "' (expected \"xu\", \"reference\" or \"table\")");
+    // xu: its closed form (default seed); table: the closed form it is built from (default improved, as the
+    // renderer's default xu.variant builds it)
+    if (!variant_arg.is_none() && !py::isinstance<py::str>(variant_arg))
+        throw InputError("variant: expected \"seed\" or \"improved\"");
+    const std::string variant =
+        variant_arg.is_none() ? (method == "table" ? "improved" : "seed") : variant_arg.cast<std::string>();
     if (variant != "seed" && variant != "improved") throw InputError("variant: expected \"seed\" or \"improved\"");
-    if (variant == "improved" && method != "xu") throw InputError("variant: only with method \"xu\"");
+    if (!variant_arg.is_none() && method == "reference")
+        throw InputError("variant: only with method \"xu\" or \"table\"");
     if (m < 2 || m > kMaxQuadratureIntervals)
         throw InputError("m = " + std::to_string(m) + " is outside [2, " + std::to_string(kMaxQuadratureIntervals) +
                          "]");
@@ -140,8 +147,9 @@ py::dict convolve(const py::object& wo, const py::object& xi, const py::object& 
             throw InputError("method \"table\" is for circular fibres (eccentricity 1, got " +
                              std::to_string(p.eccentricity) + "): use \"xu\" for eccentric fibres");
         py::gil_scoped_release nogil;
-        table = build_convolution_table(p, ConvolutionTableSource::Xu, shader_convolution_table_size(),
-                                        kConvolutionTableIntervals, workers);
+        table =
+            build_convolution_table(p, table_source_of(variant == "improved" ? XuVariant::Improved : XuVariant::Seed),
+                                    shader_convolution_table_size(), kConvolutionTableIntervals, workers);
     }
     std::vector<Lobes> lobes(n);
     std::vector<char> converged(n, 1);
@@ -176,11 +184,12 @@ void bind_queries(py::module_& m) {
           "row is repeated): {\"R\", \"TT\", \"TRT\", \"total\"}, each float64 (N, 3). params: {name: value} as a "
           "scene's params. threads 0: every core. The GIL is released while it computes.");
     m.def("convolve", &convolve, py::arg("wo"), py::arg("xi"), py::arg("lam"), py::arg("method") = "xu",
-          py::arg("params") = py::none(), py::arg("m") = kDefaultQuadratureIntervals, py::arg("variant") = "seed",
+          py::arg("params") = py::none(), py::arg("m") = kDefaultQuadratureIntervals, py::arg("variant") = py::none(),
           py::arg("tolerance") = ReferenceSettings{}.rel_tol, py::arg("threads") = 0,
           "The convolution I(wo; xi, lambda) of S with an SRBF light (eval's op \"convolve\") over arrays of wo, xi "
-          "(N, 3) and lam (N,) (one row or a number is repeated): method \"xu\" (m intervals; variant \"seed\" or "
-          "\"improved\"), \"table\" or \"reference\" (tolerance; adds \"converged\", bool (N,)). Returns {\"R\", "
+          "(N, 3) and lam (N,) (one row or a number is repeated): method \"xu\" (m intervals; variant \"seed\", the "
+          "default, or \"improved\"), \"table\" (variant: the closed form it is built from, default \"improved\") or "
+          "\"reference\" (tolerance; adds \"converged\", bool (N,)). Returns {\"R\", "
           "\"TT\", \"TRT\", \"total\"}, float64 (N, 3).");
 }
 

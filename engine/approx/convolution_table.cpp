@@ -82,9 +82,6 @@ ConvolutionTable build_convolution_table(const FiberParams& params, ConvolutionT
     t.texels.assign(size.texels() * 3, 0.0f);
     glm::ivec4 sizes(size.h, size.d, size.phi, size.nodes);
     const int slices = size.phi * size.nodes; // one work item: every (h, d) texel of a (k, node)
-    const double cell_h = kPi / double(size.h - 1), cell_d = kPi / double(size.d - 1);
-    auto h_of = [&](int i) { return (double(i) / double(size.h - 1) - 0.5) * kPi; };
-    auto d_of = [&](int j) { return (double(j) / double(size.d - 1) - 0.5) * kPi; };
     auto work = [&](int first, int step) {
         for (int s = first; s < slices; s += step) {
             int k = s % size.phi, node = s / size.phi;
@@ -92,14 +89,16 @@ ConvolutionTable build_convolution_table(const FiberParams& params, ConvolutionT
             double integral = double(sl::hs_srbf_integral(lambda));
             for (int j = 0; j < size.d; ++j)
                 for (int i = 0; i < size.h; ++i) {
-                    // a lookup (|theta_h'| + |theta_d'| <= pi/2) reads texels within one cell of it: the
-                    // corners beyond are never read and stay 0 (about 40% of the texels, of the build time)
-                    if (std::abs(h_of(i)) + std::abs(d_of(j)) > 0.5 * kPi + cell_h + cell_d + 1e-9) continue;
+                    if (sl::hs_ct_texel_unread(i, j, sizes)) continue; // never looked up: stays 0
                     glm::dvec3 wo, xi;
                     convolution_table_node_directions(glm::dvec3(sl::hs_ct_node_angles(i, j, k, sizes)), wo, xi);
-                    Lobes l = source == ConvolutionTableSource::Xu
-                                  ? sl::lobes_from(sl::hs_xu_convolve(f, glm::vec3(wo), glm::vec3(xi), lambda, m))
-                                  : convolve_reference(p, wo, xi, double(lambda)).lobes;
+                    Lobes l;
+                    if (source == ConvolutionTableSource::XuSeed)
+                        l = sl::lobes_from(sl::hs_xu_convolve(f, glm::vec3(wo), glm::vec3(xi), lambda, m));
+                    else if (source == ConvolutionTableSource::XuImproved)
+                        l = sl::lobes_from(sl::hs_xu_convolve_improved(f, glm::vec3(wo), glm::vec3(xi), lambda));
+                    else
+                        l = convolve_reference(p, wo, xi, double(lambda)).lobes;
                     for (int lobe = 0; lobe < 3; ++lobe) {
                         int block = sl::hs_ct_block(node, lobe);
                         size_t at = ((size_t(block) * size_t(size.phi) + size_t(k)) * size_t(size.d) + size_t(j)) *

@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "approx/xu.h"
 #include "lobes.h"
 #include "scattering/fiber_params.h"
 
@@ -25,9 +26,14 @@ ConvolutionTableSize shader_convolution_table_size(); // HS_CT_H_SIZE, ...
 constexpr int kConvolutionTableIntervals = 4;
 
 enum class ConvolutionTableSource {
-    Xu,        // glsl/hs_xu.glsl's hs_xu_convolve at m intervals (the shader's closed form)
-    Reference, // engine/reference/convolution.h's adaptive quadrature of the exact model (slow)
+    XuSeed,     // glsl/hs_xu.glsl's hs_xu_convolve at m intervals (xu.variant seed's closed form)
+    XuImproved, // glsl/hs_xu_improved.glsl's hs_xu_convolve_improved (xu.variant improved, the default; no m)
+    Reference,  // engine/reference/convolution.h's adaptive quadrature of the exact model (slow)
 };
+// The table the renderer builds for xu.variant v: from that variant's closed form.
+constexpr ConvolutionTableSource table_source_of(XuVariant v) {
+    return v == XuVariant::Improved ? ConvolutionTableSource::XuImproved : ConvolutionTableSource::XuSeed;
+}
 
 struct ConvolutionTable {
     ConvolutionTableSize size;

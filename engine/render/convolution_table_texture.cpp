@@ -46,13 +46,15 @@ struct SavedState {
 
 } // namespace
 
+void ConvolutionTableTexture::restart() const { stale_ = true, rows_done_ = 0, lobes_done_ = 0, parts_ms_ = 0.0; }
+
 void ConvolutionTableTexture::set_params(const FiberParams& p) {
-    if (!same_table_params(p, params_)) stale_ = true, rows_done_ = 0, lobes_done_ = 0, parts_ms_ = 0.0;
+    if (!same_table_params(p, params_)) restart();
     params_ = p;
 }
 
 void ConvolutionTableTexture::set_build(TableBuild b) {
-    if (b != build_) stale_ = true, rows_done_ = 0, lobes_done_ = 0, parts_ms_ = 0.0;
+    if (b != build_) restart();
     build_ = b;
 }
 
@@ -74,10 +76,13 @@ void ConvolutionTableTexture::draw_rows(const ShadingTextures& xu_tables, const 
                                      "convolution table's build target");
     }
     glBindFramebuffer(GL_FRAMEBUFFER, build_fb_.get());
-    if (!program_)
-        program_ = std::make_unique<GlProgram>(
+    const bool improved = variant_ == XuVariant::Improved;
+    std::unique_ptr<GlProgram>& program = program_[improved ? 1 : 0];
+    if (!program)
+        program = std::make_unique<GlProgram>(
             "fullscreen.vert", "conv_table_build.frag",
-            std::vector<std::string>{"HS_XU_M " + std::to_string(kConvolutionTableIntervals)});
+            std::vector<std::string>{improved ? std::string("HS_XU_IMPROVED")
+                                              : "HS_XU_M " + std::to_string(kConvolutionTableIntervals)});
     const struct {
         int unit;
         GLenum target;
@@ -87,19 +92,22 @@ void ConvolutionTableTexture::draw_rows(const ShadingTextures& xu_tables, const 
                  {HS_UNIT_TABLE_K_TRT, GL_TEXTURE_2D, xu_tables.table_K_TRT.get()},
                  {HS_UNIT_TABLE_C4, GL_TEXTURE_2D_ARRAY, xu_tables.table_C4.get()},
                  {HS_UNIT_XU_FIT_TT, GL_TEXTURE_2D, fibre.fit_tt()},
-                 {HS_UNIT_XU_FIT_TRT, GL_TEXTURE_2D_ARRAY, fibre.fit_trt()}};
+                 {HS_UNIT_XU_FIT_TRT, GL_TEXTURE_2D_ARRAY, fibre.fit_trt()},
+                 {HS_UNIT_TABLE_R_FIT, GL_TEXTURE_2D_ARRAY, xu_tables.table_R_fit.get()},
+                 {HS_UNIT_XU_FIT_TT_IMPROVED, GL_TEXTURE_2D, fibre.fit_tt_improved()},
+                 {HS_UNIT_XU_FIT_TRT_IMPROVED, GL_TEXTURE_2D_ARRAY, fibre.fit_trt_improved()}};
     for (const auto& u : units) {
         glActiveTexture(GLenum(GL_TEXTURE0 + u.unit));
         glBindTexture(u.target, u.texture);
     }
     glBindBufferBase(GL_UNIFORM_BUFFER, HS_BINDING_FIBER, fibre.buffer());
-    program_->use();
-    program_->set("u_quadrature_intervals", kConvolutionTableIntervals);
+    program->use();
+    program->set("u_quadrature_intervals", kConvolutionTableIntervals);
     // xu's light-independent fits (glsl/hs_xu_fits.glsl), as the shading pass sets them
-    program_->set("u_xu_fit_axes", fibre.fit_axes());
+    program->set("u_xu_fit_axes", fibre.fit_axes());
     const std::vector<glm::vec2>& split = fibre.fit_split();
     for (size_t l = 0; l < split.size(); ++l)
-        program_->set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
+        program->set(("u_xu_fit_split[" + std::to_string(l) + "]").c_str(), split[l]);
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
@@ -152,11 +160,13 @@ void ConvolutionTableTexture::built(GlTexture table) const {
     ++builds_;
 }
 
-bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, int rows) const {
-    if (!stale()) return true;
+bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, XuVariant variant,
+                                         int rows) const {
+    if (variant != variant_) variant_ = variant, restart();
+    if (!stale(variant)) return true;
     auto t0 = std::chrono::steady_clock::now();
     if (build_ == TableBuild::Cpu) {
-        upload(build_convolution_table(params_, ConvolutionTableSource::Xu, shader_convolution_table_size(),
+        upload(build_convolution_table(params_, table_source_of(variant_), shader_convolution_table_size(),
                                        kConvolutionTableIntervals)
                    .texels);
     } else {
@@ -177,8 +187,9 @@ bool ConvolutionTableTexture::build_some(const ShadingTextures& xu_tables, const
     return !stale_;
 }
 
-void ConvolutionTableTexture::ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const {
-    while (!build_some(xu_tables, fibre, build_rows_total())) {}
+void ConvolutionTableTexture::ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre,
+                                           XuVariant variant) const {
+    while (!build_some(xu_tables, fibre, variant, build_rows_total())) {}
 }
 
 } // namespace hairshade

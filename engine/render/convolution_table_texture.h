@@ -1,5 +1,6 @@
 // The convolution table of the current fibre parameters as the 3D texture glsl/hs_conv_table_gl.glsl
-// samples (method table); rebuilt, on the first table frame after a parameter edit, on the GPU.
+// samples (method table), from the closed form of the frame's xu variant; rebuilt, on the first table frame
+// after a parameter or variant edit, on the GPU.
 #pragma once
 #include <memory>
 
@@ -23,15 +24,15 @@ public:
     // the table is for circular fibres; the shader shades eccentric fibres by xu).
     void set_params(const FiberParams& p);
     void set_build(TableBuild b);
-    // Builds (from xu's closed form) and uploads when stale. The GPU build samples Xu's tables and the
-    // fibre block (uploaded with the same parameters) and leaves the GL state as it found it.
-    void ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre) const;
+    // Builds (from xu's closed form, `variant`'s) and uploads when stale for `variant`. The GPU build samples
+    // Xu's tables and the fibre block (uploaded with the same parameters) and leaves the GL state as it found it.
+    void ensure_built(const ShadingTextures& xu_tables, const FibreBlock& fibre, XuVariant variant) const;
     // The GPU build in parts, so that an edit does not stall the editor: the next `rows` of the build
     // target's rows (build_rows_total() in all) drawn; then three parts (whatever `rows`) each read back one
     // lobe's target and upload it into the table's layout. True when the table is built (at once when it is
-    // not stale). A parameter edit meanwhile starts the build again.
-    bool build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, int rows) const;
-    bool stale() const { return stale_ || texture_.get() == 0; }
+    // not stale). A parameter or variant edit meanwhile starts the build again.
+    bool build_some(const ShadingTextures& xu_tables, const FibreBlock& fibre, XuVariant variant, int rows) const;
+    bool stale(XuVariant variant) const { return stale_ || texture_.get() == 0 || variant != variant_; }
     static int build_rows_total(); // the GPU build target's height
     int build_rows_done() const { return rows_done_; }
     GLuint get() const { return texture_.get(); }
@@ -40,6 +41,7 @@ public:
     int builds() const { return builds_; }
 
 private:
+    void restart() const; // the build starts again (parameters or variant changed)
     void draw_rows(const ShadingTextures& xu_tables, const FibreBlock& fibre, int row_begin, int row_end) const;
     // One lobe's target read back and uploaded, in the table's layout, into pending_ (allocated at lobe 0).
     void upload_lobe(int lobe) const;
@@ -50,8 +52,9 @@ private:
     TableBuild build_ = TableBuild::Gpu;
     mutable bool stale_ = true;
     mutable GlTexture texture_;
-    mutable std::unique_ptr<GlProgram> program_;
-    mutable GlTexture lobes_[3]; // the GPU build's targets, while a build is in parts
+    mutable XuVariant variant_ = XuVariant::Improved; // the variant the table is built (or being built) from
+    mutable std::unique_ptr<GlProgram> program_[2];   // by XuVariant
+    mutable GlTexture lobes_[3];                      // the GPU build's targets, while a build is in parts
     mutable GlFramebuffer build_fb_;
     mutable GlVertexArray empty_vao_; // the build's fullscreen triangle reads no attributes
     mutable int rows_done_ = 0;

@@ -17,8 +17,8 @@ glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std:
 }
 
 glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, const SampleGeometry& g,
-                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m) {
-    if (p.eccentricity != 1.0 || g.modifiers != glm::vec4(1.0f)) return shade_xu_cpu(p, g, lights, gains, m);
+                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m, XuVariant variant) {
+    if (p.eccentricity != 1.0 || g.modifiers != glm::vec4(1.0f)) return shade_xu_cpu(p, g, lights, gains, m, variant);
     BoundConvolutionTable bound(table);
     sl::HsFrame fr = sl::hs_fiber_frame(g.tangent, g.major_axis);
     glm::vec3 wo = sl::hs_to_fiber(fr, g.wo), sum(0.0f);

@@ -28,9 +28,10 @@ glm::vec3 shade_xu_cpu(const FiberParams& p, const SampleGeometry& g, const std:
                        const glm::vec3& gains, int m, XuVariant variant = XuVariant::Seed);
 
 // Method table: the convolution table of p for a strand it holds (modifiers 1, circular fibres), else xu
-// at m intervals, as glsl/hair_radiance.glsl's HS_TABLE branch.
+// (variant's; at m intervals for the seed's), as glsl/hair_radiance.glsl's HS_TABLE branch.
 glm::vec3 shade_table_cpu(const ConvolutionTable& table, const FiberParams& p, const SampleGeometry& g,
-                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m);
+                          const std::vector<SrbfLight>& lights, const glm::vec3& gains, int m,
+                          XuVariant variant = XuVariant::Seed);
 
 // Dual scattering (glsl/hs_dual_scattering.glsl) of methods xu and table: sum over the lights of
 // hs_shade_srbf_dual, light j with direct fraction (effective transmittance) direct[j] and n[j] fibres

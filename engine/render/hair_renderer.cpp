@@ -629,9 +629,9 @@ int HairRenderer::row_work_rows_counted() const {
     return impl_->current->row_work.rows_counted;
 }
 
-bool HairRenderer::table_stale() const { return impl_->scene.conv_table.stale(); }
-bool HairRenderer::build_table_some(int rows) {
-    return impl_->scene.conv_table.build_some(impl_->scene.textures, impl_->scene.fibre, rows);
+bool HairRenderer::table_stale(XuVariant variant) const { return impl_->scene.conv_table.stale(variant); }
+bool HairRenderer::build_table_some(XuVariant variant, int rows) {
+    return impl_->scene.conv_table.build_some(impl_->scene.textures, impl_->scene.fibre, variant, rows);
 }
 int HairRenderer::table_build_rows() { return ConvolutionTableTexture::build_rows_total(); }
 int HairRenderer::table_build_rows_done() const { return impl_->scene.conv_table.build_rows_done(); }

@@ -139,17 +139,18 @@ public:
     // settings then finds it kept; another frame into the same targets meanwhile starts it again.
     bool draw_visibility_some(const Camera& camera, const RenderSettings& settings, size_t segments);
     size_t visibility_segments_done() const; // of the pass in parts in flight (0: none)
-    // Method table: whether the convolution table must be built for the parameters uploaded (the next
-    // table frame builds it, about 0.4 s on llvmpipe), and its build in parts for the editor, between UI
-    // frames: the next `rows` of table_build_rows() drawn, the last part read back and uploaded; true when
-    // built. A progressive frame in flight goes on.
     // The progressive frame's work per row (refinement_row_shades) counted ahead, in parts, for the editor:
     // the next `rows` rows of the visibility that draw_visibility_some completed for `settings`; true when all
     // are counted (at once when nothing is drawn or it was counted before). begin_refinement counts the rest.
     bool count_row_work_some(const RenderSettings& settings, int rows);
     int row_work_rows_counted() const; // of the current targets (0 before any)
-    bool table_stale() const;
-    bool build_table_some(int rows);
+    // Method table: whether the convolution table must be built for the parameters uploaded and xu variant
+    // `variant` (RenderSettings::xu_variant: the closed form it is built from; the next table frame builds
+    // it, about 0.4 s on llvmpipe), and its build in parts for the editor, between UI frames: the next `rows`
+    // of table_build_rows() drawn, the last part read back and uploaded; true when built. A progressive frame
+    // in flight goes on.
+    bool table_stale(XuVariant variant) const;
+    bool build_table_some(XuVariant variant, int rows);
     static int table_build_rows();
     int table_build_rows_done() const;
     // Another number of bands from the next slice on (the steps' cost as measured); the steps done and

@@ -1,12 +1,14 @@
 // Measures Ren et al. 2010's convolution table (engine/approx/convolution_table.h) against its source and
 // the reference at random points, by resolution: error, memory and build time (to choose the shader's
 // HS_CT_* sizes; scripts/reports/convolution_table.md). Also checks the seed's unsigned cos theta axes.
+// Usage: hairshade_conv_table_study [points [threads [improved|seed]]] (the tables' source xu variant).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "approx/convolution_table.h"
@@ -44,6 +46,10 @@ double relative_l1(const std::vector<Point>& pts, F value, bool against_xu) {
 int main(int argc, char** argv) {
     int points = argc > 1 ? std::atoi(argv[1]) : 300;
     int threads = argc > 2 ? std::atoi(argv[2]) : 2;
+    // the xu variant the tables are built from (the renderer builds them from xu.variant's; default improved)
+    const bool improved = argc > 3 ? std::string(argv[3]) != "seed" : true;
+    const ConvolutionTableSource source =
+        improved ? ConvolutionTableSource::XuImproved : ConvolutionTableSource::XuSeed;
     FiberParams params;
     std::mt19937 rng(12);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -82,10 +88,12 @@ int main(int argc, char** argv) {
     }
     double ref_s = seconds_since(t0) / double(pts.size());
     t0 = std::chrono::steady_clock::now();
-    for (Point& p : pts) p.xu = convolve_xu(params, p.wo, p.xi, p.lambda);
+    for (Point& p : pts)
+        p.xu =
+            improved ? convolve_xu_improved(params, p.wo, p.xi, p.lambda) : convolve_xu(params, p.wo, p.xi, p.lambda);
     double xu_s = seconds_since(t0) / double(pts.size());
-    std::printf("%zu points: reference %.2f ms a point, xu (m = 4) %.1f us a point (one thread)\n", pts.size(),
-                1e3 * ref_s, 1e6 * xu_s);
+    std::printf("%zu points: reference %.2f ms a point, xu (%s) %.1f us a point (one thread)\n", pts.size(),
+                1e3 * ref_s, improved ? "improved" : "seed, m = 4", 1e6 * xu_s);
     std::printf("xu against the reference: relative L1 %.4f\n", relative_l1(
                                                                     pts, [](const Point& p) { return p.xu; }, false));
 
@@ -101,7 +109,7 @@ int main(int argc, char** argv) {
                 "vs reference", "vs ref (ref src est.)");
     for (const ConvolutionTableSize& s : sizes) {
         t0 = std::chrono::steady_clock::now();
-        ConvolutionTable t = build_convolution_table(params, ConvolutionTableSource::Xu, s, 4, threads);
+        ConvolutionTable t = build_convolution_table(params, source, s, 4, threads);
         double build = seconds_since(t0);
         auto look = [&](const Point& p) { return t.lookup(p.wo, p.xi, p.lambda); };
         double vs_src = relative_l1(pts, look, true), vs_ref = relative_l1(pts, look, false);

@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
         std::mt19937 table_rng(1807);
         for (int k = 0; k < kTables; ++k) {
             table_params.push_back(test::random_extreme_params(table_rng, true));
-            tables.push_back(
-                build_convolution_table(table_params.back(), ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, threads));
+            tables.push_back(build_convolution_table(table_params.back(), ConvolutionTableSource::XuSeed, {16, 8, 8, 4},
+                                                     4, threads));
         }
         add(sweep("table", n, threads, [&](long i, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
             const int k = int(i % kTables);

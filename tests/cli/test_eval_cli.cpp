@@ -49,17 +49,29 @@ TEST(EvalCli, AnswersSAndConvolveQueries) {
     EXPECT_NEAR(double(j["results"][0]["total"][0]), sum, 1e-6 * sum);
 }
 
-// Method table: the convolution table's lookup, near xu's answer (the table is built from it).
+// Method table: the convolution table's lookup, near the answer of the xu variant it is built from (by
+// default the improved one, as the renderer's default builds it; "variant": "seed" the seed's).
 TEST(EvalCli, ConvolveByTheTable) {
     EvalRun j = run_eval(R"({"queries": [
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "xu",
+         "variant": "improved"},
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "table"},
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "table",
+         "variant": "improved"},
         {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "xu"},
-        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "table"}]})");
+        {"op": "convolve", "wo": [0.1, 0.9, 0.3], "xi": [0.2, -0.5, 0.8], "lambda": 0.5, "method": "table",
+         "variant": "seed"}]})");
     ASSERT_EQ(j.code, 0) << j.err;
     nlohmann::json a = nlohmann::json::parse(j.out);
-    double xu = a["results"][0]["total"][1], table = a["results"][1]["total"][1];
+    auto green = [&](int i) { return double(a["results"][size_t(i)]["total"][1]); };
+    double xu = green(0), table = green(1), xu_seed = green(3), table_seed = green(4);
+    EXPECT_EQ(green(2), table) << "the default table is the improved variant's";
     EXPECT_GT(table, 0.0);
     EXPECT_NE(table, xu);
     EXPECT_NEAR(table / xu, 1.0, 0.1);
+    EXPECT_NE(table_seed, xu_seed);
+    EXPECT_NEAR(table_seed / xu_seed, 1.0, 0.1);
+    EXPECT_NE(table_seed, table) << "two closed forms, two tables";
 }
 
 // Directions of any length are normalised without over- or underflow.
@@ -111,6 +123,12 @@ TEST(EvalCli, BadInputNamesTheProblemAndExitsTwo) {
             "lambda": 0.5, "method": "table"}]})",
          "method \"table\" is for circular fibres"},
         {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5, "m": 40}]})", "m = 40"},
+        {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5, "method": "reference",
+            "variant": "seed"}]})",
+         "variant: only with \"method\": \"xu\" or \"table\""},
+        {R"({"queries": [{"op": "convolve", "wo": [0, 1, 0], "xi": [0, 1, 0], "lambda": 0.5, "method": "table",
+            "variant": "best"}]})",
+         "expected \"seed\" or \"improved\""},
     };
     for (const BadCase& c : cases) {
         EvalRun r = run_eval(c.request);

@@ -342,30 +342,39 @@ TEST_F(FrameReuse, AProgressiveFrameEqualsTheOneShotFrame) {
 TEST_F(FrameReuse, TheTableBuiltInPartsEqualsTheTableBuiltAtOnce) {
     State table = state_;
     table.settings.method = ShadingMethod::Table;
+    const XuVariant v = table.settings.xu_variant;
+    const XuVariant other_variant = v == XuVariant::Improved ? XuVariant::Seed : XuVariant::Improved;
     Image at_once = fresh_frame(table).first;
 
     HairRenderer r;
     r.set_hair(hair_);
     upload(r, table);
-    EXPECT_TRUE(r.table_stale());
+    EXPECT_TRUE(r.table_stale(v));
     int total = HairRenderer::table_build_rows(), parts = 0;
     ASSERT_GT(total, 8);
     // a parameter edit in the middle starts the build again, for the new values
-    EXPECT_FALSE(r.build_table_some(5));
+    EXPECT_FALSE(r.build_table_some(v, 5));
     EXPECT_EQ(r.table_build_rows_done(), 5);
     FiberParams other = table.params;
     other.eta = 1.7f;
     r.set_params(other);
     EXPECT_EQ(r.table_build_rows_done(), 0);
-    EXPECT_TRUE(r.table_stale());
+    EXPECT_TRUE(r.table_stale(v));
     r.set_params(table.params);
-    while (!r.build_table_some(7)) {
+    // and so does a variant edit (the table is built from the other closed form)
+    EXPECT_FALSE(r.build_table_some(other_variant, 3));
+    EXPECT_EQ(r.table_build_rows_done(), 3);
+    EXPECT_FALSE(r.build_table_some(v, 7));
+    EXPECT_EQ(r.table_build_rows_done(), 7) << "the other variant's 3 rows are not kept";
+    parts = 1;
+    while (!r.build_table_some(v, 7)) {
         ++parts;
         ASSERT_LT(parts, total) << "the build ends";
     }
     EXPECT_EQ(parts, (total + 6) / 7 + 2) << "parts of 7 rows, then three lobes read back, the last returning true";
-    EXPECT_FALSE(r.table_stale());
-    EXPECT_TRUE(r.build_table_some(1)) << "built: nothing to do";
+    EXPECT_FALSE(r.table_stale(v));
+    EXPECT_TRUE(r.table_stale(other_variant)) << "built for one variant, stale for the other";
+    EXPECT_TRUE(r.build_table_some(v, 1)) << "built: nothing to do";
     r.render(table.camera, table.settings);
     expect_same_pixels(r.read_linear(), at_once, "the table built in parts of 7 rows");
 }

@@ -255,7 +255,8 @@ TEST_F(GpuMirror, FitTablesFollowParameterAndPaintEdits) {
 }
 
 // Method table: the table's strands by the convolution table, painted strands (2 and 5 here) by xu in
-// the same pass, against the CPU mirror of both (shade_table_cpu).
+// the same pass, against the CPU mirror of both (shade_table_cpu); for each xu variant, which the table is
+// built from (the GPU build, glsl/conv_table_build.frag, against the CPU builder).
 TEST_F(GpuMirror, TableMatchesCpuPerPixelWithPaintedStrandsByXu) {
     FiberParams p;
     std::vector<SrbfLight> lights = studio_lights(8);
@@ -265,26 +266,33 @@ TEST_F(GpuMirror, TableMatchesCpuPerPixelWithPaintedStrandsByXu) {
     renderer_->set_params(p);
     renderer_->set_lights(lights);
     settings_.method = ShadingMethod::Table;
-    renderer_->render(front_orthographic(), settings_);
-    Image gpu = renderer_->read_linear();
-    ConvolutionTable table = build_convolution_table(p, ConvolutionTableSource::Xu);
-    float peak = 0.0f;
-    std::vector<glm::vec3> want;
-    for (int k = 0; k < kStrands; ++k) {
-        want.push_back(
-            shade_table_cpu(table, p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals));
-        peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+    std::vector<glm::vec3> by_variant[2];
+    for (XuVariant v : {XuVariant::Seed, XuVariant::Improved}) {
+        SCOPED_TRACE(xu_variant_name(v));
+        settings_.xu_variant = v;
+        const int m = v == XuVariant::Seed ? settings_.quadrature_intervals : 0;
+        renderer_->render(front_orthographic(), settings_);
+        Image gpu = renderer_->read_linear();
+        ConvolutionTable table = build_convolution_table(p, table_source_of(v));
+        float peak = 0.0f;
+        std::vector<glm::vec3>& want = by_variant[v == XuVariant::Improved ? 1 : 0];
+        for (int k = 0; k < kStrands; ++k) {
+            want.push_back(shade_table_cpu(table, p, geometry(k), lights, settings_.lobe_gains, m, v));
+            peak = std::max({peak, want.back().x, want.back().y, want.back().z});
+        }
+        ASSERT_GT(peak, 0.01f);
+        // the painted strands really are xu's, the others differ from xu (by the table's interpolation)
+        for (int k : {2, 5}) {
+            EXPECT_EQ(want[size_t(k)], shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, m, v));
+        }
+        EXPECT_NE(want[0], shade_xu_cpu(p, geometry(0), lights, settings_.lobe_gains, m, v));
+        Comparison c = compare_rows(
+            gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
+        EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
+        EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
     }
-    ASSERT_GT(peak, 0.01f);
-    // the painted strands really are xu's, the others differ from xu (by the table's interpolation)
-    for (int k : {2, 5})
-        EXPECT_EQ(want[size_t(k)],
-                  shade_xu_cpu(p, geometry(k), lights, settings_.lobe_gains, settings_.quadrature_intervals));
-    EXPECT_NE(want[0], shade_xu_cpu(p, geometry(0), lights, settings_.lobe_gains, settings_.quadrature_intervals));
-    Comparison c = compare_rows(
-        gpu, [&](int k) { return want[size_t(k)]; }, 1e-3f * peak);
-    EXPECT_GT(c.compared, kStrands * 3 * 48 * 2);
-    EXPECT_LT(c.worst, 1e-3) << "worst relative difference over " << c.compared << " channel values";
+    // the two tables are two closed forms' (strand 0 is the table's)
+    EXPECT_GT(glm::length(by_variant[1][0] - by_variant[0][0]), 1e-3f * glm::length(by_variant[0][0]));
 }
 
 // Eccentric fibres are not the table's: method table shades them all by xu (the same image as xu's).

@@ -36,7 +36,8 @@ def test_S_equals_eval():
 
 
 @pytest.mark.parametrize("method,extra", [("xu", {}), ("xu", {"m": 6}), ("xu", {"variant": "improved"}),
-                                          ("table", {}), ("reference", {"tolerance": 1e-4})])
+                                          ("table", {}), ("table", {"variant": "seed"}),
+                                          ("reference", {"tolerance": 1e-4})])
 def test_convolve_equals_eval(method, extra):
     queries = [dict({"op": "convolve", "wo": a.tolist(), "xi": b.tolist(), "lambda": float(l), "method": method},
                     **extra) for a, b, l in zip(WO, WI, LAM)]

@@ -79,7 +79,7 @@ TEST(ExtremesSweep, TableFiniteAndNonNegativeOverEveryParameterAndTheFibreAxis) 
     Tally t;
     for (int k = 0; k < kSets; ++k) {
         FiberParams p = test::random_extreme_params(rng, true);
-        ConvolutionTable table = build_convolution_table(p, ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, 2);
+        ConvolutionTable table = build_convolution_table(p, ConvolutionTableSource::XuSeed, {16, 8, 8, 4}, 4, 2);
         for (const Geometry& g : geometries_with_axis(kSamples / kSets, 1806 + unsigned(k)))
             t.add(table.lookup(g.wo, g.xi, g.lambda), p, g, "table");
     }

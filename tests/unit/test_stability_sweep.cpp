@@ -88,9 +88,9 @@ TEST(StabilitySweep, TableFiniteAndNonNegativeOverTenThousandSamplesWithEveryExt
     std::vector<SweepParams> params = extreme_params(true); // 12 sets
     std::vector<ConvolutionTable> tables;
     for (const SweepParams& s : params)
-        tables.push_back(build_convolution_table(s.p, ConvolutionTableSource::Xu, {16, 8, 8, 4}, 4, 2));
+        tables.push_back(build_convolution_table(s.p, ConvolutionTableSource::XuSeed, {16, 8, 8, 4}, 4, 2));
     params.push_back({FiberParams{}, "defaults, shader-size table"});
-    tables.push_back(build_convolution_table(FiberParams{}, ConvolutionTableSource::Xu));
+    tables.push_back(build_convolution_table(FiberParams{}, ConvolutionTableSource::XuSeed));
     const int per_set = 10000 / int(params.size()) + 1;
     int count = 0, bad = 0, negative = 0;
     for (size_t k = 0; k < params.size(); ++k)
