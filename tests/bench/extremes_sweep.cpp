@@ -3,15 +3,18 @@
 // of 2 x 10^6 evaluations, ~3 s, near the fibre axis), every parameter over its valid
 // range and edges and directions along the fibre axis (tests/unit/extremes_sampler.h, as the 10^4 suite
 // test). Prints, per method, the samples, NaN/Inf and negative counts and the time; exits 1 on any bad value.
-// Usage: hairshade_extremes_sweep [N [M [threads [first]]]]: `first` (a multiple of 1000) starts the reference at
-// that sample, so that the 10^4 reference samples can be run in parts (each chunk of 1000 has its own seed:
-// parts [0, 3000) and [3000, 10000) are the samples of one run over [0, 10000)). N = 0 skips S, xu and table.
+// Usage: hairshade_extremes_sweep [N [M [threads [first [methods]]]]]: `first` (a multiple of 1000) starts the
+// reference at that sample, so that the 10^4 reference samples can be run in parts (each chunk of 1000 has its own
+// seed: parts [0, 3000) and [3000, 10000) are the samples of one run over [0, 10000)). N = 0 skips S, xu and
+// table. `methods`: a comma list of the N-sample sweeps to run, of S, xu, table (built from the seed variant) and
+// table-improved (from the improved one, the renderer's default); all four by default.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -65,7 +68,7 @@ Result sweep(const char* name, long n, int threads,
     worker();
     for (auto& t : pool) t.join();
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-10s %10ld %11ld %9ld %10.1f\n", name, r.count, r.non_finite, r.negative, r.seconds);
+    std::printf("%-14s %10ld %11ld %9ld %10.1f\n", name, r.count, r.non_finite, r.negative, r.seconds);
     std::fflush(stdout);
     return r;
 }
@@ -95,42 +98,50 @@ int main(int argc, char** argv) {
     const long m = argc > 2 ? std::atol(argv[2]) : 10000;
     const int threads = argc > 3 ? std::atoi(argv[3]) : int(std::max(1u, std::thread::hardware_concurrency()));
     const long first = argc > 4 ? std::atol(argv[4]) : 0;
+    const std::string methods = "," + std::string(argc > 5 ? argv[5] : "S,xu,table,table-improved") + ",";
+    auto runs = [&](const char* method) { return methods.find("," + std::string(method) + ",") != std::string::npos; };
     if (first < 0 || first % 1000 != 0 || (m > 0 && first >= m)) {
         std::fprintf(stderr, "hairshade_extremes_sweep: first must be a multiple of 1000 below M\n");
         return 2;
     }
     std::printf("# extremes sweep: %ld samples of S, xu and table, the reference's samples [%ld, %ld), %d threads\n", n,
                 first, m, threads);
-    std::printf("%-10s %10s %11s %9s %10s\n", "method", "samples", "NaN or Inf", "negative", "seconds");
+    std::printf("%-14s %10s %11s %9s %10s\n", "method", "samples", "NaN or Inf", "negative", "seconds");
     long bad = 0;
     auto add = [&](const Result& r) { bad += r.non_finite + r.negative; };
     if (n > 0) {
-        add(sweep("S", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-            p = test::random_extreme_params(rng);
-            g = geometry(rng);
-            return marschner_S(p, g.xi, g.wo);
-        }));
-        add(sweep("xu", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-            p = test::random_extreme_params(rng);
-            g = geometry(rng);
-            return convolve_xu(p, g.wo, g.xi, g.lambda);
-        }));
-        // 40 random circular sets as small tables (the shader's lookup code and xu source), n / 40 lookups each
-        constexpr int kTables = 40;
-        std::vector<ConvolutionTable> tables;
-        std::vector<FiberParams> table_params;
-        std::mt19937 table_rng(1807);
-        for (int k = 0; k < kTables; ++k) {
-            table_params.push_back(test::random_extreme_params(table_rng, true));
-            tables.push_back(build_convolution_table(table_params.back(), ConvolutionTableSource::XuSeed, {16, 8, 8, 4},
-                                                     4, threads));
+        if (runs("S"))
+            add(sweep("S", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+                p = test::random_extreme_params(rng);
+                g = geometry(rng);
+                return marschner_S(p, g.xi, g.wo);
+            }));
+        if (runs("xu"))
+            add(sweep("xu", n, threads, [](long, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+                p = test::random_extreme_params(rng);
+                g = geometry(rng);
+                return convolve_xu(p, g.wo, g.xi, g.lambda);
+            }));
+        // 40 random circular sets as small tables (the shader's lookup code, each xu variant as the source), n / 40
+        // lookups each
+        for (ConvolutionTableSource source : {ConvolutionTableSource::XuSeed, ConvolutionTableSource::XuImproved}) {
+            const char* name = source == ConvolutionTableSource::XuSeed ? "table" : "table-improved";
+            if (!runs(name)) continue;
+            constexpr int kTables = 40;
+            std::vector<ConvolutionTable> tables;
+            std::vector<FiberParams> table_params;
+            std::mt19937 table_rng(1807);
+            for (int k = 0; k < kTables; ++k) {
+                table_params.push_back(test::random_extreme_params(table_rng, true));
+                tables.push_back(build_convolution_table(table_params.back(), source, {16, 8, 8, 4}, 4, threads));
+            }
+            add(sweep(name, n, threads, [&](long i, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
+                const int k = int(i % kTables);
+                p = table_params[size_t(k)];
+                g = geometry(rng);
+                return tables[size_t(k)].lookup(g.wo, g.xi, g.lambda);
+            }));
         }
-        add(sweep("table", n, threads, [&](long i, std::mt19937& rng, FiberParams& p, test::Geometry& g) {
-            const int k = int(i % kTables);
-            p = table_params[size_t(k)];
-            g = geometry(rng);
-            return tables[size_t(k)].lookup(g.wo, g.xi, g.lambda);
-        }));
     }
     if (m > 0) {
         // the quadrature stops unconverged at its budget of evaluations (ReferenceSettings): counted, not a failure

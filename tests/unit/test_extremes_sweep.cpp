@@ -71,17 +71,20 @@ TEST(ExtremesSweep, XuFiniteAndNonNegativeOverEveryParameterAndTheFibreAxis) {
     EXPECT_EQ(t.negative, 0);
 }
 
-// Eight random circular parameter sets, each a small table (the shader's lookup code and xu source, as in
-// test_stability_sweep.cpp) looked up at 1250 geometries.
+// Eight random circular parameter sets, each two small tables (the shader's lookup code; built from each xu
+// variant, as the renderer builds it for xu.variant, as in test_stability_sweep.cpp) looked up at 1250
+// geometries.
 TEST(ExtremesSweep, TableFiniteAndNonNegativeOverEveryParameterAndTheFibreAxis) {
     std::mt19937 rng(1805);
     constexpr int kSets = 8;
     Tally t;
     for (int k = 0; k < kSets; ++k) {
         FiberParams p = test::random_extreme_params(rng, true);
-        ConvolutionTable table = build_convolution_table(p, ConvolutionTableSource::XuSeed, {16, 8, 8, 4}, 4, 2);
-        for (const Geometry& g : geometries_with_axis(kSamples / kSets, 1806 + unsigned(k)))
-            t.add(table.lookup(g.wo, g.xi, g.lambda), p, g, "table");
+        for (ConvolutionTableSource source : {ConvolutionTableSource::XuSeed, ConvolutionTableSource::XuImproved}) {
+            ConvolutionTable table = build_convolution_table(p, source, {16, 8, 8, 4}, 4, 2);
+            for (const Geometry& g : geometries_with_axis(kSamples / kSets, 1806 + unsigned(k)))
+                t.add(table.lookup(g.wo, g.xi, g.lambda), p, g, "table");
+        }
     }
     EXPECT_GE(t.count, kSamples);
     EXPECT_EQ(t.non_finite, 0);

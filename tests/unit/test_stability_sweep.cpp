@@ -81,16 +81,19 @@ TEST(StabilitySweep, XuImprovedFiniteAndNonNegativeOverTenThousandSamplesWithEve
     EXPECT_EQ(negative, 0);
 }
 
-// The table at the shader's size for the default parameters, and small tables (same lookup code, same
-// xu source) for the 12 circular extreme parameter sets, which the shader-size build (seconds each)
-// would make too slow for the suite.
+// The table at the shader's size for the default parameters (built from the default, improved, variant), and
+// small tables (same lookup code, each xu variant as the source) for the 12 circular extreme parameter sets,
+// which the shader-size build (seconds each) would make too slow for the suite.
 TEST(StabilitySweep, TableFiniteAndNonNegativeOverTenThousandSamplesWithEveryExtreme) {
-    std::vector<SweepParams> params = extreme_params(true); // 12 sets
+    std::vector<SweepParams> sets = extreme_params(true), params; // 12 sets
     std::vector<ConvolutionTable> tables;
-    for (const SweepParams& s : params)
-        tables.push_back(build_convolution_table(s.p, ConvolutionTableSource::XuSeed, {16, 8, 8, 4}, 4, 2));
+    for (const SweepParams& s : sets)
+        for (ConvolutionTableSource source : {ConvolutionTableSource::XuSeed, ConvolutionTableSource::XuImproved}) {
+            params.push_back(s);
+            tables.push_back(build_convolution_table(s.p, source, {16, 8, 8, 4}, 4, 2));
+        }
     params.push_back({FiberParams{}, "defaults, shader-size table"});
-    tables.push_back(build_convolution_table(FiberParams{}, ConvolutionTableSource::XuSeed));
+    tables.push_back(build_convolution_table(FiberParams{}, ConvolutionTableSource::XuImproved));
     const int per_set = 10000 / int(params.size()) + 1;
     int count = 0, bad = 0, negative = 0;
     for (size_t k = 0; k < params.size(); ++k)
