@@ -12,14 +12,15 @@
 // cos theta_o, cos(phi_xi - phi_o), 1/lambda); cos theta loses the sign of theta, on which M_p(theta_h)
 // depends through alpha_p (docs/seed.md), so the table is over the signed angles, rotated to
 //   x: theta_h' = (theta_xi + theta_o) / 2 in [-pi/2, pi/2] (the fast axis: M_p is narrow in it),
-//   y: theta_d' = (theta_xi - theta_o) / 2 in [-pi/2, pi/2] (slow: Fresnel and absorption),
+//   y: theta_d' = (theta_xi - theta_o) / 2 in [-pi/2, pi/2] (Fresnel, absorption, the TT and TRT fits),
 //   z: |phi_xi - phi_o| in [0, pi] (N_p is even in phi for circular fibres),
 // each node at a texel centre; and over HS_CT_LAMBDA_NODES bandwidths spaced geometrically from
 // HS_CT_LAMBDA_MAX down to HS_CT_LAMBDA_MIN, interpolated linearly in 1/lambda (the seed's fourth axis).
-// Sizes chosen by the measured error (tests/bench/conv_table_study.cpp, scripts/reports/convolution_table.md).
-const int HS_CT_H_SIZE = 64;
+// Sizes chosen by the measured error of the table built from the improved variant (tests/bench/conv_table_study.cpp
+// at random points, confirmed on the benchmark image: scripts/reports/convolution_table.md).
+const int HS_CT_H_SIZE = 80;
 const int HS_CT_D_SIZE = 48;
-const int HS_CT_PHI_SIZE = 24;
+const int HS_CT_PHI_SIZE = 20;
 const int HS_CT_LAMBDA_NODES = 14;
 const float HS_CT_LAMBDA_MIN = 0.03f;
 const float HS_CT_LAMBDA_MAX = 4.0f;

@@ -79,8 +79,8 @@ TEST(ConvolutionTable, ReproducesItsSourceAtTheNodes) {
 
 // Between the nodes (random directions and bandwidths) the table stays within the bound that
 // tests/bench/conv_table_study.cpp measured for the shader's sizes (scripts/reports/convolution_table.md):
-// 0.0124 from the improved variant over its 3,000 points; over these 400, 0.0092 from the improved variant
-// and 0.0100 from the seed's (0.034 at the sizes before, 64 x 24 x 32 x 10, whose bound was 0.05).
+// 0.0115 from the improved variant over its 3,000 points; over these 400, 0.0088 from the improved variant
+// and 0.0095 from the seed's (0.034 at the sizes before, 64 x 24 x 32 x 10, whose bound was 0.05).
 TEST(ConvolutionTable, ReproducesItsSourceBetweenNodesWithinTheMeasuredBound) {
     for (XuVariant v : kVariants) {
         const ConvolutionTable& t = shader_table(v);

@@ -64,7 +64,7 @@ double lobe_ratio(const Lobes& a, const Lobes& b, int p) {
 // there (scripts/xu_accuracy_analysis.md §1). Measured at theta_o 20, theta_xi -10, dphi 60, lambda 0.1:
 // exact TT 5e-12, xu's TT 0.85 of the reference total, total +78% (xu); with sigma_a = 0 and lambda 0.3,
 // +76%; with beta_R = 1 at (15, -10, dphi 20, lambda 0.105), +1370% (a dim total). The table, built from
-// the improved variant (TT with compact support), does not inherit it: +2.4% (it was +80% when built from
+// the improved variant (TT with compact support), does not inherit it: +1.9% (it was +80% when built from
 // the seed's).
 TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
     Measured m = measure(cell(20, -10, 60, 0.1));
@@ -72,7 +72,7 @@ TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
     EXPECT_LT(test::luminance(m.ref.TT), 1e-6 * test::luminance(m.ref.total()));
     expect_in(stability_error(m.xu, m.ref, 1), 0.70, 1.0, "xu's TT over the reference total (0.85)");
     expect_in(signed_error(m.xu, m.ref), 0.62, 0.95, "xu total (+0.78)");
-    EXPECT_LT(std::abs(signed_error(m.table, m.ref)), 0.08) << "the table's total (+0.024)";
+    EXPECT_LT(std::abs(signed_error(m.table, m.ref)), 0.08) << "the table's total (+0.019)";
     FiberParams clear;
     clear.sigma_a = {0.0, 0.0, 0.0};
     Cell c = cell(20, -10, 60, 0.3, clear);
@@ -90,28 +90,28 @@ TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
 
 // Region 1b (same cause, the lobe's shape): just outside the forbidden range the exact TT rises from zero
 // more steeply than the Gaussian's flank; a needle light at dphi 90 sees xu's TT at 4x the exact one.
-// Measured at theta_o 20, theta_xi -10, lambda 0.03: total +149% (xu), +84% (the table: the improved
+// Measured at theta_o 20, theta_xi -10, lambda 0.03: total +149% (xu), +87% (the table: the improved
 // variant's TT, interpolated; +146% when it was built from the seed's).
 TEST(StabilityRegions, TTOvershootsAtTheEdgeOfItsRange) {
     Measured m = measure(cell(20, -10, 90, 0.03));
     print("TT edge", m);
     expect_in(lobe_ratio(m.xu, m.ref, 1), 3.2, 5.0, "xu TT / exact TT (4.1)");
     expect_in(signed_error(m.xu, m.ref), 1.2, 1.8, "xu total (+1.49)");
-    expect_in(signed_error(m.table, m.ref), 0.70, 1.15, "table total (+0.84)");
+    expect_in(signed_error(m.table, m.ref), 0.70, 1.15, "table total (+0.87)");
 }
 
 // Region 2 (report: "light crossing a pole"): the longitudinal quadrature integrates theta_i over
 // [-90, 90] degrees only (glsl/hs_gaussian.glsl hs_quadrature_points), so the part of the light beyond
 // the pole is dropped; a light centred on the pole loses about half. Measured (theta_o, theta_xi, lambda):
 // (0, 90, 0.5) xu -43% with R and TT at 0.44 and 0.49 of the exact; (-20, 90, 0.316) -24%;
-// (-20, 80, 0.316) -11%. The table there is far too bright instead (+131% at (0, 90, 0.5): region 7).
+// (-20, 80, 0.316) -11%. The table there is far too bright instead (+132% at (0, 90, 0.5): region 7).
 TEST(StabilityRegions, LightCrossingAPoleLosesWhatLiesBeyondIt) {
     Measured m = measure(cell(0, 90, 0, 0.5));
     print("pole", m);
     expect_in(lobe_ratio(m.xu, m.ref, 0), 0.35, 0.55, "xu R / exact R at the pole (0.44)");
     expect_in(lobe_ratio(m.xu, m.ref, 1), 0.39, 0.60, "xu TT / exact TT at the pole (0.49)");
     expect_in(signed_error(m.xu, m.ref), -0.52, -0.34, "xu total (-0.43)");
-    expect_in(signed_error(m.table, m.ref), 1.0, 1.65, "table total (+1.31)");
+    expect_in(signed_error(m.table, m.ref), 1.0, 1.65, "table total (+1.32)");
     double on_pole =
         signed_error(convolve_xu(FiberParams{}, cell(-20, 90, 0, 0.316).wo(), cell(-20, 90, 0, 0.316).xi(), 0.316),
                      reference_at(cell(-20, 90, 0, 0.316)));
@@ -129,14 +129,14 @@ TEST(StabilityRegions, LightCrossingAPoleLosesWhatLiesBeyondIt) {
 // truncation at the pole (region 2) drops about half; and Schlick's N_R is about 0.75-0.8 of the exact
 // at theta_d 85 (region 4). Measured at (theta_o 89.5, theta_xi -80, dphi 90, lambda 0.3): xu's R 0.42 of
 // the exact (m = 8 changes it by 3%), TT within 0.2%, total -56% (xu); the table, built from the improved
-// variant (its Gauss-Hermite rule keeps R inside the poles), +10% (-53% when built from the seed's).
+// variant (its Gauss-Hermite rule keeps R inside the poles), +2% (-53% when built from the seed's).
 TEST(StabilityRegions, ViewerOnTheFibreAxisLosesHalfOfR) {
     Measured m = measure(cell(89.5, -80, 90, 0.3));
     print("fibre axis", m);
     expect_in(lobe_ratio(m.xu, m.ref, 0), 0.34, 0.50, "xu R / exact R (0.42)");
     EXPECT_LT(stability_error(m.xu, m.ref, 1), 0.01);
     expect_in(signed_error(m.xu, m.ref), -0.66, -0.46, "xu total (-0.56)");
-    expect_in(signed_error(m.table, m.ref), 0.0, 0.2, "table total (+0.10)");
+    expect_in(signed_error(m.table, m.ref), -0.05, 0.1, "table total (+0.02)");
 }
 
 // Schlick's N_R (glsl/hs_xu.glsl hs_schlick_coefficient) over the exact one at (eta, theta_d, phi).
@@ -156,7 +156,7 @@ double schlick_over_exact_NR(double eta, double td_deg, double phi_deg) {
 // Schlick's N_R over the exact N_R at the cell's (theta_d, dphi): measured 0.83 against 0.87 at eta 1.55,
 // theta_d 40, dphi 30; 0.79 against 0.80 at eta 1.3, theta_d 42.5; and at theta_d 70, dphi 180 (lambda
 // 0.3) xu's R is 0.61 of the exact, total -22% (xu); the table, built from the improved variant (R by
-// least squares), -5.3% (-23% when built from the seed's).
+// least squares), -4.9% (-23% when built from the seed's).
 TEST(StabilityRegions, SchlickRIsLowAtGrazingAnglesAndLowEta) {
     Measured a = measure(cell(40, -40, 30, 0.3));
     expect_in(schlick_over_exact_NR(1.55, 40, 30), 0.84, 0.89, "Schlick / exact N_R at 40, 30 (0.866)");
@@ -173,7 +173,7 @@ TEST(StabilityRegions, SchlickRIsLowAtGrazingAnglesAndLowEta) {
     print("grazing", g);
     expect_in(lobe_ratio(g.xu, g.ref, 0), 0.55, 0.67, "xu R / exact R at theta_d 70 (0.61)");
     expect_in(signed_error(g.xu, g.ref), -0.28, -0.17, "xu total (-0.22)");
-    expect_in(signed_error(g.table, g.ref), -0.10, -0.01, "table total (-0.053)");
+    expect_in(signed_error(g.table, g.ref), -0.10, -0.01, "table total (-0.049)");
 }
 
 // Region 5 (report: "eta' near 2"): at eta 2 (eta' = 2 at theta_d = 0) xu's TRT is low (the glint rule's
@@ -213,8 +213,8 @@ TEST(StabilityRegions, FarTailsOfWideLightsAreTooThin) {
 // Region 7 (report: "table in dim, steep corners"): the table interpolates I / (integral of G) linearly
 // between nodes; where I falls by orders of magnitude between neighbouring nodes (the poles, the far
 // side of a lobe), a dim cell takes its bright neighbour's value. Measured against its own source (the
-// improved variant, at the shader's 64 x 48 x 24 x 14): table / source 4.91 at (theta_o 70, theta_xi 0,
-// dphi 90, lambda 0.3), total +289%; at (-90, -60, 0, 0.5) total +1939% (the exact total there is 1e-6 of
+// improved variant, at the shader's 80 x 48 x 20 x 14): table / source 4.69 at (theta_o 70, theta_xi 0,
+// dphi 90, lambda 0.3), total +273%; at (-90, -60, 0, 0.5) total +1950% (the exact total there is 1e-6 of
 // its map's brightest). Built from the seed's variant at 64 x 24 x 32 x 10 they were 16.8, +815% and +1641%.
 TEST(StabilityRegions, TableIsFarTooBrightInDimSteepCorners) {
     Measured m = measure(cell(70, 0, 90, 0.3));
@@ -222,12 +222,12 @@ TEST(StabilityRegions, TableIsFarTooBrightInDimSteepCorners) {
     Lobes source = convolve_xu_improved(FiberParams{}, cell(70, 0, 90, 0.3).wo(), cell(70, 0, 90, 0.3).xi(), 0.3);
     double ratio = test::luminance(m.table.total()) / test::luminance(source.total());
     std::printf("[ stability ] table corner: table / its source %.3f\n", ratio);
-    expect_in(ratio, 3.6, 6.6, "table / its source at (70, 0, 90) (4.91)");
-    expect_in(signed_error(m.table, m.ref), 2.2, 3.7, "table total (+2.89)");
+    expect_in(ratio, 3.6, 6.6, "table / its source at (70, 0, 90) (4.69)");
+    expect_in(signed_error(m.table, m.ref), 2.2, 3.7, "table total (+2.73)");
     EXPECT_LT(std::abs(signed_error(m.xu, m.ref)), 0.25) << "xu itself is within 18% there";
     Measured a = measure(cell(-90, -60, 0, 0.5));
     print("table axis", a);
-    expect_in(signed_error(a.table, a.ref), 15.0, 24.0, "table total at the axis (+19.4)");
+    expect_in(signed_error(a.table, a.ref), 15.0, 24.0, "table total at the axis (+19.5)");
 }
 
 struct RegionErrors {
@@ -262,7 +262,7 @@ RegionErrors region_errors(unsigned seed, int n, Draw draw) {
 // its edge), |theta_o|, |theta_xi| <= 40 with the light within 20 degrees of the specular cone
 // (|theta_o + theta_xi| <= 20, so theta_d <= 40), the light at least 2 lambda from the poles, lambda
 // 0.01..2. Measured on these 40 cells: xu median 2.4%, p90 5.6%, max 6.6%; the table (built from the
-// improved variant) median 3.0%, p90 5.8%, max 19% (its interpolation, region 7; built from the seed's at
+// improved variant) median 2.0%, p90 4.7%, max 18% (its interpolation, region 7; built from the seed's at
 // 64 x 24 x 32 x 10: 5.0%, 8.9%, 27%).
 TEST(StabilityValidRegion, ForwardHalfNearTheSpecularConeWithinTenPercent) {
     RegionErrors e = region_errors(21, 40, [](auto& u, Cell& c) {
@@ -281,7 +281,7 @@ TEST(StabilityValidRegion, ForwardHalfNearTheSpecularConeWithinTenPercent) {
 
 // The valid region for wide lights: lambda 0.5..2, |theta_o| <= 40, |theta_xi| <= 30, any dphi (a wide
 // light averages TT's leak away). Measured on these 40 cells: xu median 2.0%, p90 4.8%, max 7.4%; the
-// table median 1.0%, p90 3.2%, max 13% (built from the seed's variant at 64 x 24 x 32 x 10: 2.0%, 7.3%, 15%).
+// table median 0.9%, p90 3.5%, max 13% (built from the seed's variant at 64 x 24 x 32 x 10: 2.0%, 7.3%, 15%).
 TEST(StabilityValidRegion, WideLightsWithinTenPercent) {
     RegionErrors e = region_errors(24, 40, [](auto& u, Cell& c) {
         c.theta_xi_deg = u(-40, 40), c.theta_o_deg = u(-40, 40);
