@@ -1,7 +1,9 @@
 // Measures Ren et al. 2010's convolution table (engine/approx/convolution_table.h) against its source and
 // the reference at random points, by resolution: error, memory and build time (to choose the shader's
 // HS_CT_* sizes; scripts/reports/convolution_table.md). Also checks the seed's unsigned cos theta axes.
-// Usage: hairshade_conv_table_study [points [threads [improved|seed]]] (the tables' source xu variant).
+// Usage: hairshade_conv_table_study [points [threads [improved|seed [source-only]]]]: the tables' source xu
+// variant; source-only skips the reference (the sign check and the "vs reference" column) and measures the
+// sizes of scripts/reports/convolution_table.md's improved-variant study against the source alone.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     const bool improved = argc > 3 ? std::string(argv[3]) != "seed" : true;
     const ConvolutionTableSource source =
         improved ? ConvolutionTableSource::XuImproved : ConvolutionTableSource::XuSeed;
+    const bool source_only = argc > 4 && std::string(argv[4]) == "source-only";
     FiberParams params;
     std::mt19937 rng(12);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -59,7 +62,7 @@ int main(int argc, char** argv) {
     };
 
     // 1. The seed's cos theta axes: I at (theta_xi, theta_o) against (-theta_xi, -theta_o), same dphi, lambda
-    {
+    if (!source_only) {
         double worst = 0.0, sum_diff = 0.0, sum = 0.0;
         for (int n = 0; n < 40; ++n) {
             double txi = (2.0 * u(rng) - 1.0) * theta_max, to = (2.0 * u(rng) - 1.0) * theta_max;
@@ -84,7 +87,7 @@ int main(int argc, char** argv) {
         p.wo = dir(to, 0.0);
         p.xi = dir(txi, u(rng) * kPi);
         p.lambda = 0.05 * std::exp(u(rng) * std::log(4.0 / 0.05));
-        p.reference = convolve_reference(params, p.wo, p.xi, p.lambda).lobes;
+        if (!source_only) p.reference = convolve_reference(params, p.wo, p.xi, p.lambda).lobes;
     }
     double ref_s = seconds_since(t0) / double(pts.size());
     t0 = std::chrono::steady_clock::now();
@@ -92,10 +95,16 @@ int main(int argc, char** argv) {
         p.xu =
             improved ? convolve_xu_improved(params, p.wo, p.xi, p.lambda) : convolve_xu(params, p.wo, p.xi, p.lambda);
     double xu_s = seconds_since(t0) / double(pts.size());
-    std::printf("%zu points: reference %.2f ms a point, xu (%s) %.1f us a point (one thread)\n", pts.size(),
-                1e3 * ref_s, improved ? "improved" : "seed, m = 4", 1e6 * xu_s);
-    std::printf("xu against the reference: relative L1 %.4f\n", relative_l1(
-                                                                    pts, [](const Point& p) { return p.xu; }, false));
+    if (source_only)
+        std::printf("%zu points: reference not run, xu (%s) %.1f us a point (one thread)\n", pts.size(),
+                    improved ? "improved" : "seed, m = 4", 1e6 * xu_s);
+    else
+        std::printf("%zu points: reference %.2f ms a point, xu (%s) %.1f us a point (one thread)\n", pts.size(),
+                    1e3 * ref_s, improved ? "improved" : "seed, m = 4", 1e6 * xu_s);
+    if (!source_only)
+        std::printf("xu against the reference: relative L1 %.4f\n",
+                    relative_l1(
+                        pts, [](const Point& p) { return p.xu; }, false));
 
     // 3. tables built from xu at several resolutions
     struct Config {
@@ -105,6 +114,10 @@ int main(int argc, char** argv) {
         {32, 16, 16, 6},  {48, 16, 24, 8},  {64, 24, 32, 10}, {64, 32, 32, 10},
         {96, 24, 32, 10}, {64, 24, 48, 10}, {64, 24, 32, 14}, {96, 32, 48, 14},
     };
+    if (source_only) // the improved-variant study (issue 12's fifth pass)
+        sizes = {{64, 24, 32, 10}, {64, 32, 32, 10}, {64, 32, 32, 14}, {96, 32, 32, 14}, {64, 32, 48, 14},
+                 {64, 48, 32, 14}, {64, 48, 24, 14}, {64, 48, 16, 14}, {64, 48, 8, 14},  {64, 64, 16, 16},
+                 {96, 40, 20, 14}, {80, 48, 20, 14}, {96, 48, 24, 14}, {96, 48, 16, 14}, {128, 64, 64, 20}};
     std::printf("\n%-18s %10s %10s %12s %12s %12s\n", "h x d x phi x nodes", "MiB(RGB16F)", "build s", "vs its source",
                 "vs reference", "vs ref (ref src est.)");
     for (const ConvolutionTableSize& s : sizes) {
@@ -112,10 +125,11 @@ int main(int argc, char** argv) {
         ConvolutionTable t = build_convolution_table(params, source, s, 4, threads);
         double build = seconds_since(t0);
         auto look = [&](const Point& p) { return t.lookup(p.wo, p.xi, p.lambda); };
-        double vs_src = relative_l1(pts, look, true), vs_ref = relative_l1(pts, look, false);
-        double mib = double(s.texels()) * 8.0 / (1024.0 * 1024.0); // RGBA16F texels
+        double vs_src = relative_l1(pts, look, true);
+        double vs_ref = source_only ? std::nan("") : relative_l1(pts, look, false); // nan: not measured
+        double mib = double(s.texels()) * 8.0 / (1024.0 * 1024.0);                  // RGBA16F texels
         std::printf("%3d x %2d x %2d x %2d %10.1f %10.2f %12.4f %12.4f %12.1f h\n", s.h, s.d, s.phi, s.nodes, mib,
-                    build, vs_src, vs_ref, double(s.texels()) / 3.0 * ref_s / 3600.0);
+                    build, vs_src, vs_ref, source_only ? std::nan("") : double(s.texels()) / 3.0 * ref_s / 3600.0);
     }
     return 0;
 }
