@@ -671,11 +671,10 @@ void HairRenderer::set_refinement_band_list(const std::vector<RefinementBand>& b
     if (!impl_->refinement || !impl_->refinement_state.active) return;
     const RenderSettings& s = impl_->refinement->settings;
     if (!bands_tile_the_image(bands, s.width, s.height, kRefinementBandRows))
-        throw std::invalid_argument(
-            "refinement bands must cover the " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-            " image once, row bands from the bottom starting at "
-            "multiples of " +
-            std::to_string(kRefinementBandRows) + " rows, each cut into columns from left to right");
+        throw std::invalid_argument("refinement bands must cover the " + std::to_string(s.width) + "x" +
+                                    std::to_string(s.height) + " image once, row bands from the bottom starting at " +
+                                    "multiples of " + std::to_string(kRefinementBandRows) +
+                                    " rows, each cut into columns from left to right");
     impl_->pending_bands = bands;
 }
 const RowWork& HairRenderer::refinement_row_work() {

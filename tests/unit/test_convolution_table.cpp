@@ -12,6 +12,7 @@
 #include "glsl_mirror.h"
 #include "input_error_of.h"
 #include "reference/convolution.h"
+#include "render/render_settings.h"
 
 namespace hairshade {
 namespace {
@@ -43,13 +44,12 @@ Lobes source(XuVariant v, const FiberParams& p, const glm::dvec3& wo, const glm:
 }
 
 const XuVariant kVariants[] = {XuVariant::Seed, XuVariant::Improved};
-const char* variant_name(XuVariant v) { return v == XuVariant::Improved ? "improved" : "seed"; }
 
 // At a node (its directions and bandwidth) the lookup is the source there, to float rounding: the
 // layout, the coordinates and the node bandwidths agree between builder and lookup.
 TEST(ConvolutionTable, ReproducesItsSourceAtTheNodes) {
     for (XuVariant v : kVariants) {
-        SCOPED_TRACE(variant_name(v));
+        SCOPED_TRACE(xu_variant_name(v));
         const ConvolutionTable& t = shader_table(v);
         FiberParams p;
         glm::ivec4 sizes(t.size.h, t.size.d, t.size.phi, t.size.nodes);
@@ -95,9 +95,9 @@ TEST(ConvolutionTable, ReproducesItsSourceBetweenNodesWithinTheMeasuredBound) {
             double lambda = 0.05 * std::exp(u(rng) * std::log(4.0 / 0.05));
             err.add(t.lookup(wo, xi, lambda), source(v, p, wo, xi, lambda));
         }
-        std::printf("[ table    ] relative L1 against its source (%s) between the nodes: %.4f\n", variant_name(v),
+        std::printf("[ table    ] relative L1 against its source (%s) between the nodes: %.4f\n", xu_variant_name(v),
                     err.value());
-        EXPECT_LT(err.value(), 0.02) << variant_name(v);
+        EXPECT_LT(err.value(), 0.02) << xu_variant_name(v);
     }
 }
 

@@ -53,8 +53,8 @@ void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& sc
     p.set("u_view", s.view == RenderView::Transmittance ? 1 : 0);
     double power = shades_srbf_lights(s.method) ? scene.lights.light_power() : scene.lights.direction_power();
     if (s.method == ShadingMethod::Table) {
-        scene.conv_table.ensure_built(scene.textures, scene.fibre,
-                                      s.xu_variant); // a new texture after an edit: bound here
+        // a new texture after an edit (or a variant switch): bound here
+        scene.conv_table.ensure_built(scene.textures, scene.fibre, s.xu_variant);
         glActiveTexture(GLenum(GL_TEXTURE0 + HS_UNIT_CONV_TABLE));
         glBindTexture(GL_TEXTURE_3D, scene.conv_table.get());
     }
