@@ -74,13 +74,14 @@ int run_pathtrace(const RenderOptions& o, nlohmann::json j) {
     if (pt.occlusion && pt.max_depth > 1) {
         double top = 0.0, top_theta = 0.0;
         for (double deg = -60.0; deg <= 60.0; deg += 30.0) {
-            const glm::dvec3 a = fibre_albedo(scene.params, deg * 3.14159265358979 / 180.0);
+            const glm::dvec3 a = fibre_albedo(scene.params, deg * 3.14159265358979 / 180.0, pt.lobe_gains);
             if (std::max(a.x, std::max(a.y, a.z)) > top) top = std::max(a.x, std::max(a.y, a.z)), top_theta = deg;
         }
         if (top > 1.0)
             std::printf("note: the fibre's albedo (S cos theta_i over the sphere) reaches %.2f (theta_o %.0f deg): "
                         "above 1 Marschner's model gains energy at each scattering, so multiple scattering grows "
-                        "with --max-depth instead of converging (docs/rendering.md)\n",
+                        "with --max-depth instead of converging (shading.energy_conserving halves it; "
+                        "docs/rendering.md)\n",
                         top, top_theta);
     }
     std::printf("wrote %s (%dx%d)\n", o.out.c_str(), pt.width, pt.height);

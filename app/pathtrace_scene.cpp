@@ -32,7 +32,7 @@ PathTraceFrame path_trace_scene(nlohmann::json j, const std::string& base_dir, P
     pt.width = rs.width, pt.height = rs.height;
     pt.occlusion = scene.shadows.enabled;
     pt.background = rs.background;
-    pt.lobe_gains = rs.lobe_gains;
+    pt.lobe_gains = scattering_gains(rs); // halved when shading.energy_conserving
     validate(pt);
     f.settings = pt;
 

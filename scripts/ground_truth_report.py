@@ -13,8 +13,12 @@ there instead of rendering again (same options only: the log records the command
 
 Needs a build (scripts/build.sh), python3-numpy, python3-matplotlib and python3-openimageio (Debian; the
 script runs under /usr/bin/python3), and for the Blender maps scripts/extract_blender_hdris.sh.
+With --energy-conserving every render takes shading.energy_conserving=true (M_p with unit area over
+theta_i: the fibre's albedo at most 1, so multiple scattering converges with the depth), the blond scenes
+are also rendered at twice the depth to show how far the truth is from its limit, and the report is
+ground_truth_conserving.{md,png}.
 Usage: /usr/bin/python3 scripts/ground_truth_report.py [--size 96x72] [--spp1 2048] [--sppd 512] [--depth 4]
-       [--maps forest,courtyard] [--pixel-filter msaa4] [--reuse]
+       [--maps forest,courtyard] [--pixel-filter msaa4] [--energy-conserving] [--reuse]
 """
 import argparse
 import datetime
@@ -101,6 +105,10 @@ def block_l1(a, b, n=8):
     return float(np.abs(A - B).sum() / max(B.sum(), 1e-30))
 
 
+def span_of(vals, f=".3f"):
+    return f"{min(vals):{f}}-{max(vals):{f}}" if len(vals) > 1 else (f"{vals[0]:{f}}" if vals else "n/a")
+
+
 def tonemap(img, exposure):
     x = np.clip(img * exposure, 0, None)
     return np.clip(x / (1.0 + x), 0, 1) ** (1 / 2.2)
@@ -118,7 +126,13 @@ def main():
     ap.add_argument("--maps", default="forest,courtyard", help="Blender maps besides the default scene's studio map")
     ap.add_argument("--work", default=str(ROOT / "build" / "ground_truth"))
     ap.add_argument("--reuse", action="store_true", help="take renders already in --work made by the same command")
+    ap.add_argument("--energy-conserving", action="store_true",
+                    help="shading.energy_conserving=true everywhere; writes ground_truth_conserving.{md,png}")
     args = ap.parse_args()
+    conserving = args.energy_conserving
+    stem = "ground_truth_conserving" if conserving else "ground_truth"
+    if conserving and args.work == str(ROOT / "build" / "ground_truth"):
+        args.work = str(ROOT / "build" / stem)
     w, h = args.size.split("x")
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
@@ -133,6 +147,9 @@ def main():
             print(f"ground_truth_report: {hdri / (m + '.exr')} missing (scripts/extract_blender_hdris.sh); skipped")
     default = ROOT / "data" / "scenes" / "default.json"
     base = [f"render.width={w}", f"render.height={h}", "render.background=false"]
+    if conserving:
+        base.append("shading.energy_conserving=true")
+    full = ["render.error_budget=0"]
     # the build has dual scattering when it takes its key
     has_dual = render(work / "probe.exr", default, base + ["shading.multiple_scattering=false"])[0] is not None
 
@@ -147,11 +164,17 @@ def main():
                 f"pathtrace depth {args.depth}": (
                     sets, ["--method", "pathtrace", "--spp", str(args.sppd), "--max-depth", str(args.depth),
                            "--pixel-filter", args.pixel_filter]),
-                "reference": (sets + ["render.method=reference"], []),
-                "xu": (sets + (["shading.multiple_scattering=false"] if has_dual else []), []),
+                # the raster's methods at the full configuration: the default scene's error budget would
+                # choose fewer lights or the table (render.error_budget)
+                "reference": (sets + full + ["render.method=reference"], []),
+                "xu": (sets + full + (["shading.multiple_scattering=false"] if has_dual else []), []),
             }
             if has_dual:
-                runs["xu + dual"] = (sets + ["shading.multiple_scattering=true"], [])
+                runs["xu + dual"] = (sets + full + ["shading.multiple_scattering=true"], [])
+            deeper = f"pathtrace depth {2 * args.depth}"
+            if conserving and colour == "blond":  # how far the truth's depth is from the limit
+                runs[deeper] = (sets, ["--method", "pathtrace", "--spp", str(args.sppd), "--max-depth",
+                                       str(2 * args.depth), "--pixel-filter", args.pixel_filter])
             imgs, times, notes = {}, {}, {}
             for name, (s, extra) in runs.items():
                 out = work / f"{tag}_{name.replace(' ', '_').replace('+', 'and')}.exr"
@@ -165,6 +188,8 @@ def main():
                     print(f"ground_truth_report:   {ms / 1000:.0f} s, error estimate {notes[name][0]:.2f}% per pixel, "
                           f"{notes[name][1]:.2f}% over 8x8 blocks", flush=True)
             truth = f"pathtrace depth {args.depth}"
+            deeper_img = imgs.pop(deeper, None)  # the truth's check, not charted
+            times.pop(deeper, None), notes.pop(deeper, None)
             row = {"scene": scene_name, "colour": colour, "times": times, "estimates": notes, "l1": {},
                    "concentration": concentration(maps[scene_name])}
             for name in imgs:
@@ -176,8 +201,13 @@ def main():
             row["blocks"] = {name: block_l1(imgs[name], imgs[truth]) for name in imgs if name != truth}
             row["xu_vs_pt1"] = hair_l1(imgs["xu"], imgs["pathtrace depth 1"])
             row["ms_gain"] = float(imgs[truth].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
+            if deeper_img is not None:
+                row["deeper_gain"] = float(deeper_img.sum() / max(imgs[truth].sum(), 1e-30))
+            row["xu_over_d1"] = float(imgs["xu"].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
             if "xu + dual" in imgs:
                 row["dual_gain"] = float(imgs["xu + dual"].sum() / max(imgs["xu"].sum(), 1e-30))
+                row["dual_over_ms"] = float((imgs["xu + dual"].sum() - imgs["xu"].sum())
+                                            / max(imgs[truth].sum() - imgs["pathtrace depth 1"].sum(), 1e-30))
             rows.append(row)
             figures.append((tag, imgs, truth))
 
@@ -206,7 +236,7 @@ def main():
     for a in axes.flat:
         a.set_xticks([]), a.set_yticks([])
     fig.tight_layout()
-    out_png = ROOT / "scripts" / "reports" / "ground_truth.png"
+    out_png = ROOT / "scripts" / "reports" / f"{stem}.png"
     fig.savefig(out_png, dpi=110)
 
     truth = f"pathtrace depth {args.depth}"
@@ -214,9 +244,11 @@ def main():
     dual = any("xu + dual" in r["l1"] for r in rows)
     pt1 = "pathtrace depth 1"
     command = (f"nice -n 19 /usr/bin/python3 scripts/ground_truth_report.py --size {args.size} --spp1 {args.spp1} "
-               f"--sppd {args.sppd} --depth {d} --maps {args.maps} --pixel-filter {args.pixel_filter}")
+               f"--sppd {args.sppd} --depth {d} --maps {args.maps} --pixel-filter {args.pixel_filter}"
+               + (" --energy-conserving" if conserving else ""))
     md = [
-        "# Ground truth: the path tracer against the reference and xu (issue 13)",
+        "# Ground truth: the path tracer against the reference and xu (issue 13)"
+        + (", M_p energy conserving" if conserving else ""),
         "",
         f"Generated {datetime.date.today()} by `{command}` on a 2-core machine shared with other work "
         "(llvmpipe, no GPU; times indicative). Each scene is the default scene (its hair, head, camera and "
@@ -224,15 +256,33 @@ def main():
         "so that the relative L1 is over the hair and the head (the pixels the truth covers). "
         "The picture: one row a scene and hair, the images tone-mapped alike (the truth's 90th percentile), then "
         "each one's |x - truth| / truth per pixel (channels summed) in false colour, black 0 to yellow 1 or more. "
-        "![images and differences](ground_truth.png)",
+        f"![images and differences]({stem}.png)",
         "",
+    ]
+    if conserving:
+        deep = [r["deeper_gain"] for r in rows if "deeper_gain" in r]
+        md += [
+            "**Every image with `shading.energy_conserving=true`**: M_p with unit area over theta_i, every lobe of S "
+            "halved in the fast methods, the reference and each of the path tracer's scatterings, dual scattering "
+            "as it was (its attenuations are N_p's energies, which already assume a unit-area M_p). The fibre's "
+            "albedo without absorption is then 0.8-1.0 (docs/rendering.md), and multiple scattering converges "
+            f"with the depth: **the truth is `pathtrace --max-depth {d}`**, and the blond scenes rendered at depth "
+            f"{2 * d} are {span_of(deep, '.3f')}x as bright as at depth {d} (the part of the limit the truth "
+            "misses; brown and black hair lose less at each scattering). The seed's model, where blond "
+            "hair grows with the depth without a limit, is in ground_truth.md.",
+            ""]
+    else:
+        md += [
         f"**The truth is `pathtrace --max-depth {d}`, not the limit of deep paths.** The seed's Marschner model is "
         "not energy conserving: M_p has unit area in theta_h, so over theta_i its area is 2, and the fibre's "
         "albedo without absorption is 1.6-2.0 (docs/rendering.md). In lightly absorbing (blond) hair a path "
         "gains energy at each scattering and the image grows with the depth instead of converging "
         "(the d/d1 brightness column below); the report takes depth "
-        f"{d} as the truth, so its multiple scattering is a choice of depth, not a limit.",
-        "",
+        f"{d} as the truth, so its multiple scattering is a choice of depth, not a limit. "
+        "`--energy-conserving` makes the same report with M_p of unit area over theta_i, where it converges "
+        "(ground_truth_conserving.md).",
+        "", ]
+    md += [
         "**Error estimates** are the path tracer's own, printed by `render --method pathtrace`: half the relative L1 "
         "between the images of its even and of its odd samples over the hair (pixels a camera sample of which hit "
         "a fibre; the head is not in them), per pixel and over 8 x 8 pixel blocks' means (each block's sums over its "
@@ -314,9 +364,16 @@ def main():
                   f"{span([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
                   f"{span([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
                   f"{span([r['dual_gain'] for r in blond], '.2f')}x to xu's brightness where the truth's depth {d} "
-                  f"adds {span([r['ms_gain'] for r in blond], '.2f')}x to depth 1's. Dual scattering's attenuations "
-                  "are N_p's energies over phi (docs/rendering.md), without M_p's area of 2 over theta_i that each "
-                  "of the path tracer's scatterings gains, and which grows with the depth; and the shadowing above.")
+                  f"adds {span([r['ms_gain'] for r in blond], '.2f')}x to depth 1's" + (
+                      f"; in totals, xu's single scattering is {span([r['xu_over_d1'] for r in blond], '.2f')}x depth "
+                      "1's (the density volume's shadows, above) and dual scattering's term "
+                      f"{span([r['dual_over_ms'] for r in blond], '.2f')}x the truth's multiple scattering (depth {d} "
+                      "less depth 1): the two errors partly cancel in the total, not pixel by pixel."
+                      if conserving else
+                      ". Dual scattering's attenuations are N_p's energies over phi (docs/rendering.md), without "
+                      "M_p's area of 2 over theta_i that each of the path tracer's scatterings gains, and which "
+                      "grows with the depth; and the shadowing above (--energy-conserving: "
+                      "ground_truth_conserving.md)."))
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame; "
            "on a machine other builds and test suites shared, so a time several times its row's or column's was "
            "slowed by them; with --reuse, the times of the runs that made the images):", ""]
@@ -326,7 +383,7 @@ def main():
     for r in rows:
         md.append(f"| {r['scene']} | {r['colour']} | " + " | ".join(f"{r['times'][n]:.0f}" for n in names) + " |")
     md.append("")
-    (ROOT / "scripts" / "reports" / "ground_truth.md").write_text("\n".join(md) + "\n")
+    (ROOT / "scripts" / "reports" / f"{stem}.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))
 
 

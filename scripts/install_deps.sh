@@ -12,9 +12,9 @@ packages=(
   libembree-dev
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed python3-tqdm # app/python, tests/python
 )
-# The report scripts (not the tests) also plot with matplotlib.
+# The report scripts (not the tests) also plot with matplotlib and read images with OpenImageIO's module.
 if [[ "${HAIRSHADE_REPORT_DEPS:-0}" == 1 ]]; then
-  packages+=(python3 python3-numpy python3-matplotlib)
+  packages+=(python3 python3-numpy python3-matplotlib python3-openimageio)
 fi
 # scripts/lint.sh (not the tests) formats and tidies with clang's tools.
 if [[ "${HAIRSHADE_LINT_DEPS:-0}" == 1 ]]; then

@@ -214,6 +214,14 @@ void Panel::lobes_and_views_section() {
         });
     help_marker("dual scattering (Zinke et al. 2008) per SRBF light, xu and table: light forward-scattered through "
                 "the hair (its depth from the self-shadowing) and back-scattered by the fibres nearby");
+    bool conserving = editor_.settings().energy_conserving;
+    if (ImGui::Checkbox("energy conserving", &conserving))
+        guarded([&] {
+            editor_.settings().energy_conserving = conserving;
+            editor_.settings_changed();
+        });
+    help_marker("M_p with unit area over theta_i instead of theta_h (shading.energy_conserving): the lobes halved, "
+                "so that the fibre reflects no more light than it receives and multiple scattering matches");
     int view = int(editor_.view());
     if (ImGui::Combo("view", &view, kViews, 7)) guarded([&] { editor_.set_view(DebugView(view)); });
     help_marker("R / TT / TRT: one lobe alone. transmittance: the self-shadowing alone. error: xu's relative "

@@ -169,10 +169,10 @@ bool FibreScattering::sample(Rng& rng, FibreSample& out) const {
     return true;
 }
 
-glm::dvec3 fibre_albedo(const FiberParams& params, double theta_o, int samples) {
+glm::dvec3 fibre_albedo(const FiberParams& params, double theta_o, const glm::vec3& gains, int samples) {
     const glm::vec3 wo(float(std::sin(theta_o)), float(std::cos(theta_o)), 0.0f);
-    const FibreScattering fs(params, glm::vec4(1.0f), glm::vec3(1.0f), glm::vec3(1.0f, 0.0f, 0.0f),
-                             glm::vec3(0.0f, 1.0f, 0.0f), wo);
+    const FibreScattering fs(params, glm::vec4(1.0f), gains, glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f),
+                             wo);
     Rng rng(0x5eed, 11);
     glm::dvec3 sum(0.0);
     for (int i = 0; i < samples; ++i) {

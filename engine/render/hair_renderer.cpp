@@ -82,7 +82,7 @@ bool same_shading_settings(const RenderSettings& a, const RenderSettings& b) {
         if (!same) return false;
     }
     return a.pass_items == b.pass_items && a.shadows == b.shadows && a.multiple_scattering == b.multiple_scattering &&
-           a.xu_variant == b.xu_variant;
+           a.energy_conserving == b.energy_conserving && a.xu_variant == b.xu_variant;
 }
 
 // A frame's targets and what they hold: the visibility buffer's view, and the scene and settings the linear

@@ -67,6 +67,9 @@ struct RenderSettings {
     // Zinke et al. 2008's dual scattering per SRBF light (glsl/hs_dual_scattering.glsl), methods xu and
     // table; the scene's shading.multiple_scattering
     bool multiple_scattering = false;
+    // M_p with unit area over theta_i instead of theta_h (the single-scattering lobes and each path-traced
+    // scattering halved; dual scattering's attenuations already assume it); the scene's shading.energy_conserving
+    bool energy_conserving = false;
     // Xu's variant (engine/approx/xu.h): methods xu and table (its xu-shaded strands); the scene's xu.variant
     XuVariant xu_variant = XuVariant::Improved;
     RenderView view = RenderView::Shaded;
@@ -77,7 +80,12 @@ struct RenderSettings {
 // sets it) and time_passes, which no scene sets.
 const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
 
-// The scene's shading keys (shading.*): multiple_scattering.
+// The gains the lobes of S are evaluated with: lobe_gains, halved when energy_conserving (M_p has unit area
+// in theta_h, so area 2 over theta_i, and the fibre's albedo without absorption is 1.6-2.0; halved, 0.8-1.0:
+// docs/rendering.md). Every method's u_lobe_gains and the path tracer's scattering take these.
+glm::vec3 scattering_gains(const RenderSettings& s);
+
+// The scene's shading keys (shading.*): multiple_scattering, energy_conserving.
 const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec();
 
 // The scene's xu keys (xu.*): variant ("seed" | "improved").

@@ -87,6 +87,35 @@ TEST(PathTraceCli, TheSceneKeyRenderMethodPathtraceRunsIt) {
     EXPECT_TRUE(fs::exists(dir / "x.png"));
 }
 
+// shading.energy_conserving halves each scattering's S: at depth 1 (the hair alone, no head, no background)
+// the image is half the seed model's for the same seed, bit for bit up to rounding; at depth 3 the paths
+// that scatter again are halved again, so the image is less than half.
+TEST(PathTraceCli, EnergyConservingHalvesEachScattering) {
+    const fs::path dir = fresh("energy_conserving");
+    const std::string blond = kSmall + "--set head.enabled=false --set render.background=false "
+                                       "--set sigma_a=0.125,0.21,0.411 --method pathtrace --spp 4 --seed 5 ";
+    auto sum_of = [&](const std::string& depth, bool conserving) {
+        const fs::path out = dir / ("d" + depth + (conserving ? "_ec" : "") + ".exr");
+        CliRun r =
+            run_hairshade(blond + "--max-depth " + depth + (conserving ? " --set shading.energy_conserving=true" : "") +
+                              " --out " + out.string(),
+                          dir);
+        EXPECT_EQ(r.code, 0) << r.err;
+        double sum = 0.0;
+        for (float v : read_image(out.string()).pixels) sum += v;
+        return sum;
+    };
+    const double seed1 = sum_of("1", false), half1 = sum_of("1", true);
+    const double seed3 = sum_of("3", false), half3 = sum_of("3", true);
+    std::printf("energy conserving over the seed's model: depth 1 %.6f, depth 3 %.4f; the seed's depth 3 over its "
+                "depth 1 %.3f\n",
+                half1 / seed1, half3 / seed3, seed3 / seed1);
+    ASSERT_GT(seed1, 0.0);
+    EXPECT_NEAR(half1 / seed1, 0.5, 1e-5);
+    EXPECT_GT(seed3, 1.05 * seed1); // blond: multiple scattering shows at depth 3
+    EXPECT_LT(half3 / seed3, 0.49);
+}
+
 TEST(PathTraceCli, BadSppOrMaxDepthExitsTwoNamingItAndWritesNothing) {
     struct Case {
         const char* name;

@@ -115,15 +115,18 @@ TEST(RenderCli, AFrameOfManyPassesShowsItsProgress) {
     EXPECT_EQ(few.err.find("shading: lights"), std::string::npos) << few.err;
 }
 
+// Both at the full configuration (budget 0): under the default scene's error budget both may be given the same
+// cheaper configuration (the small scene's probe chose the table for --method xu too, 4.86% against 5%).
 TEST(RenderCli, TableMethodRendersNearXu) {
     const fs::path dir = fresh_dir("table");
     const fs::path table = dir / "table.exr";
-    CliRun r = run_render("--method table --set render.background=false --out " + table.string(), dir);
+    CliRun r = run_render("--method table --budget 0 --set render.background=false --out " + table.string(), dir);
     expect_rendered(r, table);
     EXPECT_NE(r.out.find("table, "), std::string::npos) << r.out;
     const fs::path xu_dir = fresh_dir("table_xu");
     const fs::path xu = xu_dir / "xu.exr";
-    expect_rendered(run_render("--method xu --set render.background=false --out " + xu.string(), xu_dir), xu);
+    expect_rendered(run_render("--method xu --budget 0 --set render.background=false --out " + xu.string(), xu_dir),
+                    xu);
     RelativeDifference d = relative_difference(read_image(table.string()), read_image(xu.string()));
     EXPECT_GT(d.l1, 0.0);
     EXPECT_LT(d.l1, 0.1);

@@ -449,5 +449,52 @@ TEST_F(GpuMirror, TableAddsTheSameDualScattering) {
     EXPECT_LT(c.worst, 1e-3);
 }
 
+// shading.energy_conserving: M_p with unit area over theta_i halves every lobe of S, for xu, the table and
+// the reference alike, and leaves dual scattering's term (whose attenuations already assume it) as it was:
+// on = half the lobes + the dual term, within float noise.
+TEST_F(GpuMirror, EnergyConservingHalvesTheLobesAndKeepsTheDualTerm) {
+    FiberParams p;
+    p.sigma_a = {0.126, 0.209, 0.411};
+    std::vector<SrbfLight> lights = studio_lights(5);
+    renderer_->set_params(p);
+    renderer_->set_lights(lights);
+    renderer_->set_reference_directions(
+        cube_directions([&](const glm::vec3& w) { return srbf_radiance(lights, w); }, 384));
+    for (ShadingMethod m : {ShadingMethod::Xu, ShadingMethod::Table, ShadingMethod::Reference}) {
+        settings_.method = m;
+        const bool dual = m != ShadingMethod::Reference;
+        settings_.multiple_scattering = false;
+        settings_.energy_conserving = false;
+        renderer_->render(front_orthographic(), settings_);
+        Image lobes = renderer_->read_linear();
+        Image term;
+        if (dual) {
+            settings_.multiple_scattering = true;
+            settings_.lobe_gains = glm::vec3(0.0f);
+            renderer_->render(front_orthographic(), settings_);
+            term = renderer_->read_linear();
+            settings_.lobe_gains = glm::vec3(1.0f);
+        }
+        settings_.energy_conserving = true;
+        renderer_->render(front_orthographic(), settings_);
+        Image conserving = renderer_->read_linear();
+        double worst = 0.0, sum_lobes = 0.0, sum_conserving = 0.0;
+        for (size_t i = 0; i < lobes.pixels.size(); ++i) {
+            double expect = 0.5 * double(lobes.pixels[i]) + (dual ? double(term.pixels[i]) : 0.0);
+            worst = std::max(worst, std::abs(double(conserving.pixels[i]) - expect) / std::max(expect, 1e-3));
+            sum_lobes += lobes.pixels[i];
+            sum_conserving += conserving.pixels[i];
+        }
+        std::printf("[ mirror   ] %s: energy conserving %.3f of the seed's M_p (with %s); worst %.1e\n", method_name(m),
+                    sum_conserving / sum_lobes, dual ? "the dual term" : "no dual term", worst);
+        EXPECT_GT(sum_lobes, 1.0) << method_name(m);
+        EXPECT_LT(worst, 1e-4) << method_name(m);
+        if (!dual) {
+            EXPECT_NEAR(sum_conserving / sum_lobes, 0.5, 1e-5);
+        }
+        settings_.energy_conserving = false;
+    }
+}
+
 } // namespace
 } // namespace hairshade

@@ -97,6 +97,28 @@ TEST(FibreSampling, AlbedoIsAboveOneWithoutAbsorptionAndBelowForBlackHair) {
     EXPECT_EQ(fibre_albedo(clear, 0.3).x, a.x);
 }
 
+// shading.energy_conserving's gains of 1/2 (M_p with unit area over theta_i): the albedo halves. Without
+// absorption it is 0.67-1.08 where the path tracer's note looks (theta_o -60 .. 60 degrees; the seed's
+// 1.6-2.0), 0.93 on average over those angles, so that a path's throughput no longer grows from one
+// scattering to the next. The excess past theta_o = +30 degrees (1.08 at +60) is not M_p's area but N_p's
+// and 1/cos^2 theta_d's across the lobe's width in theta_i (the bound pins it).
+TEST(FibreSampling, EnergyConservingGainsKeepTheAlbedoNearOrBelowOne) {
+    FiberParams clear;
+    clear.sigma_a = {0.0, 0.0, 0.0};
+    const glm::vec3 half(0.5f);
+    EXPECT_DOUBLE_EQ(fibre_albedo(clear, 0.3, half).x, 0.5 * fibre_albedo(clear, 0.3).x);
+    double top = 0.0, mean = 0.0;
+    for (double deg = -60.0; deg <= 60.0; deg += 15.0) {
+        const double a = fibre_albedo(clear, deg * 3.14159265358979 / 180.0, half).x;
+        std::printf("energy conserving albedo without absorption at theta_o %+.0f deg: %.3f\n", deg, a);
+        top = std::max(top, a);
+        mean += a / 9.0;
+    }
+    EXPECT_LE(top, 1.1);  // measured 1.078 at +60 degrees
+    EXPECT_LE(mean, 1.0); // measured 0.925
+    EXPECT_GT(mean, 0.8); // most of the light still scattered: halved, not absorbed
+}
+
 TEST(FibreSampling, ImportanceSampledEstimateMatchesUniformSampling) {
     FiberParams p; // brown
     const double theta_o = 20.0 * kPiD / 180.0, phi_o = -0.4;
