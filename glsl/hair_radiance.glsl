@@ -128,12 +128,15 @@ float hs_light_transmittance(vec3 world, int j) {
 
 #ifdef HS_DUAL
 uniform float u_extinction; // sigma of T = exp(-sigma tau): the fibres crossed towards a light from its T
+// 1, or 1/2 with shading.energy_conserving: the term's lobes g(theta_h) have unit area in theta_h as the
+// seed's M_p (area 2 over theta_i) and halve with it; its attenuations (N_p's energies) do not change
+uniform float u_dual_gain;
 
 // Dual scattering of one light whose effective transmittance (direct fraction) is t: n fibres crossed
 // towards it from t, none without self-shadowing (then T_f = t = 1 and only the local term remains).
 vec3 hs_dual_light(HsFiber f, HsFrame fr, vec3 wo, HsGpuLight l, float t) {
     float n = u_shadows == 1 ? hs_ds_crossings(t, u_extinction) : 0.0;
-    return hs_shade_srbf_dual(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, t, n);
+    return u_dual_gain * hs_shade_srbf_dual(f, fr, wo, l.xi_lambda.xyz, l.xi_lambda.w, l.radiance.rgb, t, n);
 }
 #endif
 

@@ -161,6 +161,12 @@ HsDualChannel hs_ds_channel(HsDualNode n, int ch, HsFiber f) {
     return c;
 }
 
+// The forward-scattered transmittance through n fibres, each passing a_f on: the mean of a_f^K over the
+// fibres K really crossed, Poisson of mean n (n is the density's expectation over the light's rays, not a
+// count), e^{-n (1 - a_f)}; Zinke's a_f^n takes every ray to cross exactly n. It includes the rays that cross
+// none (e^{-n}), which the direct fraction already counts.
+float hs_ds_forward_transmittance(float a_f, float n) { return exp(-n * (1.0f - a_f)); }
+
 // The fibres crossed towards a light, n = HS_DS_CROSSED tau, from its effective transmittance
 // T = exp(-sigma tau) (sigma = shadows.extinction): 0 without self-shadowing or with sigma = 0. The march
 // stops at T = 1e-4 (hs_transmittance), which caps n at HS_DS_CROSSED ln(1e4) / sigma (11 at sigma 0.6).
@@ -199,7 +205,7 @@ vec3 hs_ds_pointwise(HsFiber f, vec3 wi, vec3 wo, float direct, float n) {
     for (int ch = 0; ch < 3; ++ch) {
         HsDualChannel c = hs_ds_channel(node, ch, f);
         HsDualChannel on_path = hs_ds_channel(path, ch, f);
-        float t_f = pow(on_path.a_f, n), s2 = on_path.beta_f * on_path.beta_f * n;
+        float t_f = hs_ds_forward_transmittance(on_path.a_f, n), s2 = on_path.beta_f * on_path.beta_f * n;
         float local = direct * HS_DS_D_B * c.A_b * w_b * hs_ds_gauss(theta_h, c.delta_b, c.sigma_b);
         float global = c.a_f * w_f * hs_ds_gauss(theta_h, c.alpha_f, sqrt(c.beta_f * c.beta_f + s2)) +
                        c.a_b * w_b * hs_ds_gauss(theta_h, c.alpha_b, sqrt(c.beta_b * c.beta_b + s2)) +
@@ -256,7 +262,7 @@ vec3 hs_shade_srbf_dual(HsFiber f, HsFrame fr, vec3 wo_world, vec3 xi_world, flo
     for (int ch = 0; ch < 3; ++ch) {
         HsDualChannel c = hs_ds_channel(node, ch, f);
         float path_beta_f = f.beta_R * path.width_f[ch];
-        float t_f = pow(path.a_f[ch], n), s2 = path_beta_f * path_beta_f * n;
+        float t_f = hs_ds_forward_transmittance(path.a_f[ch], n), s2 = path_beta_f * path_beta_f * n;
         float scatter = max(t_f - direct, 0.0f) * HS_DS_D_F;
         local[ch] = hs_ds_light_mass(geo, c.delta_b, c.sigma_b);
         forward[ch] = hs_ds_light_mass(geo, c.alpha_f, sqrt(c.beta_f * c.beta_f + s2));

@@ -18,7 +18,7 @@ theta_i: the fibre's albedo at most 1, so multiple scattering converges with the
 are also rendered at twice the depth to show how far the truth is from its limit, and the report is
 ground_truth_conserving.{md,png}.
 Usage: /usr/bin/python3 scripts/ground_truth_report.py [--size 96x72] [--spp1 2048] [--sppd 512] [--depth 4]
-       [--maps forest,courtyard] [--pixel-filter msaa4] [--energy-conserving] [--reuse]
+       [--maps forest,courtyard] [--pixel-filter msaa4] [--more-lights 64] [--energy-conserving] [--reuse]
 """
 import argparse
 import datetime
@@ -126,6 +126,8 @@ def main():
     ap.add_argument("--maps", default="forest,courtyard", help="Blender maps besides the default scene's studio map")
     ap.add_argument("--work", default=str(ROOT / "build" / "ground_truth"))
     ap.add_argument("--reuse", action="store_true", help="take renders already in --work made by the same command")
+    ap.add_argument("--more-lights", type=int, default=0,
+                    help="also xu and xu + dual with lights.count at this (the default scene fits 16 SRBFs)")
     ap.add_argument("--energy-conserving", action="store_true",
                     help="shading.energy_conserving=true everywhere; writes ground_truth_conserving.{md,png}")
     args = ap.parse_args()
@@ -171,6 +173,13 @@ def main():
             }
             if has_dual:
                 runs["xu + dual"] = (sets + full + ["shading.multiple_scattering=true"], [])
+            if args.more_lights:  # the same with the map fitted by more SRBFs (the 16-light fit darkens the TT)
+                more = [f"lights.count={args.more_lights}"]
+                runs[f"xu {args.more_lights} lights"] = (
+                    sets + full + more + (["shading.multiple_scattering=false"] if has_dual else []), [])
+                if has_dual:
+                    runs[f"xu + dual {args.more_lights} lights"] = (
+                        sets + full + more + ["shading.multiple_scattering=true"], [])
             deeper = f"pathtrace depth {2 * args.depth}"
             if conserving and colour == "blond":  # how far the truth's depth is from the limit
                 runs[deeper] = (sets, ["--method", "pathtrace", "--spp", str(args.sppd), "--max-depth",
@@ -208,6 +217,9 @@ def main():
                 row["dual_gain"] = float(imgs["xu + dual"].sum() / max(imgs["xu"].sum(), 1e-30))
                 row["dual_over_ms"] = float((imgs["xu + dual"].sum() - imgs["xu"].sum())
                                             / max(imgs[truth].sum() - imgs["pathtrace depth 1"].sum(), 1e-30))
+                per = lambda x: x.reshape(-1, 3).sum(axis=0)  # noqa: E731
+                row["dual_over_ms_rgb"] = [float(v) for v in (per(imgs["xu + dual"]) - per(imgs["xu"])) / np.maximum(
+                    per(imgs[truth]) - per(imgs["pathtrace depth 1"]), 1e-30)]
             rows.append(row)
             figures.append((tag, imgs, truth))
 
@@ -245,6 +257,7 @@ def main():
     pt1 = "pathtrace depth 1"
     command = (f"nice -n 19 /usr/bin/python3 scripts/ground_truth_report.py --size {args.size} --spp1 {args.spp1} "
                f"--sppd {args.sppd} --depth {d} --maps {args.maps} --pixel-filter {args.pixel_filter}"
+               + (f" --more-lights {args.more_lights}" if args.more_lights else "")
                + (" --energy-conserving" if conserving else ""))
     md = [
         "# Ground truth: the path tracer against the reference and xu (issue 13)"
@@ -263,9 +276,10 @@ def main():
         deep = [r["deeper_gain"] for r in rows if "deeper_gain" in r]
         md += [
             "**Every image with `shading.energy_conserving=true`**: M_p with unit area over theta_i, every lobe of S "
-            "halved in the fast methods, the reference and each of the path tracer's scatterings, dual scattering "
-            "as it was (its attenuations are N_p's energies, which already assume a unit-area M_p). The fibre's "
-            "albedo without absorption is then 0.8-1.0 (docs/rendering.md), and multiple scattering converges "
+            "halved in the fast methods, the reference and each of the path tracer's scatterings, and the dual "
+            "scattering term halved with them (its response lobes have unit area in theta_h like the seed's M_p; "
+            "its attenuations, N_p's energies over phi, do not depend on M_p). The fibre's albedo without "
+            "absorption is then 0.67-1.08, 0.93 on average (docs/rendering.md), and multiple scattering converges "
             f"with the depth: **the truth is `pathtrace --max-depth {d}`**, and the blond scenes rendered at depth "
             f"{2 * d} are {span_of(deep, '.3f')}x as bright as at depth {d} (the part of the limit the truth "
             "misses; brown and black hair lose less at each scattering). The seed's model, where blond "
@@ -358,8 +372,16 @@ def main():
     if dual:
         blond = [r for r in rows if r["colour"] == "blond"]
         met = all(r["blocks"]["xu + dual"] <= 0.10 for r in blond)
+        more = f"xu + dual {args.more_lights} lights"
+        if args.more_lights:
+            met_more = all(r["blocks"][more] <= 0.10 for r in blond)
+            met_text = (f"{'met' if met else 'not met'} at the scene's 16 lights, {'met' if met_more else 'not met'} "
+                        f"at {args.more_lights} (xu + dual {span([r['blocks'][more] for r in blond])} over blocks, "
+                        f"{span([r['l1'][more] for r in blond])} per pixel)")
+        else:
+            met_text = "met" if met else "not met"
         md.append(f"- **The goal** (blond with dual scattering within 10% relative L1 of the full path-traced image, "
-                  f"where single scattering alone is further off): {'met' if met else 'not met'}; blond xu + dual "
+                  f"where single scattering alone is further off): {met_text}; blond xu + dual "
                   f"is {span([r['l1']['xu + dual'] for r in blond])} per pixel and "
                   f"{span([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
                   f"{span([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
@@ -368,7 +390,11 @@ def main():
                       f"; in totals, xu's single scattering is {span([r['xu_over_d1'] for r in blond], '.2f')}x depth "
                       "1's (the density volume's shadows, above) and dual scattering's term "
                       f"{span([r['dual_over_ms'] for r in blond], '.2f')}x the truth's multiple scattering (depth {d} "
-                      "less depth 1): the two errors partly cancel in the total, not pixel by pixel."
+                      "less depth 1), by channel (R, G, B) "
+                      + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"{v:.2f}" for v in r["dual_over_ms_rgb"])
+                                  for r in blond)
+                      + ". Dual scattering's term is Zinke et al.'s with their density factors d_f = d_b = 0.7, "
+                      "tuned to nothing here; the single scattering's part is the density volume's shadows."
                       if conserving else
                       ". Dual scattering's attenuations are N_p's energies over phi (docs/rendering.md), without "
                       "M_p's area of 2 over theta_i that each of the path tracer's scatterings gains, and which "

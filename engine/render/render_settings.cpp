@@ -126,9 +126,9 @@ const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec() {
          "dual scattering (Zinke et al. 2008) per SRBF light, methods xu and table: the light forward-scattered "
          "through the hair (needs shadows.enabled for its depth) and back-scattered by the fibres nearby"},
         {"energy_conserving", &R::energy_conserving, any_value(), "",
-         "M_p with unit area over theta_i, not theta_h as Marschner's (and the seed's): S halved, so that the "
-         "fibre's albedo without absorption is 0.8-1.0 instead of 1.6-2.0 and multiple scattering converges "
-         "with the path depth; every method and the path tracer (docs/rendering.md)"},
+         "M_p with unit area over theta_i, not theta_h as Marschner's (and the seed's): S and the dual-scattering "
+         "term halved, so that the fibre's albedo without absorption is 0.67-1.08 instead of 1.6-2.0 and multiple "
+         "scattering converges with the path depth; every method and the path tracer (docs/rendering.md)"},
     };
     return specs;
 }
@@ -137,6 +137,8 @@ glm::vec3 scattering_gains(const RenderSettings& s) {
     // M_p's area over theta_i is 2 (theta_i = 2 theta_h - theta_o): half of it is unit area   seed §3, DESIGN §4.10
     return s.energy_conserving ? 0.5f * s.lobe_gains : s.lobe_gains;
 }
+
+float dual_scattering_gain(const RenderSettings& s) { return s.energy_conserving ? 0.5f : 1.0f; }
 
 const char* xu_variant_name(XuVariant v) { return v == XuVariant::Improved ? "improved" : "seed"; }
 

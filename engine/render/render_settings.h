@@ -67,8 +67,8 @@ struct RenderSettings {
     // Zinke et al. 2008's dual scattering per SRBF light (glsl/hs_dual_scattering.glsl), methods xu and
     // table; the scene's shading.multiple_scattering
     bool multiple_scattering = false;
-    // M_p with unit area over theta_i instead of theta_h (the single-scattering lobes and each path-traced
-    // scattering halved; dual scattering's attenuations already assume it); the scene's shading.energy_conserving
+    // M_p with unit area over theta_i instead of theta_h (every lobe of S, the dual-scattering term's lobes and
+    // each path-traced scattering halved); the scene's shading.energy_conserving
     bool energy_conserving = false;
     // Xu's variant (engine/approx/xu.h): methods xu and table (its xu-shaded strands); the scene's xu.variant
     XuVariant xu_variant = XuVariant::Improved;
@@ -84,6 +84,9 @@ const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
 // in theta_h, so area 2 over theta_i, and the fibre's albedo without absorption is 1.6-2.0; halved, 0.8-1.0:
 // docs/rendering.md). Every method's u_lobe_gains and the path tracer's scattering take these.
 glm::vec3 scattering_gains(const RenderSettings& s);
+// The dual-scattering term's gain: 1, halved too when energy_conserving (its response lobes have unit area in
+// theta_h like the seed's M_p; its attenuations, N_p's energies over phi, do not depend on M_p).
+float dual_scattering_gain(const RenderSettings& s);
 
 // The scene's shading keys (shading.*): multiple_scattering, energy_conserving.
 const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec();

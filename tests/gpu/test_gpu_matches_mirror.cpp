@@ -450,9 +450,10 @@ TEST_F(GpuMirror, TableAddsTheSameDualScattering) {
 }
 
 // shading.energy_conserving: M_p with unit area over theta_i halves every lobe of S, for xu, the table and
-// the reference alike, and leaves dual scattering's term (whose attenuations already assume it) as it was:
-// on = half the lobes + the dual term, within float noise.
-TEST_F(GpuMirror, EnergyConservingHalvesTheLobesAndKeepsTheDualTerm) {
+// the reference alike, and the dual-scattering term (its lobes have unit area in theta_h as the seed's M_p;
+// its attenuations are N_p's energies and do not change): on = half the lobes + half the dual term, within
+// float noise.
+TEST_F(GpuMirror, EnergyConservingHalvesTheLobesAndTheDualTerm) {
     FiberParams p;
     p.sigma_a = {0.126, 0.209, 0.411};
     std::vector<SrbfLight> lights = studio_lights(5);
@@ -469,7 +470,7 @@ TEST_F(GpuMirror, EnergyConservingHalvesTheLobesAndKeepsTheDualTerm) {
         Image lobes = renderer_->read_linear();
         Image term;
         if (dual) {
-            settings_.multiple_scattering = true;
+            settings_.multiple_scattering = true; // the dual term alone
             settings_.lobe_gains = glm::vec3(0.0f);
             renderer_->render(front_orthographic(), settings_);
             term = renderer_->read_linear();
@@ -480,17 +481,19 @@ TEST_F(GpuMirror, EnergyConservingHalvesTheLobesAndKeepsTheDualTerm) {
         Image conserving = renderer_->read_linear();
         double worst = 0.0, sum_lobes = 0.0, sum_conserving = 0.0;
         for (size_t i = 0; i < lobes.pixels.size(); ++i) {
-            double expect = 0.5 * double(lobes.pixels[i]) + (dual ? double(term.pixels[i]) : 0.0);
+            double expect = 0.5 * (double(lobes.pixels[i]) + (dual ? double(term.pixels[i]) : 0.0));
             worst = std::max(worst, std::abs(double(conserving.pixels[i]) - expect) / std::max(expect, 1e-3));
             sum_lobes += lobes.pixels[i];
             sum_conserving += conserving.pixels[i];
         }
-        std::printf("[ mirror   ] %s: energy conserving %.3f of the seed's M_p (with %s); worst %.1e\n", method_name(m),
+        std::printf("[ mirror   ] %s: energy conserving %.3f of the seed's (%s); worst %.1e\n", method_name(m),
                     sum_conserving / sum_lobes, dual ? "the dual term" : "no dual term", worst);
         EXPECT_GT(sum_lobes, 1.0) << method_name(m);
         EXPECT_LT(worst, 1e-4) << method_name(m);
         if (!dual) {
             EXPECT_NEAR(sum_conserving / sum_lobes, 0.5, 1e-5);
+        } else {
+            EXPECT_GT(sum_conserving / sum_lobes, 0.5); // the dual term adds to the halved lobes
         }
         settings_.energy_conserving = false;
     }

@@ -194,8 +194,13 @@ TEST(DualScattering, ClosedFormMatchesNumericalIntegration) {
 }
 
 // Blond hair (eumelanin 0.3) gains a plausible amount of light from multiple scattering, black hair (8)
-// almost none: the sum over studio lights at a point some fibres deep (n = 4, its direct fraction the
-// default extinction's) and at the surface (shadows off: n = 0, direct 1).
+// almost none at the surface and far less than blond and brown deep: the sum over studio lights at a point
+// some fibres deep (n = 4, its direct fraction the default extinction's) and at the surface (shadows off:
+// n = 0, direct 1). Deep black hair was 1.0x (under 1.02) while T_f was Zinke's a_f^n; with the Poisson mean
+// e^{-n(1 - a_f)} it is 1.22x of its own (4% direct) single scattering, the bound moved to 1.3: T_f exceeds
+// the direct fraction wherever a_f > 1 - 0.6 / 0.72 = 0.17, which black hair's a_f (0.04 at theta_d = 0)
+// reaches only for lights away from theta_d = 0. The path tracer finds black hair's xu + dual as close to it
+// as before (scripts/reports/ground_truth_conserving.md: 0.067-0.158 over blocks, unchanged).
 TEST(DualScattering, BlondBrightensDarkNearlyUnchanged) {
     std::vector<SrbfLight> lights = studio_lights(8);
     SampleGeometry g;
@@ -221,7 +226,8 @@ TEST(DualScattering, BlondBrightensDarkNearlyUnchanged) {
     EXPECT_GT(blond_deep, 1.5);
     EXPECT_LT(blond_deep, 10.0);
     EXPECT_GT(blond_surface, 1.02);
-    EXPECT_LT(black_deep, 1.02);
+    EXPECT_LT(black_deep, 1.3);
+    EXPECT_LT(black_deep, brown_deep);
     EXPECT_LT(black_surface, 1.02);
     EXPECT_GT(blond_deep, brown_deep);
 }
