@@ -42,6 +42,7 @@ BIN = ROOT / "build" / "bin" / "hairshade"
 # eumelanin -> sigma_a: app/editor/melanin.cpp's spectra scale linearly; 1.3 gives the default scene's brown
 BROWN = np.array([0.54, 0.91, 1.78])
 COLOURS = {"blond": 0.3, "brown": 1.3, "black": 8.0}
+SCAN = (0.8, 1.0, 1.2, 1.4, 1.6, 2.0)  # the dual term's scales the report tries
 
 
 def sigma_a(eumelanin):
@@ -210,6 +211,12 @@ def main():
             row["blocks"] = {name: block_l1(imgs[name], imgs[truth]) for name in imgs if name != truth}
             row["xu_vs_pt1"] = hair_l1(imgs["xu"], imgs["pathtrace depth 1"])
             row["ms_gain"] = float(imgs[truth].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
+            # the dual term scaled as a whole (as Zinke's density factors d_f = d_b would, to first order): how
+            # far the goal is from a retuned term, the single scattering's shadows as they are
+            lit = f" {args.more_lights} lights" if args.more_lights else ""
+            if f"xu + dual{lit}" in imgs:
+                single, both = imgs[f"xu{lit}"], imgs[f"xu + dual{lit}"]
+                row["dual_scan"] = {k: block_l1(single + k * (both - single), imgs[truth]) for k in SCAN}
             if deeper_img is not None:
                 row["deeper_gain"] = float(deeper_img.sum() / max(imgs[truth].sum(), 1e-30))
             row["xu_over_d1"] = float(imgs["xu"].sum() / max(imgs["pathtrace depth 1"].sum(), 1e-30))
@@ -400,6 +407,21 @@ def main():
                       "M_p's area of 2 over theta_i that each of the path tracer's scatterings gains, and which "
                       "grows with the depth; and the shadowing above (--energy-conserving: "
                       "ground_truth_conserving.md)."))
+    scans = [r for r in rows if r["colour"] == "blond" and "dual_scan" in r]
+    if scans:
+        lit = f"{args.more_lights} lights" if args.more_lights else "16 lights"
+        md.append(f"- **Blond with the dual term scaled** (xu + k x dual at {lit}, relative L1 over blocks; k = 1 is "
+                  "the term as built; a scale stands for Zinke's density factors d_f = d_b = 0.7 retuned): "
+                  + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"k {k:g}: {v:.3f}" for k, v in
+                                                                      r["dual_scan"].items()) for r in scans)
+                  + ". Each map's best k and error: " + "; ".join(
+                      f"{r['scene'].split()[0]} {min(r['dual_scan'], key=r['dual_scan'].get):g}, "
+                      f"{min(r['dual_scan'].values()):.3f}" for r in scans)
+                  + ". One scale for all three maps within 10% would need every map's error at that k below 0.10"
+                  + (" (it exists)." if any(all(r["dual_scan"][k] <= 0.10 for r in scans) for k in SCAN) else
+                     ": there is none, so no retuning of the term's scale meets the goal; what stays is where the "
+                     "light lands: the single scattering's shadows (the density volume's, brighter than the fibres' "
+                     "in total, above) and the dual term's own spread over the hair."))
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame; "
            "on a machine other builds and test suites shared, so a time several times its row's or column's was "
            "slowed by them; with --reuse, the times of the runs that made the images):", ""]
