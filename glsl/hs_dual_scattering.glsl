@@ -113,7 +113,7 @@ HsDualNode hs_ds_tabulated(HsFiber f, float abs_theta_d) {
 }
 
 // The forward attenuation a_f (clamped as hs_ds_channel does) and width (in units of beta_R) of the fibres
-// on a light's path at |theta_d| (T_f = a_f^n, sigma_f^2 = beta_f^2 n): layer 0 alone, half the fetches of
+// on a light's path at |theta_d| (T_f = e^{-n (1 - a_f)}, sigma_f^2 = beta_f^2 n): layer 0 alone, half the fetches of
 // hs_ds_tabulated.
 struct HsDualPath {
     vec3 a_f;
@@ -187,7 +187,8 @@ float hs_ds_gauss(float theta_h, float shift, float sigma) { return hs_longitudi
 // lobe to first order in cos phi; Zinke takes the forward mean for all phi). Zinke 2008 §5 (eq. 18-21):
 //   F_direct  = direct (f_s + d_b f_back(sigma_b^2))                       (f_s: the single scattering, not here)
 //   F_scatter = (T_f - direct)^+ d_f (f_s^G + d_b f_back(sigma_b^2 + sigma_f^2))
-//   T_f = a_f^n, sigma_f^2 = beta_f^2 n   (eq. 8, 9: d_f once, in F_scatter; a_f and beta_f of the fibres on
+//   T_f = e^{-n (1 - a_f)}, sigma_f^2 = beta_f^2 n   (hs_ds_forward_transmittance, where Zinke's eq. 8 has
+//                                          a_f^n; eq. 9; d_f once, in F_scatter; a_f and beta_f of the fibres on
 //                                          the way, at |theta_d| = |theta_i|: forward scattering keeps theta)
 //   f_s^G = [a_f w_f g(theta_h - alpha_f, beta_f^2 + sigma_f^2) + a_b w_b g(theta_h - alpha_b, beta_b^2 + sigma_f^2)] / (pi cos^2 theta_d)
 //   f_back(s^2) = A_b w_b g(theta_h - Delta_b, s^2) / (pi cos^2 theta_d)

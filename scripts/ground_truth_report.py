@@ -224,9 +224,9 @@ def main():
                 row["dual_gain"] = float(imgs["xu + dual"].sum() / max(imgs["xu"].sum(), 1e-30))
                 row["dual_over_ms"] = float((imgs["xu + dual"].sum() - imgs["xu"].sum())
                                             / max(imgs[truth].sum() - imgs["pathtrace depth 1"].sum(), 1e-30))
-                per = lambda x: x.reshape(-1, 3).sum(axis=0)  # noqa: E731
-                row["dual_over_ms_rgb"] = [float(v) for v in (per(imgs["xu + dual"]) - per(imgs["xu"])) / np.maximum(
-                    per(imgs[truth]) - per(imgs["pathtrace depth 1"]), 1e-30)]
+                rgb = {n: imgs[n].reshape(-1, 3).sum(axis=0) for n in ("xu + dual", "xu", truth, "pathtrace depth 1")}
+                row["dual_over_ms_rgb"] = [float(v) for v in (rgb["xu + dual"] - rgb["xu"]) / np.maximum(
+                    rgb[truth] - rgb["pathtrace depth 1"], 1e-30)]
             rows.append(row)
             figures.append((tag, imgs, truth))
 
@@ -351,15 +351,13 @@ def main():
                   + f" | {r['shadowing_blocks']:.3f} | {r['sum_ratio']:.3f} |")
 
     # what the numbers say, computed from them
-    def span(vals, f=".3f"):
-        return f"{min(vals):{f}}-{max(vals):{f}}" if len(vals) > 1 else f"{vals[0]:{f}}"
     md += ["", "## Reading", ""]
     shadow = [(r["concentration"], r["scene"], r["shadowing_blocks"], r["sum_ratio"]) for r in rows]
     by_scene = {}
     for c, sc, v, q in shadow:
         by_scene.setdefault((c, sc), []).append((v, q))
     md.append("- **Shadowing** (reference against depth 1, 8 x 8 blocks, by light width): " + "; ".join(
-        f"{sc} ({c:.2f} of the light in 1%): {span([v for v, _ in vs])}, the reference "
+        f"{sc} ({c:.2f} of the light in 1%): {span_of([v for v, _ in vs])}, the reference "
         f"{100 * (np.mean([q for _, q in vs]) - 1):+.0f}% in total" for (c, sc), vs in sorted(by_scene.items(), reverse=True))
         + ". " + ("The density volume's shadows let more light through than the real fibres on every map"
                   if all(q > 1 for _, _, _, q in shadow) else
@@ -369,12 +367,12 @@ def main():
         + ": this part of xu's error is its effective transmittance's, and no scattering model removes it.")
     for colour in COLOURS:
         rs = [r for r in rows if r["colour"] == colour]
-        line = (f"- **{colour}**: depth {d} is {span([r['ms_gain'] for r in rs], '.2f')}x depth 1's brightness; against the "
-                f"truth over blocks single scattering (depth 1) is {span([r['blocks'][pt1] for r in rs])}, xu "
-                f"{span([r['blocks']['xu'] for r in rs])}")
+        line = (f"- **{colour}**: depth {d} is {span_of([r['ms_gain'] for r in rs], '.2f')}x depth 1's brightness; against the "
+                f"truth over blocks single scattering (depth 1) is {span_of([r['blocks'][pt1] for r in rs])}, xu "
+                f"{span_of([r['blocks']['xu'] for r in rs])}")
         if dual:
-            line += (f", xu + dual {span([r['blocks']['xu + dual'] for r in rs])} (dual scattering adds "
-                     f"{span([r['dual_gain'] for r in rs], '.2f')}x to xu)")
+            line += (f", xu + dual {span_of([r['blocks']['xu + dual'] for r in rs])} (dual scattering adds "
+                     f"{span_of([r['dual_gain'] for r in rs], '.2f')}x to xu)")
         md.append(line + ".")
     if dual:
         blond = [r for r in rows if r["colour"] == "blond"]
@@ -383,20 +381,20 @@ def main():
         if args.more_lights:
             met_more = all(r["blocks"][more] <= 0.10 for r in blond)
             met_text = (f"{'met' if met else 'not met'} at the scene's 16 lights, {'met' if met_more else 'not met'} "
-                        f"at {args.more_lights} (xu + dual {span([r['blocks'][more] for r in blond])} over blocks, "
-                        f"{span([r['l1'][more] for r in blond])} per pixel)")
+                        f"at {args.more_lights} (xu + dual {span_of([r['blocks'][more] for r in blond])} over blocks, "
+                        f"{span_of([r['l1'][more] for r in blond])} per pixel)")
         else:
             met_text = "met" if met else "not met"
         md.append(f"- **The goal** (blond with dual scattering within 10% relative L1 of the full path-traced image, "
                   f"where single scattering alone is further off): {met_text}; blond xu + dual "
-                  f"is {span([r['l1']['xu + dual'] for r in blond])} per pixel and "
-                  f"{span([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
-                  f"{span([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
-                  f"{span([r['dual_gain'] for r in blond], '.2f')}x to xu's brightness where the truth's depth {d} "
-                  f"adds {span([r['ms_gain'] for r in blond], '.2f')}x to depth 1's" + (
-                      f"; in totals, xu's single scattering is {span([r['xu_over_d1'] for r in blond], '.2f')}x depth "
+                  f"is {span_of([r['l1']['xu + dual'] for r in blond])} per pixel and "
+                  f"{span_of([r['blocks']['xu + dual'] for r in blond])} over blocks, single-scattering xu "
+                  f"{span_of([r['blocks']['xu'] for r in blond])} over blocks. What remains: dual scattering adds "
+                  f"{span_of([r['dual_gain'] for r in blond], '.2f')}x to xu's brightness where the truth's depth {d} "
+                  f"adds {span_of([r['ms_gain'] for r in blond], '.2f')}x to depth 1's" + (
+                      f"; in totals, xu's single scattering is {span_of([r['xu_over_d1'] for r in blond], '.2f')}x depth "
                       "1's (the density volume's shadows, above) and dual scattering's term "
-                      f"{span([r['dual_over_ms'] for r in blond], '.2f')}x the truth's multiple scattering (depth {d} "
+                      f"{span_of([r['dual_over_ms'] for r in blond], '.2f')}x the truth's multiple scattering (depth {d} "
                       "less depth 1), by channel (R, G, B) "
                       + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"{v:.2f}" for v in r["dual_over_ms_rgb"])
                                   for r in blond)

@@ -220,8 +220,9 @@ void Panel::lobes_and_views_section() {
             editor_.settings().energy_conserving = conserving;
             editor_.settings_changed();
         });
-    help_marker("M_p with unit area over theta_i instead of theta_h (shading.energy_conserving): the lobes halved, "
-                "so that the fibre reflects no more light than it receives and multiple scattering matches");
+    help_marker("M_p with unit area over theta_i instead of theta_h (shading.energy_conserving): the lobes and the "
+                "dual-scattering term halved, so that the fibre's albedo is about 1 at most and multiple scattering "
+                "converges");
     int view = int(editor_.view());
     if (ImGui::Combo("view", &view, kViews, 7)) guarded([&] { editor_.set_view(DebugView(view)); });
     help_marker("R / TT / TRT: one lobe alone. transmittance: the self-shadowing alone. error: xu's relative "

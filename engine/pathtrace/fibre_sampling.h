@@ -61,7 +61,7 @@ private:
 // The fibre's albedo seen from theta_o (radians): int S cos theta_i d omega_i per channel, estimated from
 // `samples` of the sampler (deterministic), the lobes weighted by `gains`. Marschner's model is not energy
 // conserving: without absorption it is 1.6 to 2.0, and above 1 a path's throughput grows at each scattering
-// (gains of 1/2, shading.energy_conserving: 0.8 to 1.0).
+// (gains of 1/2, shading.energy_conserving: 0.67 to 1.08).
 glm::dvec3 fibre_albedo(const FiberParams& params, double theta_o, const glm::vec3& gains = glm::vec3(1.0f),
                         int samples = 20000);
 

@@ -133,12 +133,10 @@ const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec() {
     return specs;
 }
 
-glm::vec3 scattering_gains(const RenderSettings& s) {
-    // M_p's area over theta_i is 2 (theta_i = 2 theta_h - theta_o): half of it is unit area   seed §3, DESIGN §4.10
-    return s.energy_conserving ? 0.5f * s.lobe_gains : s.lobe_gains;
-}
+// M_p's area over theta_i is 2 (theta_i = 2 theta_h - theta_o): half of it is unit area   seed §3, DESIGN §4.10
+float energy_scale(const RenderSettings& s) { return s.energy_conserving ? 0.5f : 1.0f; }
 
-float dual_scattering_gain(const RenderSettings& s) { return s.energy_conserving ? 0.5f : 1.0f; }
+glm::vec3 scattering_gains(const RenderSettings& s) { return energy_scale(s) * s.lobe_gains; }
 
 const char* xu_variant_name(XuVariant v) { return v == XuVariant::Improved ? "improved" : "seed"; }
 

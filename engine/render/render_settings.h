@@ -80,13 +80,14 @@ struct RenderSettings {
 // sets it) and time_passes, which no scene sets.
 const std::vector<SettingSpec<RenderSettings>>& render_settings_spec();
 
-// The gains the lobes of S are evaluated with: lobe_gains, halved when energy_conserving (M_p has unit area
-// in theta_h, so area 2 over theta_i, and the fibre's albedo without absorption is 1.6-2.0; halved, 0.8-1.0:
-// docs/rendering.md). Every method's u_lobe_gains and the path tracer's scattering take these.
+// 1, or 1/2 when energy_conserving: M_p has unit area in theta_h, so area 2 over theta_i (the fibre's albedo
+// without absorption 1.6-2.0; halved, 0.67-1.08: docs/rendering.md). The dual-scattering term takes it too
+// (u_dual_gain: its response lobes have unit area in theta_h like the seed's M_p; its attenuations, N_p's
+// energies over phi, do not depend on M_p).
+float energy_scale(const RenderSettings& s);
+// The gains the lobes of S are evaluated with: lobe_gains times energy_scale. Every method's u_lobe_gains and
+// the path tracer's scattering take these.
 glm::vec3 scattering_gains(const RenderSettings& s);
-// The dual-scattering term's gain: 1, halved too when energy_conserving (its response lobes have unit area in
-// theta_h like the seed's M_p; its attenuations, N_p's energies over phi, do not depend on M_p).
-float dual_scattering_gain(const RenderSettings& s);
 
 // The scene's shading keys (shading.*): multiple_scattering, energy_conserving.
 const std::vector<SettingSpec<RenderSettings>>& shading_settings_spec();

@@ -44,7 +44,7 @@ GlProgram& MethodPrograms::get(ShadingMethod m, int quadrature_intervals, bool t
 void set_method_uniforms(GlProgram& p, const FrameContext& f, const GpuScene& scene) {
     const RenderSettings& s = f.settings;
     p.set("u_lobe_gains", scattering_gains(s));
-    p.set("u_dual_gain", dual_scattering_gain(s)); // programs without HS_DUAL have no such uniform: a no-op
+    p.set("u_dual_gain", energy_scale(s)); // programs without HS_DUAL have no such uniform: a no-op
     p.set("u_head_albedo", scene.head.albedo());
     p.set("u_quadrature_intervals", s.quadrature_intervals);
     p.set("u_xu_fit_axes", scene.fibre.fit_axes());
