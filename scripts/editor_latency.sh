@@ -21,6 +21,7 @@ for method in xu table; do
   "sigma_a_scale": [0.25, 0.3, 0.4]}, {"report": "$method scale $scale: stroke"}]
 JSON
     xvfb-run -a -s "-screen 0 1280x800x24" "$root/build/bin/hairshade" edit --scene "$root/data/scenes/default.json" \
+      --set render.error_budget=0 \
       --script "$work/script.json" --size 1280x800 --viewport-scale "$scale" 2>&1 |
       grep -E '^report' | sed -E 's/^report //' || echo "$method scale $scale: the editor failed"
   done

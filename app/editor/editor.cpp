@@ -10,6 +10,7 @@
 #include "orbit_controls.h"
 #include "presets.h"
 #include "render/choose_lights.h"
+#include "scene/budget_settings.h"
 #include "scene/scene_upload.h"
 #include "scene/params_json.h"
 #include "scene/settings_json.h"
@@ -51,6 +52,7 @@ Editor::Editor(nlohmann::json scene_json, std::string base_dir, float viewport_s
     band_planner_.guess(int(ShadingMethod::Reference), 2e-4); // a direction costs about a tenth of a light
     // on the GL thread: lights.count "auto" renders
     scene_ = build_scene(json_, base_dir_, stderr_progress("fitting SRBF lights"), light_count_by_rendering());
+    error_budget_ = error_budget_of(json_);
     for (const std::string& w : scene_.warnings) note("warning: " + w);
     settings_ = scene_.render;
     shadows_ = scene_.shadows;

@@ -131,6 +131,8 @@ public:
     void load_hair(const nlohmann::json& hair); // a scene's "hair" object; new strands clear the undo history
     const std::string& hair_description() const { return scene_.hair_description; }
     nlohmann::json hair_json() const { return json_.value("hair", nlohmann::json::object()); }
+    // The scene's render.error_budget (0: none): the window applies it once the scene is open (EditorWindow).
+    float error_budget() const { return error_budget_; }
     const std::string& lights_description() const { return scene_.lights_description; }
     const ShadowOptions& shadows() const { return shadows_; }
     void set_shadows(bool on);
@@ -279,6 +281,7 @@ private:
     int steps_per_frame_ = 0;
 
     nlohmann::json json_;
+    float error_budget_ = 0.0f;
     std::string base_dir_;
     Scene scene_;
     HairRenderer renderer_;

@@ -16,6 +16,7 @@ namespace hairshade {
 
 EditorWindow::EditorWindow(GLFWwindow* window, Editor& editor, ScriptRunner* script)
     : window_(window), editor_(editor), script_(script), keys_(window), imgui_(window), panel_(editor) {
+    budget_on_open_ = editor.error_budget() > 0.0f;
     progress_ = [this](const std::string& what, double fraction) { show_progress(what, fraction); };
     glfwSwapInterval(script_ ? 0 : 1);
     update_viewport_rect();
@@ -191,15 +192,21 @@ int EditorWindow::run() {
         auto iteration_start = std::chrono::steady_clock::now();
         // nothing to draw but the UI: sleep until an event (or, while a job runs on its thread, a short while
         // for its progress bar), so that the UI thread leaves the cores to the job
-        bool work_now =
-            editor_.needs_render() || !commands_.empty() || input_.dragging() || (script_ && !editor_.busy());
+        bool work_now = editor_.needs_render() || !commands_.empty() || input_.dragging() || panel_.budget_running() ||
+                        (script_ && !editor_.busy());
         if (work_now)
             glfwPollEvents();
         else
             glfwWaitEventsTimeout(editor_.busy() ? (script_ ? 0.02 : 0.1) : 0.25);
         update_viewport_rect();
         editor_.poll_jobs();
-        if (script_) {
+        // the scene's render.error_budget, once its lights are in; then its search a probe render an iteration
+        if (budget_on_open_ && !editor_.busy()) {
+            budget_on_open_ = false;
+            panel_.start_budget(editor_.error_budget());
+        }
+        if (panel_.budget_running()) panel_.step_budget();
+        if (script_ && !panel_.budget_running() && !budget_on_open_) {
             try {
                 script_->step(editor_, requests_, progress_);
             } catch (const std::exception& e) {

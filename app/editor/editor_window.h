@@ -49,6 +49,7 @@ private:
     bool cancel_requested_ = false;
     bool in_progress_frame_ = false;
     int script_error_ = 0;
+    bool budget_on_open_ = false; // the scene's render.error_budget waits for the scene's background work
     static constexpr float kStatusHeight = 26.0f;
     static constexpr int kRedrawMs = 250;
     std::chrono::steady_clock::time_point last_draw_{};

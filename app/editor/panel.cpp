@@ -86,6 +86,12 @@ Panel::Panel(Editor& editor) : editor_(editor) {
         segments_ = p.value("segments", segments_);
     }
     hair_options_ = hair_options_of(hair);
+    if (editor.error_budget() > 0.0f) budget_percent_ = 100.0f * editor.error_budget();
+}
+
+void Panel::start_budget(double budget) {
+    budget_percent_ = float(100.0 * budget);
+    guarded([&] { budget_.start(editor_, budget); });
 }
 
 void Panel::guarded(const std::function<void()>& action) {
@@ -106,8 +112,6 @@ void Panel::edit(const std::function<void(Appearance&)>& change) {
 
 void Panel::draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
                  const ProgressFn& progress) {
-    // the error budget's search: a probe render a frame, outside the ImGui frame (it renders)
-    if (budget_.running()) commands.push_back([this] { budget_.step(editor_); });
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(kWidth, std::max(50.0f, window_height - status_height)));
     ImGui::Begin("hairshade", nullptr,
@@ -294,9 +298,11 @@ void Panel::rendering_section() {
 
 void Panel::budget_control() {
     ImGui::SliderFloat("error budget", &budget_percent_, 0.0f, 20.0f, "%.1f%%");
-    help_marker("render.error_budget: the cheapest configuration (lights, method, shades, m, level of detail, lobes, "
-                "multiple scattering, shadow grid) whose probe render (the view at 96 pixels wide) stays within this "
-                "relative L1 of the configuration now; one probe render a UI frame. 0 gives the configuration back.");
+    help_marker(
+        "render.error_budget: the cheapest configuration (lights, method, shades, m, level of detail, lobes, "
+        "multiple scattering, shadow grid) whose probe render (the view at 96 pixels wide) stays within this "
+        "relative L1 of the configuration now; one probe render a UI frame. 0 gives the configuration back. "
+        "A scene's render.error_budget is applied when the editor opens it (--set render.error_budget=0: not).");
     ImGui::BeginDisabled(budget_.running());
     if (ImGui::Button("Choose within budget"))
         guarded([&] { budget_.start(editor_, double(budget_percent_) / 100.0); });

@@ -23,6 +23,12 @@ public:
     // the editor at once; file and render work goes to `commands`.
     void draw(float window_height, float status_height, std::vector<PanelCommand>& commands,
               const ProgressFn& progress);
+    // The error budget's search (the Rendering section's control, and the scene's render.error_budget when the
+    // window opens it): the window steps it a probe render a loop iteration, outside the ImGui frame, whether
+    // the panel is shown or not. Errors go to the messages.
+    void start_budget(double budget);
+    bool budget_running() const { return budget_.running(); }
+    void step_budget() { budget_.step(editor_); }
 
 private:
     void fibre_section();
@@ -44,7 +50,7 @@ private:
     float dye_[3] = {0.0f, 0.0f, 0.0f}; // the dye the melanin control adds
     int light_count_ = 0;
     float budget_percent_ = 5.0f; // the Rendering section's error budget, in percent
-    BudgetControl budget_;        // its search, a probe render each draw while it runs
+    BudgetControl budget_;        // its search, a probe render a loop iteration while it runs
     float rotation_ = 0.0f;
     std::string env_path_, hair_path_, preset_path_ = "preset.json", screenshot_path_ = "screenshot.png";
     int screenshot_size_[2] = {1280, 960};

@@ -87,7 +87,7 @@ double HairErrorProbe::error_with(const std::vector<SrbfLight>& lights) {
 }
 
 ProbeRender HairErrorProbe::render(const RenderSettings& settings, const std::vector<SrbfLight>& lights,
-                                   const ShadowOptions& shadows) {
+                                   const ShadowOptions& shadows, const Camera* camera) {
     Impl& p = *impl_;
     auto t = std::chrono::steady_clock::now();
     p.renderer.set_lights(lights);
@@ -95,7 +95,7 @@ ProbeRender HairErrorProbe::render(const RenderSettings& settings, const std::ve
     RenderSettings s = settings;
     s.shadows = shadows.enabled;
     ProbeRender r;
-    r.stats = p.renderer.render(p.subject.camera, s);
+    r.stats = p.renderer.render(camera ? *camera : p.subject.camera, s);
     r.image = p.renderer.read_linear();
     r.ms = ms_since(t);
     return r;

@@ -54,9 +54,10 @@ public:
     HairErrorProbe(ProbeSubject subject, const std::vector<SrbfLight>& reference_lights);
     ~HairErrorProbe();
     double error_with(const std::vector<SrbfLight>& lights);
-    // The subject under `lights` with these settings (the probe's size is the caller's) and shadow options.
+    // The subject under `lights` with these settings (the probe's size is the caller's) and shadow options,
+    // seen by the subject's camera or by `camera`.
     ProbeRender render(const RenderSettings& settings, const std::vector<SrbfLight>& lights,
-                       const ShadowOptions& shadows);
+                       const ShadowOptions& shadows, const Camera* camera = nullptr);
     const Image& reference() const; // empty without reference directions
     double reference_ms() const;
     const ProbeSubject& subject() const;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "fit/fit_cache.h"
@@ -24,7 +25,7 @@ namespace {
 // scripts/reports/error_budget_costs.md, on a heavily loaded machine: indicative). A configuration's estimate is
 // the product of its changes' fractions (the knobs taken as independent). The shadow grid saves self-shadowing
 // time, not frame time (1 here): it is tried last.
-constexpr float kLodFibresBelowPx = 0.5f; // level of detail: only for fibres thinner than this
+constexpr float kLodFibresBelowPx = 0.5f; // level of detail: only while the strands it draws are thinner than this
 
 struct MeasuredCost {
     const char* label;
@@ -86,14 +87,18 @@ BudgetAlternative shades(const char* label, int n) {
 }
 
 // The level of detail drawing `fraction` of the strands at the scene's size: its threshold that many fibre widths.
-// Only for fibres thinner than half a pixel, where a pixel holds several strands and the subset's noise averages.
+// Only where the strands it draws, widened by 1 / fraction, stay thinner than half a pixel at the scene's size:
+// there each sample still sees one strand of many, as in the full configuration, and the probe (smaller than the
+// scene) can judge it; wider, they would show as coarser strands at full size that the probe cannot see.
 BudgetAlternative level_of_detail(const char* label, float fraction) {
-    return alternative(label, [fraction](const BudgetFacts& f, BudgetKnobs& k) {
-        if (k.lod_min_width_px > 0.0f || !(f.fibre_width_px > 0.0f && f.fibre_width_px < kLodFibresBelowPx))
+    BudgetAlternative a = alternative(label, [fraction](const BudgetFacts& f, BudgetKnobs& k) {
+        if (k.lod_min_width_px > 0.0f || !(f.fibre_width_px > 0.0f && f.fibre_width_px / fraction < kLodFibresBelowPx))
             return false;
         k.lod_min_width_px = std::min(16.0f, f.fibre_width_px / fraction);
         return true;
     });
+    a.changes_visibility = true;
+    return a;
 }
 
 BudgetAlternative quadrature(const char* label, int m) {
@@ -157,6 +162,12 @@ std::vector<BudgetStep> default_budget_steps() {
     };
     std::stable_sort(steps.begin(), steps.end(),
                      [&](const BudgetStep& a, const BudgetStep& b) { return best(a) < best(b); });
+    // the steps that change visibility last, in the same order among themselves
+    std::stable_partition(steps.begin(), steps.end(), [](const BudgetStep& s) {
+        for (const BudgetAlternative& a : s.alternatives)
+            if (a.changes_visibility) return false;
+        return true;
+    });
     return steps;
 }
 
@@ -205,6 +216,14 @@ std::string BudgetChoice::summary() const {
                   100.0 * budget, 100.0 * error, 100.0 * relative_cost, probe_width, probe_height,
                   int(trials.size()) + (reference_error >= 0 ? 1 : 0), probe_seconds);
     std::string s = head;
+    if (noise_floor >= 0) {
+        char floor[200];
+        std::snprintf(floor, sizeof floor,
+                      "; noise floor %.2f%%, over 4x4 blocks %.2f%% (sub-pixel fibres: the full configuration against "
+                      "itself panned by a fraction of a pixel)",
+                      100.0 * noise_floor, 100.0 * block_noise_floor);
+        s += floor;
+    }
     if (reference_error >= 0) {
         char ref[96];
         std::snprintf(ref, sizeof ref, "; the full configuration is %.1f%% from the reference",
@@ -215,15 +234,20 @@ std::string BudgetChoice::summary() const {
 }
 
 std::string budget_trial_line(const BudgetTrial& t, double budget) {
-    char line[240];
-    std::snprintf(
-        line, sizeof line,
-        "%s%-24s probe error %6.2f%% (4x4 blocks %6.2f%%; budget %.1f%%), probe %6.0f ms, est. cost %3.0f%%%s",
-        kProgressLine, t.label.c_str(), 100.0 * t.error, 100.0 * t.block_error, 100.0 * budget, t.probe_ms,
-        100.0 * t.relative_cost,
-        t.label == "full" ? ""
-        : t.accepted      ? "  kept"
-                          : "  over");
+    char allowed[80];
+    if (t.label != "full" && std::isfinite(t.block_allowance))
+        std::snprintf(allowed, sizeof allowed, "allowed %.1f%%, blocks %.1f%%", 100.0 * t.allowance,
+                      100.0 * t.block_allowance);
+    else
+        std::snprintf(allowed, sizeof allowed, "budget %.1f%%", 100.0 * budget);
+    char line[280];
+    std::snprintf(line, sizeof line,
+                  "%s%-24s probe error %6.2f%% (4x4 blocks %6.2f%%; %s), probe %6.0f ms, est. cost %3.0f%%%s",
+                  kProgressLine, t.label.c_str(), 100.0 * t.error, 100.0 * t.block_error, allowed, t.probe_ms,
+                  100.0 * t.relative_cost,
+                  t.label == "full" ? ""
+                  : t.accepted      ? "  kept"
+                                    : "  over");
     return line;
 }
 
@@ -247,6 +271,7 @@ struct BudgetSearch::Impl {
     Image full_image;
     std::map<int, std::vector<SrbfLight>> fitted;
     std::chrono::steady_clock::time_point start;
+    float probe_fibre_width_px = 0.0f; // the full configuration's, at the probe's size
     int renders = 0;
     bool full_done = false, finished = false;
 
@@ -260,7 +285,7 @@ struct BudgetSearch::Impl {
         return fitted[n] = fit_srbf_lights_cached(*environment, o, default_fit_cache_dir()).lights;
     }
 
-    ProbeRender render_knobs(const BudgetKnobs& k) {
+    ProbeRender render_knobs(const BudgetKnobs& k, const Camera* camera = nullptr) {
         RenderSettings s = subject.settings;
         s.method = k.method;
         s.quadrature_intervals = k.quadrature_intervals;
@@ -272,7 +297,18 @@ struct BudgetSearch::Impl {
         ShadowOptions sh = shadows;
         sh.resolution = k.shadow_resolution;
         ++renders;
-        return probe->render(s, lights_for(k.lights), sh);
+        return probe->render(s, lights_for(k.lights), sh, camera);
+    }
+
+    // The noise floor: the full configuration from a camera panned by three fibre widths (at most a quarter
+    // pixel) along both axes, so that the sub-pixel fibres land on other samples while resolved edges move by
+    // much less than a pixel.
+    void measure_noise_floor() {
+        float shift = std::min(0.25f, 3.0f * probe_fibre_width_px);
+        Camera panned = panned_by_pixels(subject.camera, glm::vec2(shift), subject.settings.height);
+        ProbeRender r = render_knobs(choice.full, &panned);
+        choice.noise_floor = relative_difference(r.image, full_image).l1;
+        choice.block_noise_floor = relative_difference(block_average(r.image, 4), block_average(full_image, 4)).l1;
     }
 
     double cost_of(const std::vector<const BudgetAlternative*>& kept) const {
@@ -316,7 +352,7 @@ BudgetSearch::BudgetSearch(const Scene& scene, const nlohmann::json& lights_json
     p.steps = std::move(steps);
     p.reference_directions = reference_count;
     p.scene_width = scene.render.width;
-    p.choice.budget = budget;
+    p.choice.budget = p.choice.allowance = budget;
     p.choice.full = p.choice.chosen = knobs_of(scene);
 
     ProbeSubject& s = p.subject;
@@ -350,8 +386,12 @@ int BudgetSearch::renders_done() const { return impl_->renders; }
 int BudgetSearch::renders_total() const {
     const Impl& p = *impl_;
     int n = (p.reference_directions > 0 ? 1 : 0) + 1;
-    for (const BudgetStep& s : p.steps) n += int(s.alternatives.size());
-    return n;
+    bool floor = false;
+    for (const BudgetStep& s : p.steps) {
+        n += int(s.alternatives.size());
+        for (const BudgetAlternative& a : s.alternatives) floor = floor || a.changes_visibility;
+    }
+    return n + (floor ? 1 : 0);
 }
 
 const BudgetChoice& BudgetSearch::choice() const { return impl_->choice; }
@@ -372,11 +412,13 @@ const BudgetTrial* BudgetSearch::step() {
         p.full_image = r.image;
         p.full_done = true;
         // the fibre's width at the scene's size
+        p.probe_fibre_width_px = r.stats.fibre_width_px;
         p.facts.fibre_width_px = r.stats.fibre_width_px * float(p.scene_width) / float(p.subject.settings.width);
         if (!p.probe->reference().pixels.empty())
             p.choice.reference_error = relative_difference(r.image, p.probe->reference()).l1;
         BudgetTrial full;
         full.label = "full", full.knobs = p.choice.full, full.probe_ms = r.ms, full.accepted = true;
+        full.allowance = p.choice.budget;
         p.choice.trials.push_back(full);
         p.choice.probe_seconds = ms_since(p.start) / 1000.0;
         return &p.choice.trials.back();
@@ -386,6 +428,12 @@ const BudgetTrial* BudgetSearch::step() {
     if (!a) {
         p.finished = true;
         p.probe.reset();
+        return nullptr;
+    }
+    if (a->changes_visibility && p.choice.noise_floor < 0.0) {
+        p.measure_noise_floor();
+        --p.alternative_index; // the alternative itself is the next step's render
+        p.choice.probe_seconds = ms_since(p.start) / 1000.0;
         return nullptr;
     }
     ProbeRender r = p.render_knobs(candidate);
@@ -398,11 +446,16 @@ const BudgetTrial* BudgetSearch::step() {
     std::vector<const BudgetAlternative*> with = p.kept;
     with.push_back(a);
     t.relative_cost = p.cost_of(with);
-    t.accepted = t.error <= p.choice.budget;
+    t.allowance = p.choice.budget + (a->changes_visibility ? p.choice.noise_floor : 0.0);
+    // a shading change leaves every sample's strand as it was: the budget bounds its per-pixel error alone
+    t.block_allowance =
+        a->changes_visibility ? p.choice.budget + p.choice.block_noise_floor : std::numeric_limits<double>::infinity();
+    t.accepted = t.error <= t.allowance && t.block_error <= t.block_allowance;
     if (t.accepted) {
         p.kept = with;
         p.choice.chosen = candidate;
         p.choice.error = t.error;
+        p.choice.allowance = t.allowance;
         p.choice.relative_cost = t.relative_cost;
         // the step's other (less reduced) alternatives are not needed
         ++p.step_index, p.alternative_index = 0;

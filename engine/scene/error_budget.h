@@ -40,10 +40,16 @@ struct BudgetFacts {
 // One alternative of a step: its name as printed ("lights 4"), the frame cost it leaves as a fraction of the
 // frame's before it (measured: error_budget.cpp's table), and how it changes the knobs (false: it does not
 // apply to this scene, or changes nothing).
+// An alternative that changes which strands cover the pixels' samples (the level of detail) is judged against
+// the budget plus the probe's noise floor: with fibres far below a pixel, the full configuration's own pixels are
+// a sampling of sub-pixel coverage, and another equally valid sampling differs from it by that much. It must stay
+// within both floors, per pixel and over 4 x 4 blocks, so that a systematic change (a loss of density) that the
+// pixels' noise would hide still shows in the blocks, where the noise averages.
 struct BudgetAlternative {
     std::string label;
     double cost_factor = 1.0;
     std::function<bool(const BudgetFacts&, BudgetKnobs&)> apply;
+    bool changes_visibility = false;
 };
 
 // A step of the search: alternatives of one knob, the most reduced first; the first within the budget is kept.
@@ -53,7 +59,8 @@ struct BudgetStep {
 };
 
 // The steps in cost order: the knob whose best alternative saves most first, from the committed cost table
-// (scripts/reports/error_budget_costs.md, measured by scripts/error_budget_costs.py on llvmpipe). The chart of
+// (scripts/reports/error_budget_costs.md, measured by scripts/error_budget_costs.py on llvmpipe), except that the
+// level of detail comes last: once it is kept, every later trial would carry its sampling noise. The chart of
 // issue 16 §1 (scripts/reports/speed_accuracy.csv) can replace this order: the search takes any list.
 std::vector<BudgetStep> default_budget_steps();
 
@@ -64,16 +71,24 @@ struct BudgetTrial {
     double block_error = 0.0;   // the same over the means of 4 x 4 pixel blocks of the probe
     double probe_ms = 0.0;      // the probe render's wall time, self-shadowing update included
     double relative_cost = 1.0; // the cost table's estimate of the full-size frame against the full one's
+    double allowance = 0.0;     // what `error` may reach: the budget, plus the noise floor where visibility changes
+    // what `block_error` may reach where visibility changes: the budget plus the blocks' noise floor (else infinite)
+    double block_allowance = 0.0;
     bool accepted = false;
 };
 
 struct BudgetChoice {
     double budget = 0.0;
     BudgetKnobs full, chosen;
-    double error = 0.0;          // the chosen configuration's probe error against the full one
-    double relative_cost = 1.0;  // its estimated frame cost against the full configuration's
-    double reference_error = -1; // the full configuration's probe error against the reference (< 0: none)
-    double probe_seconds = 0.0;  // the whole probe: reference, full render, trials, refits
+    double error = 0.0;     // the chosen configuration's probe error against the full one
+    double allowance = 0.0; // what that error was allowed: the budget, or the budget + noise floor
+    // the full configuration against itself seen from a camera panned by a few fibre widths (a fraction of a
+    // pixel): the pixels' sampling noise of sub-pixel fibres, measured when the level of detail is tried (< 0: not)
+    double noise_floor = -1.0;
+    double block_noise_floor = -1.0; // the same over the means of 4 x 4 pixel blocks
+    double relative_cost = 1.0;      // its estimated frame cost against the full configuration's
+    double reference_error = -1;     // the full configuration's probe error against the reference (< 0: none)
+    double probe_seconds = 0.0;      // the whole probe: reference, full render, trials, refits
     int probe_width = 0, probe_height = 0;
     std::vector<BudgetTrial> trials;
 
@@ -98,7 +113,7 @@ public:
     ~BudgetSearch();
     bool done() const;
     // One probe render: the reference, the full configuration, or the next applicable alternative. Returns
-    // the trial it made (null for the reference, or when done).
+    // the trial it made (null for the reference, the noise floor's render, or when done).
     const BudgetTrial* step();
     int renders_done() const;
     int renders_total() const; // an upper bound: every applicable alternative tried

@@ -191,6 +191,50 @@ TEST(Editor, ErrorBudgetChoosesAppliesAndGivesBack) {
     EXPECT_TRUE(identical(full, back)) << "budget 0 did not give the configuration back";
 }
 
+// The scene's render.error_budget: applied when the window opens the scene, before the script's first action,
+// as the Rendering section's control chooses for the same view (the same image, bit for bit); --set
+// render.error_budget=0 opens the full configuration; a budget out of range is refused before the window opens.
+TEST(Editor, TheScenesErrorBudgetIsAppliedWhenItOpens) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
+    // the panel shown (390 pixels) beside a 128 x 96 viewport, in every run
+    const std::string size = "518x96";
+    std::string with_budget = kSheetScene;
+    const std::string render = "\"render\": {";
+    with_budget.insert(with_budget.find(render) + render.size(), "\"error_budget\": 0.2, ");
+
+    const fs::path opened_dir = fresh_dir("budget_on_open");
+    CliRun opened = run_script(opened_dir, R"([{"screenshot": "opened.png"}])", size, with_budget);
+    ASSERT_EQ(opened.code, 0) << opened.err;
+    EXPECT_NE(opened.err.find("hairshade edit: budget 20.0%: probe error "), std::string::npos) << opened.err;
+    EXPECT_EQ(opened.err.find("chose the full configuration"), std::string::npos) << opened.err;
+
+    const fs::path action_dir = fresh_dir("budget_by_action");
+    CliRun chosen = run_script(action_dir, R"([{"budget": 0.2}, {"screenshot": "chosen.png"}, {"budget": 0},
+                                              {"screenshot": "full.png"}])",
+                               size);
+    ASSERT_EQ(chosen.code, 0) << chosen.err;
+    Image on_open = load(opened_dir / "opened.png"), by_action = load(action_dir / "chosen.png"),
+          full = load(action_dir / "full.png");
+    ASSERT_EQ(on_open.width, 128);
+    EXPECT_TRUE(identical(on_open, by_action)) << "the budget on open chose otherwise than the control";
+    EXPECT_FALSE(identical(on_open, full)) << "the budget on open changed nothing";
+
+    // --set render.error_budget=0: no probe, the full configuration
+    const fs::path zero_dir = fresh_dir("budget_zero");
+    write_text(zero_dir / "scene.json", with_budget);
+    write_text(zero_dir / "script.json", R"([{"screenshot": "zero.png"}])");
+    const std::string files =
+        "--scene " + (zero_dir / "scene.json").string() + " --script " + (zero_dir / "script.json").string();
+    CliRun zero = run_editor(files + " --size " + size + " --viewport-scale 1 --set render.error_budget=0", zero_dir);
+    ASSERT_EQ(zero.code, 0) << zero.err;
+    EXPECT_EQ(zero.err.find("probe error"), std::string::npos) << zero.err;
+    EXPECT_TRUE(identical(load(zero_dir / "zero.png"), full)) << "budget 0 did not open the full configuration";
+
+    CliRun bad = run_editor(files + " --size " + size + " --set render.error_budget=2", zero_dir);
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    EXPECT_NE(bad.err.find("render.error_budget must"), std::string::npos) << bad.err;
+}
+
 TEST(Editor, PaintChangesTheStrandsUnderTheBrushOnly) {
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run not installed (scripts/install_deps.sh installs xvfb)";
     const fs::path dir = fresh_dir("paint");

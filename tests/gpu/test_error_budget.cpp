@@ -42,19 +42,29 @@ BudgetChoice choose(const nlohmann::json& j, double budget, const char* name) {
 void expect_cheaper_within_budget(const BudgetChoice& c) {
     EXPECT_FALSE(c.assignments().empty()) << c.summary();
     EXPECT_LT(c.relative_cost, 1.0) << c.summary();
-    EXPECT_LE(c.error, c.budget) << c.summary();
-    // the choice is the last trial kept, and its error is the one measured for it
+    EXPECT_LE(c.error, c.allowance) << c.summary();
+    // the choice is the last trial kept, and its error is the one measured for it; every trial is allowed the
+    // budget, and the level of detail's the budget plus the noise floor measured before it
     const BudgetTrial* last = nullptr;
     for (const BudgetTrial& t : c.trials) {
-        if (t.label != "full" && t.accepted) last = &t;
-        if (t.accepted) {
-            EXPECT_LE(t.error, c.budget) << t.label;
-        } else {
-            EXPECT_GT(t.error, c.budget) << t.label;
+        if (t.label == "full") continue;
+        if (t.accepted) last = &t;
+        bool visibility = t.label.rfind("level of detail", 0) == 0;
+        if (visibility) {
+            ASSERT_GE(c.noise_floor, 0.0) << "the level of detail was tried without a noise floor";
         }
+        EXPECT_DOUBLE_EQ(t.allowance, c.budget + (visibility ? c.noise_floor : 0.0)) << t.label;
+        if (visibility) {
+            EXPECT_DOUBLE_EQ(t.block_allowance, c.budget + c.block_noise_floor) << t.label;
+        } else {
+            EXPECT_TRUE(std::isinf(t.block_allowance)) << t.label;
+        }
+        bool within = t.error <= t.allowance && t.block_error <= t.block_allowance;
+        EXPECT_EQ(t.accepted, within) << t.label;
     }
     ASSERT_NE(last, nullptr);
     EXPECT_DOUBLE_EQ(last->error, c.error);
+    EXPECT_DOUBLE_EQ(last->allowance, c.allowance);
 }
 
 class ErrorBudget : public ::testing::Test {
@@ -80,19 +90,26 @@ TEST_F(ErrorBudget, BlackBlondAndDistantHairGetDifferentCheaperChoices) {
     // blond: multiple scattering carries much of its light, and is kept; its TT and TRT too
     EXPECT_TRUE(blond.chosen.multiple_scattering) << blond.summary();
     EXPECT_GT(blond.chosen.lobe_gains.z, 0.0f) << blond.summary();
-    // far away the fibres are far below half a pixel, so the level of detail is tried; its strand-level noise
-    // (measured: 29-39% per probe pixel at a quarter or half of the strands, in every scene tried) keeps it
-    // over a 5% budget, and the probe says so
-    bool lod_tried = false;
-    for (const BudgetTrial& t : distant.trials) {
-        if (t.label.rfind("level of detail", 0) == 0) {
-            lod_tried = true;
-            EXPECT_GT(t.knobs.lod_min_width_px, 0.0f) << t.label;
-            EXPECT_GT(t.error, budget) << t.label;
-        }
+    // far away the fibres are far below half a pixel, so the level of detail is tried, after every shading step;
+    // the full configuration's own pixels are then a sampling of sub-pixel coverage (its noise floor, measured
+    // 43% per probe pixel and 29% over 4x4 blocks), and drawing a quarter of the strands, widened, differs from
+    // it by less than the same view panned by a few fibre widths does: it is kept, and pays most of the frame
+    ASSERT_GT(distant.noise_floor, 0.0) << distant.summary();
+    ASSERT_GT(distant.block_noise_floor, 0.0) << distant.summary();
+    EXPECT_LT(distant.block_noise_floor, distant.noise_floor) << "the blocks average the pixels' noise";
+    EXPECT_EQ(distant.trials.back().label.rfind("level of detail", 0), 0u) << distant.summary();
+    EXPECT_GT(distant.chosen.lod_min_width_px, 0.0f) << distant.summary();
+    EXPECT_LT(distant.chosen.lod_min_width_px, 0.5f) << "the strands drawn are still far below a pixel";
+    // a scene whose fibres are wider than half a pixel never tries it, and measures no floor
+    nlohmann::json near = small_scene(1.3);
+    near["render"]["width"] = 128, near["render"]["height"] = 96;
+    near["hair"]["procedural"]["strands"] = 200;
+    near["hair"]["procedural"]["radius"] = 0.4; // about 1.4 pixels wide
+    BudgetChoice close_up = choose(near, budget, "close-up");
+    EXPECT_LT(close_up.noise_floor, 0.0) << close_up.summary();
+    for (const BudgetTrial& t : close_up.trials) {
+        EXPECT_NE(t.label.rfind("level of detail", 0), 0u) << close_up.summary();
     }
-    EXPECT_TRUE(lod_tried) << distant.summary();
-    EXPECT_EQ(distant.chosen.lod_min_width_px, 0.0f) << distant.summary();
     // brown hair far away: its TT still shows, unlike black hair's
     EXPECT_GT(distant.chosen.lobe_gains.y, 0.0f) << distant.summary();
     EXPECT_EQ(black.full.lod_min_width_px, 0.0f);
@@ -158,9 +175,17 @@ TEST(ErrorBudgetChoice, TheDefaultStepsAreInTheMeasuredCostOrder) {
             EXPECT_LE(a.cost_factor, 1.0) << a.label;
             best = std::min(best, a.cost_factor);
         }
+        bool visibility = std::any_of(s.alternatives.begin(), s.alternatives.end(),
+                                      [](const BudgetAlternative& a) { return a.changes_visibility; });
+        // the level of detail last, after every step that leaves the strands as they are
+        if (visibility) {
+            EXPECT_EQ(&s, &steps.back()) << s.knob;
+            continue;
+        }
         EXPECT_GE(best, previous) << s.knob;
         previous = best;
     }
+    EXPECT_EQ(steps.back().knob, "level of detail");
 }
 
 } // namespace
