@@ -12,7 +12,8 @@ map fitted with its 16 lights, background off:
     image: sum |a - b| / sum |b|, per pixel and over 4x4 blocks of the truth's pixels), and with each other at
     full size (the probe's estimate of that difference is its probe error).
 The bound checked: the chosen image's error against the truth is at most the full configuration's plus the budget
-(the triangle inequality, if the probe's error holds at full size) plus the path tracer's own error estimate.
+(the triangle inequality, if the probe's error holds at full size), plus the probe's noise floor where the level of
+detail was kept (it is allowed the budget plus that floor), plus the path tracer's own error estimate.
 
 Usage: nice -n 19 /usr/bin/python3 scripts/error_budget_report.py [--maps city,sunset] [--colours brown]
        [--budget 0.03] [--size 320x240] [--spp 512] [--runs 3]
@@ -93,6 +94,10 @@ def main():
                 probe_error = float(re.search(r"probe error ([\d.]+)%", line).group(1)) / 100
                 probe_s = float(re.search(r"renders in ([\d.]+) s", line).group(1))
                 ref_error = re.search(r"is ([\d.]+)% from the reference", line)
+                # the level of detail is allowed the budget plus the probe's noise floor (scene-files.md)
+                floor = re.search(r"noise floor ([\d.]+)%, over 4x4 blocks ([\d.]+)%", line)
+                lod = any(k.startswith("render.lod_min_width_px=") for k in keys)
+                noise = float(floor.group(1)) / 100 if floor and lod else 0.0
                 chosen_sets = [a for k in keys for a in ("--set", k)]
                 full_ms, chosen_ms = [], []
                 for _ in range(args.runs):
@@ -121,7 +126,8 @@ def main():
                                  full_ms=statistics.median(full_ms), chosen_ms=statistics.median(chosen_ms),
                                  full_runs=full_ms, chosen_runs=chosen_ms, pt_est=pt_est, pt_s=pt_s,
                                  e_full=e_full, e_chosen=e_chosen, b_full=b_full, b_chosen=b_chosen, diff=diff,
-                                 total=probe_total))
+                                 total=probe_total, noise=noise,
+                                 floors=(float(floor.group(1)) / 100, float(floor.group(2)) / 100) if floor else None))
                 r = rows[-1]
                 print(f"{m} {colour}: chose {chose}; probe {probe_error:.4f} in {probe_s:.1f} s; full-size diff "
                       f"{diff:.4f}; vs truth full {e_full:.4f} chosen {e_chosen:.4f} (blocks {b_full:.4f} "
@@ -144,13 +150,14 @@ def main():
         "",
         f"Budget {B:g}: `render --budget {B:g}` chose the keys below by its probe (the scene at 96x72).",
         "",
-        "| map | colour | chosen | probe error (vs full) | full-size chosen vs full | full vs reference (probe) | "
-        "probe time | frame full → chosen (median) |",
-        "|---|---|---|---:|---:|---:|---:|---:|",
+        "| map | colour | chosen | probe error (vs full) | noise floor (probe: pixels, 4x4 blocks) | "
+        "full-size chosen vs full | full vs reference (probe) | probe time | frame full → chosen (median) |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         ref = f"{100 * r['ref_error']:.1f}%" if r["ref_error"] is not None else "—"
-        L.append(f"| {r['map']} | {r['colour']} | `{r['chose']}` | {100 * r['probe_error']:.2f}% | "
+        fl = f"{100 * r['floors'][0]:.1f}%, {100 * r['floors'][1]:.1f}%" if r["floors"] else "— (not tried)"
+        L.append(f"| {r['map']} | {r['colour']} | `{r['chose']}` | {100 * r['probe_error']:.2f}% | {fl} | "
                  f"{100 * r['diff']:.2f}% | {ref} | {r['probe_s']:.1f} s | {r['full_ms']:.0f} → {r['chosen_ms']:.0f} ms "
                  f"({100 * (1 - r['chosen_ms'] / r['full_ms']):.0f}% saved; runs "
                  f"{', '.join(f'{v:.0f}' for v in r['full_runs'])} / {', '.join(f'{v:.0f}' for v in r['chosen_runs'])}) |")
@@ -158,15 +165,25 @@ def main():
         "",
         "Against the path-traced truth (depth 4):",
         "",
-        "| map | colour | truth's error estimate | full vs truth | chosen vs truth | bound: full + budget + estimate | "
+        "| map | colour | truth's error estimate | full vs truth | chosen vs truth | "
+        "bound: full + budget (+ floor) + estimate | "
         "within | over 4x4 blocks: full, chosen | truth's time |",
         "|---|---|---:|---:|---:|---:|---|---:|---:|",
     ]
     for r in rows:
-        bound = r["e_full"] + B + r["pt_est"]
+        bound = r["e_full"] + B + r["noise"] + r["pt_est"]
         L.append(f"| {r['map']} | {r['colour']} | {100 * r['pt_est']:.2f}% | {100 * r['e_full']:.1f}% | "
                  f"{100 * r['e_chosen']:.1f}% | {100 * bound:.1f}% | {'yes' if r['e_chosen'] <= bound else 'NO'} | "
                  f"{100 * r['b_full']:.1f}%, {100 * r['b_chosen']:.1f}% | {r['pt_s']:.0f} s |")
+    for r in rows:
+        if r["noise"] > 0:
+            tight = r["e_full"] + B + r["pt_est"]
+            L += ["", f"{r['map']} {r['colour']}: the level of detail was kept, so the bound includes the probe's noise "
+                  f"floor ({100 * r['noise']:.1f}%); against the truth the chosen image is {100 * (r['e_chosen'] - r['e_full']):+.1f} "
+                  f"points from the full one's error per truth pixel and {100 * (r['b_chosen'] - r['b_full']):+.1f} over "
+                  f"blocks, " + (f"within the bound without the floor too (full + budget + estimate: {100 * tight:.1f}%): "
+                  "at the truth's pixel size (4x4 of the image's) the strands' sampling noise has averaged out."
+                  if r["e_chosen"] <= tight else f"over the bound without the floor ({100 * tight:.1f}%).")]
     L += [
         "",
         "The full configuration's own distance from the truth (the density volume's shadows, dual scattering's "
