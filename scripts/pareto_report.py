@@ -80,7 +80,8 @@ def scene_file(work, hair, map_name, eumelanin, size, hdri):
         s["lights"]["env"] = str(hdri / f"{map_name}.exr")
     s["params"]["sigma_a"] = sigma_a(eumelanin)
     w, h = size
-    s["render"].update({"width": w, "height": h, "background": False})
+    # each configuration as given: the default scene's render.error_budget would replace it by its own choice
+    s["render"].update({"width": w, "height": h, "background": False, "error_budget": 0})
     tag = f"{map_name}_{hair}_{COLOUR_NAMES.get(eumelanin, eumelanin)}"
     path = work / "scenes" / f"{tag}.json"
     path.parent.mkdir(parents=True, exist_ok=True)
