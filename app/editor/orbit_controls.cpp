@@ -48,12 +48,7 @@ void zoom_camera(Camera& c, float factor) {
 
 void pan_camera(Camera& c, float dx_px, float dy_px, float viewport_height) {
     to_orbit(c);
-    glm::mat3 rotation = glm::transpose(glm::mat3(c.view())); // camera axes in world coordinates
-    glm::vec3 right = rotation[0], up = rotation[1];
-    float world_per_px =
-        (c.orthographic ? c.ortho_height : 2.0f * c.distance * std::tan(0.5f * glm::radians(c.fov_deg))) /
-        std::max(viewport_height, 1.0f);
-    c.target += world_per_px * (-dx_px * right + dy_px * up);
+    c = panned_by_pixels(c, glm::vec2(-dx_px, dy_px), viewport_height); // the view follows the drag
 }
 
 void frame_camera_on(Camera& c, const Bounds& b, float aspect) {

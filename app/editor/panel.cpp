@@ -89,6 +89,15 @@ Panel::Panel(Editor& editor) : editor_(editor) {
     if (editor.error_budget() > 0.0f) budget_percent_ = 100.0f * editor.error_budget();
 }
 
+void Panel::settings_checkbox(const char* label, bool RenderSettings::*key) {
+    bool on = editor_.settings().*key;
+    if (ImGui::Checkbox(label, &on))
+        guarded([&] {
+            editor_.settings().*key = on;
+            editor_.settings_changed();
+        });
+}
+
 void Panel::start_budget(double budget) {
     budget_percent_ = float(100.0 * budget);
     guarded([&] { budget_.start(editor_, budget); });
@@ -210,20 +219,10 @@ void Panel::lobes_and_views_section() {
             edit([&](Appearance& a) { a.lobe_gains[k] = gain; });
         ImGui::PopID();
     }
-    bool multiple = editor_.settings().multiple_scattering;
-    if (ImGui::Checkbox("multiple scattering", &multiple))
-        guarded([&] {
-            editor_.settings().multiple_scattering = multiple;
-            editor_.settings_changed();
-        });
+    settings_checkbox("multiple scattering", &RenderSettings::multiple_scattering);
     help_marker("dual scattering (Zinke et al. 2008) per SRBF light, xu and table: light forward-scattered through "
                 "the hair (its depth from the self-shadowing) and back-scattered by the fibres nearby");
-    bool conserving = editor_.settings().energy_conserving;
-    if (ImGui::Checkbox("energy conserving", &conserving))
-        guarded([&] {
-            editor_.settings().energy_conserving = conserving;
-            editor_.settings_changed();
-        });
+    settings_checkbox("energy conserving", &RenderSettings::energy_conserving);
     help_marker("M_p with unit area over theta_i instead of theta_h (shading.energy_conserving): the lobes and the "
                 "dual-scattering term halved, so that the fibre's albedo is about 1 at most and multiple scattering "
                 "converges");

@@ -35,6 +35,7 @@ private:
     void lobes_and_views_section();
     void rendering_section();
     void budget_control(); // the error budget and its Choose button, in the Rendering section
+    void settings_checkbox(const char* label, bool RenderSettings::*key); // a render setting's switch, re-rendered
     void lights_section(std::vector<PanelCommand>& commands);
     void hair_section(std::vector<PanelCommand>& commands);
     void hair_options_controls(bool from_file);

@@ -31,13 +31,15 @@ glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fov_deg), aspect, near_plane, far_plane);
 }
 
-Camera panned_by_pixels(const Camera& c, glm::vec2 pixels, int image_height) {
-    glm::mat4 v = c.view();
-    glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
-    float view_height =
-        c.orthographic ? c.ortho_height
-                       : 2.0f * glm::length(c.target - c.eye_position()) * std::tan(0.5f * glm::radians(c.fov_deg));
-    glm::vec3 d = view_height / float(std::max(image_height, 1)) * (pixels.x * right + pixels.y * up);
+float view_height_at(const Camera& c, float depth) {
+    return c.orthographic ? c.ortho_height : 2.0f * depth * std::tan(0.5f * glm::radians(c.fov_deg));
+}
+
+Camera panned_by_pixels(const Camera& c, glm::vec2 pixels, float image_height) {
+    glm::mat3 rotation = glm::transpose(glm::mat3(c.view())); // the camera's axes in world coordinates
+    glm::vec3 right = rotation[0], up = rotation[1];
+    float world_per_px = view_height_at(c, glm::length(c.target - c.eye_position())) / std::max(image_height, 1.0f);
+    glm::vec3 d = world_per_px * (pixels.x * right + pixels.y * up);
     Camera out = c;
     out.target += d;
     if (out.eye) *out.eye += d;

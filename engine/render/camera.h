@@ -39,8 +39,11 @@ void validate(const Camera& c);
 // sphere fits the view with a small margin, and near/far planes around it. Keeps yaw, pitch, fov.
 void frame_bounds(Camera& c, const Bounds& b, float aspect);
 
+// World units across the image's height at `depth` from the eye (the orthographic height, at any depth).
+float view_height_at(const Camera& c, float depth);
+
 // The camera moved sideways in its image plane by `pixels` (x right, y up) of an image `image_height` pixels high,
-// measured at the target's depth: the same view shifted by a fraction of a pixel (the error budget's noise floor).
-Camera panned_by_pixels(const Camera& c, glm::vec2 pixels, int image_height);
+// measured at the target's depth (the editor's pan; the error budget's noise floor, by a fraction of a pixel).
+Camera panned_by_pixels(const Camera& c, glm::vec2 pixels, float image_height);
 
 } // namespace hairshade

@@ -145,9 +145,7 @@ void HairBuffers::set_modifiers(const std::vector<glm::vec4>& modifiers) {
 
 LevelOfDetail HairBuffers::level_of_detail(const Camera& cam, const RenderSettings& s, FrameStats& stats) const {
     size_t strands = strand_count();
-    float view_height = cam.orthographic ? cam.ortho_height
-                                         : 2.0f * glm::length(bounds_.center() - cam.eye_position()) *
-                                               std::tan(glm::radians(cam.fov_deg) * 0.5f);
+    float view_height = view_height_at(cam, glm::length(bounds_.center() - cam.eye_position()));
     stats.fibre_width_px = 2.0f * median_radius_ * s.width_scale * float(s.height) / std::max(view_height, 1e-12f);
     float fraction = 1.0f;
     if (s.lod_min_width_px > 0.0f && strands > 0)

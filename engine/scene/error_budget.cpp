@@ -128,6 +128,11 @@ std::string gains_text(const glm::vec3& g) {
 
 } // namespace
 
+bool changes_visibility(const BudgetStep& s) {
+    return std::any_of(s.alternatives.begin(), s.alternatives.end(),
+                       [](const BudgetAlternative& a) { return a.changes_visibility; });
+}
+
 std::vector<BudgetStep> default_budget_steps() {
     std::vector<BudgetStep> steps = {
         {"method",
@@ -163,11 +168,7 @@ std::vector<BudgetStep> default_budget_steps() {
     std::stable_sort(steps.begin(), steps.end(),
                      [&](const BudgetStep& a, const BudgetStep& b) { return best(a) < best(b); });
     // the steps that change visibility last, in the same order among themselves
-    std::stable_partition(steps.begin(), steps.end(), [](const BudgetStep& s) {
-        for (const BudgetAlternative& a : s.alternatives)
-            if (a.changes_visibility) return false;
-        return true;
-    });
+    std::stable_partition(steps.begin(), steps.end(), [](const BudgetStep& s) { return !changes_visibility(s); });
     return steps;
 }
 
@@ -305,7 +306,7 @@ struct BudgetSearch::Impl {
     // much less than a pixel.
     void measure_noise_floor() {
         float shift = std::min(0.25f, 3.0f * probe_fibre_width_px);
-        Camera panned = panned_by_pixels(subject.camera, glm::vec2(shift), subject.settings.height);
+        Camera panned = panned_by_pixels(subject.camera, glm::vec2(shift), float(subject.settings.height));
         ProbeRender r = render_knobs(choice.full, &panned);
         choice.noise_floor = relative_difference(r.image, full_image).l1;
         choice.block_noise_floor = relative_difference(block_average(r.image, 4), block_average(full_image, 4)).l1;
@@ -386,12 +387,9 @@ int BudgetSearch::renders_done() const { return impl_->renders; }
 int BudgetSearch::renders_total() const {
     const Impl& p = *impl_;
     int n = (p.reference_directions > 0 ? 1 : 0) + 1;
-    bool floor = false;
-    for (const BudgetStep& s : p.steps) {
-        n += int(s.alternatives.size());
-        for (const BudgetAlternative& a : s.alternatives) floor = floor || a.changes_visibility;
-    }
-    return n + (floor ? 1 : 0);
+    for (const BudgetStep& s : p.steps) n += int(s.alternatives.size());
+    // the noise floor's render, once
+    return n + (std::any_of(p.steps.begin(), p.steps.end(), changes_visibility) ? 1 : 0);
 }
 
 const BudgetChoice& BudgetSearch::choice() const { return impl_->choice; }

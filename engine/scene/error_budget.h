@@ -58,6 +58,9 @@ struct BudgetStep {
     std::vector<BudgetAlternative> alternatives;
 };
 
+// Whether any of the step's alternatives changes visibility (it needs the noise floor, and comes last).
+bool changes_visibility(const BudgetStep& s);
+
 // The steps in cost order: the knob whose best alternative saves most first, from the committed cost table
 // (scripts/reports/error_budget_costs.md, measured by scripts/error_budget_costs.py on llvmpipe), except that the
 // level of detail comes last: once it is kept, every later trial would carry its sampling noise. The chart of

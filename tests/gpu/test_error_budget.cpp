@@ -175,8 +175,7 @@ TEST(ErrorBudgetChoice, TheDefaultStepsAreInTheMeasuredCostOrder) {
             EXPECT_LE(a.cost_factor, 1.0) << a.label;
             best = std::min(best, a.cost_factor);
         }
-        bool visibility = std::any_of(s.alternatives.begin(), s.alternatives.end(),
-                                      [](const BudgetAlternative& a) { return a.changes_visibility; });
+        bool visibility = changes_visibility(s);
         // the level of detail last, after every step that leaves the strands as they are
         if (visibility) {
             EXPECT_EQ(&s, &steps.back()) << s.knob;
