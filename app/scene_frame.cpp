@@ -19,7 +19,8 @@ namespace {
 // The budget's choices are cached as the fits are (in the fit cache's folder), keyed by the scene's JSON with its
 // budget and by this version of the search: a second render of the same scene probes nothing. A map file
 // changed under the same path is not seen (delete budget_*.json there).
-constexpr const char* kBudgetCacheVersion = "budget-v2"; // v2: the level of detail last, against the noise floor
+constexpr const char* kBudgetCacheVersion =
+    "budget-v3"; // v2: the level of detail last, against the noise floor; v3: the shadows calibrated, d_f 1
 
 std::string budget_cache_path(const nlohmann::json& j) {
     return default_fit_cache_dir() + "/budget_" + text_cache_key(std::string(kBudgetCacheVersion) + j.dump()) + ".json";

@@ -5,12 +5,18 @@
 #define HS_DUAL_SCATTERING_GLSL
 #include "hs_shading.glsl"
 
-// Zinke 2008 §4.2, §5: the density factors of forward (global) and backward (local) scattering, his 0.7.
-const float HS_DS_D_F = 0.7f;
+// Zinke 2008 §4.2, §5: the density factors of forward (global) and backward (local) scattering. d_b is his
+// 0.7. d_f is 1: with T_f the Poisson mean over the fibres the density counts (hs_ds_forward_transmittance) and
+// the direct fraction the unscattered light (the default extinction, calibrated against the path tracer), his
+// 0.7 left the global term 0.70-0.77 of the path tracer's multiple scattering on the studio and forest maps
+// (blond, energy conserving, 64 lights); over five maps 1 brings xu + dual nearer the truth on three, by 0.153
+// to 0.142 in the mean relative L1 over 8x8 blocks (docs/rendering.md, multiple scattering).
+const float HS_DS_D_F = 1.0f;
 const float HS_DS_D_B = 0.7f;
-// Fibres really crossed per fibre that the density volume counts (engine/hair/transmittance.h: 0.70 .. 0.74
-// over three heads of hair): n = HS_DS_CROSSED tau.
-const float HS_DS_CROSSED = 0.72f;
+// Fibres crossed towards a light per fibre that the density volume counts, n = HS_DS_CROSSED tau: the default
+// extinction (engine/hair/transmittance.h, calibrated against the path tracer's ray-traced shadows), so that at
+// it the direct fraction T = e^{-n} is the Poisson chance of crossing none, as T_f's mean assumes.
+const float HS_DS_CROSSED = 0.9f;
 // The tables' |theta_d| axis: HS_DS_THETA_SIZE nodes over [0, HS_K_THETA_MAX] (89 degrees); sigma_a on the
 // fit tables' fixed log grid (hs_xu_fits.glsl), the same nodes as those tables hold (u_xu_fit_axes).
 const int HS_DS_THETA_SIZE = 32;
@@ -169,7 +175,7 @@ float hs_ds_forward_transmittance(float a_f, float n) { return exp(-n * (1.0f - 
 
 // The fibres crossed towards a light, n = HS_DS_CROSSED tau, from its effective transmittance
 // T = exp(-sigma tau) (sigma = shadows.extinction): 0 without self-shadowing or with sigma = 0. The march
-// stops at T = 1e-4 (hs_transmittance), which caps n at HS_DS_CROSSED ln(1e4) / sigma (11 at sigma 0.6).
+// stops at T = 1e-4 (hs_transmittance), which caps n at HS_DS_CROSSED ln(1e4) / sigma (9.2 at the default sigma).
 float hs_ds_crossings(float transmittance, float extinction) {
     if (!(extinction > 0.0f)) return 0.0f;
     return HS_DS_CROSSED * -log(clamp(transmittance, 1e-4f, 1.0f)) / extinction;

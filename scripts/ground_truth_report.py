@@ -398,8 +398,10 @@ def main():
                       "less depth 1), by channel (R, G, B) "
                       + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"{v:.2f}" for v in r["dual_over_ms_rgb"])
                                   for r in blond)
-                      + ". Dual scattering's term is Zinke et al.'s with their density factors d_f = d_b = 0.7, "
-                      "tuned to nothing here; the single scattering's part is the density volume's shadows."
+                      + ". Dual scattering's term is Zinke et al.'s with his backward density factor d_b = 0.7 and "
+                      "d_f = 1 (chosen over his 0.7 against this path tracer on five maps, docs/rendering.md); the "
+                      "single scattering's part is the density volume's shadows (shadows.extinction calibrated "
+                      "against depth 1's total, above)."
                       if conserving else
                       ". Dual scattering's attenuations are N_p's energies over phi (docs/rendering.md), without "
                       "M_p's area of 2 over theta_i that each of the path tracer's scatterings gains, and which "
@@ -409,7 +411,7 @@ def main():
     if scans:
         lit = f"{args.more_lights} lights" if args.more_lights else "16 lights"
         md.append(f"- **Blond with the dual term scaled** (xu + k x dual at {lit}, relative L1 over blocks; k = 1 is "
-                  "the term as built; a scale stands for Zinke's density factors d_f = d_b = 0.7 retuned): "
+                  "the term as built; a scale stands for its density factors d_f, d_b retuned): "
                   + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"k {k:g}: {v:.3f}" for k, v in
                                                                       r["dual_scan"].items()) for r in scans)
                   + ". Each map's best k and error: " + "; ".join(
@@ -418,8 +420,8 @@ def main():
                   + ". One scale for all three maps within 10% would need every map's error at that k below 0.10"
                   + (" (it exists)." if any(all(r["dual_scan"][k] <= 0.10 for r in scans) for k in SCAN) else
                      ": there is none, so no retuning of the term's scale meets the goal; what stays is where the "
-                     "light lands: the single scattering's shadows (the density volume's, brighter than the fibres' "
-                     "in total, above) and the dual term's own spread over the hair."))
+                     "light lands: the single scattering's shadows (the density volume's against the fibres', above) "
+                     "and the dual term's own spread over the hair and between maps."))
     md += ["", "Times (ms, wall, each a whole `hairshade render` run: scene, lights from the fit cache, shadows, frame; "
            "on a machine other builds and test suites shared, so a time several times its row's or column's was "
            "slowed by them; with --reuse, the times of the runs that made the images):", ""]

@@ -47,7 +47,7 @@ struct DensityOptions {
 
 // The head's density: a voxel wholly inside it holds this many fibres crossed per voxel length (density
 // kHeadCrossingsPerVoxel / voxel), a voxel partly inside that times its inside fraction. At the default
-// extinction 0.6 one voxel of head passes exp(-9.6) = 7e-5 of the light, two 5e-9: the head is opaque
+// extinction 0.9 one voxel of head passes exp(-14.4) = 6e-7 of the light, two 3e-13: the head is opaque
 // wherever the march crosses it (the mip levels average it, still opaque at every level it fills).
 inline constexpr float kHeadCrossingsPerVoxel = 16.0f;
 

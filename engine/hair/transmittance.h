@@ -12,14 +12,17 @@
 namespace hairshade {
 
 // shadow.extinction's default, sigma in T = exp(-sigma tau), tau the density's optical depth (fibres
-// counted as if across the ray). A crossed fibre passes on, forwards, the light of its TT lobe:
-// (1 - F)^2 exp(-2 sigma_a cos(gamma_t)) averaged over the offset h, luminance 0.18 for the default
-// scene's brown hair (sigma_a = 0.54, 0.91, 1.78 per unit radius, theta_d = 0), 0.55 for blond (0.15, 0.25,
-// 0.45), 0.02 for black (1.5, 2.5, 4.5); it takes 1 - 0.18 = 0.82 out of the beam (R and TRT leave it, TT
-// stays within a few degrees). A fibre at angle psi to the ray is crossed sin(psi) times as often as one
-// across it: over the rays of hairshade_transmittance_bench --truth the fibres really crossed were 0.70 .. 0.74
-// of the density's count for three heads of hair (pi/4 = 0.79 for isotropic fibres). 0.82 x 0.72 = 0.59: 0.6.
-constexpr float kDefaultShadowExtinction = 0.6f;
+// counted as if across the ray). T is the light that reaches a fibre unscattered, the fibres on the way
+// opaque: the forward-scattered rest is the dual-scattering term's (hs_dual_scattering.glsl, whose n =
+// sigma tau at this default). Calibrated against the path tracer's ray-traced shadows (pathtrace
+// --max-depth 1, real fibres; the blond default scene, energy conserving, 96x72, studio, forest and
+// courtyard maps): the reference's total over depth 1's is 1.12, 1.09, 1.18 at 0.72 (the fibres that rays
+// across a head really cross per density count, hairshade_transmittance_bench --truth), 1.02, 0.99, 1.05
+// at 0.9 (the same without the head) and 0.98, 0.95, 0.99 at 1.0; the shading points see denser fibres
+// than such rays do. PathTraceCli.TheDensityShadowsAtTheDefaultExtinctionMatchTheRayTracedOnes pins it.
+// 0.6 before (0.72 x the 0.82 of the light a crossed brown fibre takes out of the beam: its TT light let
+// through, which the dual term now adds): the reference 18-30% brighter than the ray-traced shadows.
+constexpr float kDefaultShadowExtinction = 0.9f;
 
 // Steps of one march (glsl/hs_transmittance.glsl's HS_SHADOW_MAX_STEPS, for llvmpipe's loop limit).
 constexpr int kShadowMaxSteps = 64;

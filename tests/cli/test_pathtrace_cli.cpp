@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hair/transmittance.h"
 #include "image/image.h"
 
 namespace hairshade {
@@ -114,6 +115,38 @@ TEST(PathTraceCli, EnergyConservingHalvesEachScattering) {
     EXPECT_NEAR(half1 / seed1, 0.5, 1e-5);
     EXPECT_GT(seed3, 1.05 * seed1); // blond: multiple scattering shows at depth 3
     EXPECT_LT(half3 / seed3, 0.49);
+}
+
+// The default extinction's calibration (engine/hair/transmittance.h): on the default scene's hair and head,
+// blond, the reference (the exact S, each direction shadowed through the density volume) and the path
+// tracer's single scattering with its shadow rays traced through the real fibres agree in total; the old
+// default 0.6 (TT's forward light let through the fibres) made the reference 18-30% brighter.
+TEST(PathTraceCli, TheDensityShadowsAtTheDefaultExtinctionMatchTheRayTracedOnes) {
+    const fs::path dir = fresh("shadow_calibration");
+    const std::string scene = "render --quiet --scene " + std::string(HAIRSHADE_SOURCE_DIR) +
+                              "/data/scenes/default.json --width 64 --height 48 --set render.background=false "
+                              "--set render.error_budget=0 --set sigma_a=0.125,0.21,0.411 ";
+    auto total = [&](const std::string& args, const std::string& name) {
+        const fs::path out = dir / (name + ".exr");
+        CliRun r = run_hairshade(scene + args + " --out " + out.string(), dir);
+        EXPECT_EQ(r.code, 0) << r.err;
+        double sum = 0.0;
+        for (float v : read_image(out.string()).pixels) sum += v;
+        return sum;
+    };
+    const double traced = total("--method pathtrace --spp 32 --max-depth 1 --pixel-filter msaa4 --seed 2", "traced");
+    auto reference = [&](float extinction, const std::string& name) {
+        return total("--set render.method=reference --set render.reference_directions=1536 --set shadows.extinction=" +
+                         std::to_string(extinction),
+                     name);
+    };
+    const double calibrated = reference(kDefaultShadowExtinction, "default"), old = reference(0.6f, "old");
+    std::printf(
+        "the reference's total over the ray-traced shadows': %.3f at the default extinction %.2f, %.3f at 0.6\n",
+        calibrated / traced, kDefaultShadowExtinction, old / traced);
+    ASSERT_GT(traced, 0.0);
+    EXPECT_NEAR(calibrated / traced, 1.0, 0.06);
+    EXPECT_GT(old / traced, 1.1);
 }
 
 TEST(PathTraceCli, BadSppOrMaxDepthExitsTwoNamingItAndWritesNothing) {

@@ -87,9 +87,11 @@ TEST_F(ErrorBudget, BlackBlondAndDistantHairGetDifferentCheaperChoices) {
     // black hair: TT and TRT barely show through its absorption, and neither does its multiple scattering
     EXPECT_TRUE(black.chosen.lobe_gains.y == 0.0f || black.chosen.lobe_gains.z == 0.0f) << black.summary();
     EXPECT_FALSE(black.chosen.multiple_scattering) << black.summary();
-    // blond: multiple scattering carries much of its light, and is kept; its TT and TRT too
+    // blond: multiple scattering carries much of its light, and is kept; its TT too (48% of the probe). Its
+    // TRT was kept too until the extinction's calibration (0.6 to 0.9) moved light from the single scattering's
+    // lobes to the dual term: TRT off is now 4.8% from the full probe, within the 5% budget, and switched off
     EXPECT_TRUE(blond.chosen.multiple_scattering) << blond.summary();
-    EXPECT_GT(blond.chosen.lobe_gains.z, 0.0f) << blond.summary();
+    EXPECT_GT(blond.chosen.lobe_gains.y, 0.0f) << blond.summary();
     // far away the fibres are far below half a pixel, so the level of detail is tried, after every shading step;
     // the full configuration's own pixels are then a sampling of sub-pixel coverage (its noise floor, measured
     // 43% per probe pixel and 29% over 4x4 blocks), and drawing a quarter of the strands, widened, differs from

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "approx/dual_scattering_tables.h"
+#include "hair/transmittance.h"
 #include "mirror_test_util.h"
 #include "render/cpu_shading.h"
 #include "scattering/marschner.h"
@@ -150,7 +151,7 @@ TEST(DualScattering, ClosedFormMatchesNumericalIntegration) {
     for (int w = 0; w < 3; ++w) {
         float lambda = widths[w];
         for (float n : {0.0f, 4.0f}) {
-            float direct = n > 0.0f ? std::exp(-0.6f * n / sl::HS_DS_CROSSED) : 1.0f;
+            float direct = n > 0.0f ? std::exp(-kDefaultShadowExtinction * n / sl::HS_DS_CROSSED) : 1.0f;
             glm::vec3 xi(fiber_direction(0.3, 0.5));
             std::vector<double> closed, numeric;
             for (double theta_o : {-0.8, -0.2, 0.4, 1.0})
@@ -196,40 +197,48 @@ TEST(DualScattering, ClosedFormMatchesNumericalIntegration) {
 // Blond hair (eumelanin 0.3) gains a plausible amount of light from multiple scattering, black hair (8)
 // almost none at the surface and far less than blond and brown deep: the sum over studio lights at a point
 // some fibres deep (n = 4, its direct fraction the default extinction's) and at the surface (shadows off:
-// n = 0, direct 1). Deep black hair was 1.0x (under 1.02) while T_f was Zinke's a_f^n; with the Poisson mean
-// e^{-n(1 - a_f)} it is 1.22x of its own (4% direct) single scattering, the bound moved to 1.3: T_f exceeds
-// the direct fraction wherever a_f > 1 - 0.6 / 0.72 = 0.17, which black hair's a_f (0.04 at theta_d = 0)
-// reaches only for lights away from theta_d = 0. The path tracer finds black hair's xu + dual as close to it
-// as before (scripts/reports/ground_truth_conserving.md: 0.067-0.158 over blocks, unchanged).
+// n = 0, direct 1). Deep, the measure is the dual term over the surface's single scattering (what arrives
+// four fibres in, scattered, against what the surface gets unscattered): the direct fraction there is e^{-4}
+// since the extinction's calibration against the path tracer (the fibres opaque; it was e^{-3.3} at 0.6), so
+// a ratio to the deep point's own single scattering mostly measures that fraction. Black hair still gains from
+// forward scattering deep (T_f = e^{-n(1 - a_f)} exceeds e^{-n} for any a_f > 0, and a_f grows at grazing
+// theta), a few percent of its surface light; the path tracer finds black hair's multiple scattering 3-5% of
+// the image (scripts/reports/ground_truth_conserving.md, depth 8 over depth 1).
 TEST(DualScattering, BlondBrightensDarkNearlyUnchanged) {
     std::vector<SrbfLight> lights = studio_lights(8);
     SampleGeometry g;
     g.tangent = glm::normalize(glm::vec3(0.2f, 1.0f, 0.1f));
     g.wo = glm::normalize(glm::vec3(0.1f, 0.2f, 1.0f));
-    auto ratio = [&](double eu, float n) {
-        FiberParams p = hair_of(eu);
-        float direct = n > 0.0f ? std::exp(-0.6f * n / sl::HS_DS_CROSSED) : 1.0f;
-        std::vector<float> t(lights.size(), direct), crossed(lights.size(), n);
-        glm::vec3 single = direct * shade_xu_cpu(p, g, lights, glm::vec3(1.0f), 4);
-        glm::vec3 dual = shade_dual_cpu(p, g, lights, t, crossed);
-        double ls = 0.2126 * single.x + 0.7152 * single.y + 0.0722 * single.z;
-        double ld = 0.2126 * dual.x + 0.7152 * dual.y + 0.0722 * dual.z;
-        return (ls + ld) / ls;
+    auto luminance = [](const glm::vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; };
+    struct Gain {
+        double own;     // (single + dual) / single at the point
+        double surface; // dual / the surface's (unshadowed) single scattering
     };
-    double blond_deep = ratio(0.3, 4.0f), blond_surface = ratio(0.3, 0.0f);
-    double black_deep = ratio(8.0, 4.0f), black_surface = ratio(8.0, 0.0f), brown_deep = ratio(1.3, 4.0f);
-    std::printf("[ dual     ] (single + dual) / single, luminance: blond %.3f (n 4), %.3f (surface); brown %.3f (n 4); "
-                "black %.4f (n 4), %.4f (surface)\n",
-                blond_deep, blond_surface, brown_deep, black_deep, black_surface);
+    auto gain = [&](double eu, float n) {
+        FiberParams p = hair_of(eu);
+        float direct = n > 0.0f ? std::exp(-kDefaultShadowExtinction * n / sl::HS_DS_CROSSED) : 1.0f;
+        std::vector<float> t(lights.size(), direct), crossed(lights.size(), n);
+        double unshadowed = luminance(shade_xu_cpu(p, g, lights, glm::vec3(1.0f), 4));
+        double dual = luminance(shade_dual_cpu(p, g, lights, t, crossed));
+        return Gain{(direct * unshadowed + dual) / (direct * unshadowed), dual / unshadowed};
+    };
+    Gain blond_deep = gain(0.3, 4.0f), blond_surface = gain(0.3, 0.0f), brown_deep = gain(1.3, 4.0f);
+    Gain black_deep = gain(8.0, 4.0f), black_surface = gain(8.0, 0.0f);
+    std::printf("[ dual     ] (single + dual) / single, luminance: blond %.3f (n 4), %.3f (surface); black %.4f "
+                "(surface); the dual term at n 4 over the surface's single scattering: blond %.3f, brown %.3f, "
+                "black %.4f\n",
+                blond_deep.own, blond_surface.own, black_surface.own, blond_deep.surface, brown_deep.surface,
+                black_deep.surface);
     // a few fibres deep, multiple scattering carries most of the light of light-coloured hair (Moon and
     // Marschner 2006; Zinke et al. 2008's blond renders)
-    EXPECT_GT(blond_deep, 1.5);
-    EXPECT_LT(blond_deep, 10.0);
-    EXPECT_GT(blond_surface, 1.02);
-    EXPECT_LT(black_deep, 1.3);
-    EXPECT_LT(black_deep, brown_deep);
-    EXPECT_LT(black_surface, 1.02);
-    EXPECT_GT(blond_deep, brown_deep);
+    EXPECT_GT(blond_deep.own, 1.5);
+    EXPECT_GT(blond_deep.surface, 0.1);
+    EXPECT_LT(blond_deep.surface, 1.0);
+    EXPECT_GT(blond_surface.own, 1.02);
+    EXPECT_LT(black_surface.own, 1.02);
+    EXPECT_LT(black_deep.surface, 0.05);
+    EXPECT_LT(black_deep.surface, brown_deep.surface);
+    EXPECT_LT(brown_deep.surface, blond_deep.surface);
 }
 
 // A painted strand's modifiers (sigma_a scaled per channel, beta_R scaled) change its multiple scattering.
