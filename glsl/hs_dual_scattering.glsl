@@ -5,13 +5,12 @@
 #define HS_DUAL_SCATTERING_GLSL
 #include "hs_shading.glsl"
 
-// Zinke 2008 §4.2, §5: the density factors of forward (global) and backward (local) scattering. d_b is his
-// 0.7. d_f is 1: with T_f the Poisson mean over the fibres the density counts (hs_ds_forward_transmittance) and
-// the direct fraction the unscattered light (the default extinction, calibrated against the path tracer), his
-// 0.7 left the global term 0.70-0.77 of the path tracer's multiple scattering on the studio and forest maps
-// (blond, energy conserving, 64 lights); over five maps 1 brings xu + dual nearer the truth on three, by 0.153
-// to 0.142 in the mean relative L1 over 8x8 blocks (docs/rendering.md, multiple scattering).
-const float HS_DS_D_F = 1.0f;
+// Zinke 2008 §4.2, §5: the density factors of forward (global) and backward (local) scattering, his 0.7.
+// Measured against the path tracer (docs/rendering.md, multiple scattering): with the effective transmittance
+// the mean of exp over a wide light's lobe (engine/hair/transmittance.h) 0.7 puts blond xu + dual nearer the
+// truth than 1 on every map (64 lights, 8x8 blocks: 0.094, 0.122, 0.128 against 0.102, 0.174, 0.258); with
+// one cone a light, 1 had measured better (e8f3c59), the term then too weak where the shadows were too dark.
+const float HS_DS_D_F = 0.7f;
 const float HS_DS_D_B = 0.7f;
 // Fibres crossed towards a light per fibre that the density volume counts, n = HS_DS_CROSSED tau: the default
 // extinction (engine/hair/transmittance.h, calibrated against the path tracer's ray-traced shadows), so that at

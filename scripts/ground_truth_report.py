@@ -398,10 +398,10 @@ def main():
                       "less depth 1), by channel (R, G, B) "
                       + "; ".join(f"{r['scene'].split()[0]} " + ", ".join(f"{v:.2f}" for v in r["dual_over_ms_rgb"])
                                   for r in blond)
-                      + ". Dual scattering's term is Zinke et al.'s with his backward density factor d_b = 0.7 and "
-                      "d_f = 1 (chosen over his 0.7 against this path tracer on five maps, docs/rendering.md); the "
-                      "single scattering's part is the density volume's shadows (shadows.extinction calibrated "
-                      "against depth 1's total, above)."
+                      + ". Dual scattering's term is Zinke et al.'s with his density factors d_f = d_b = 0.7 "
+                      "(measured against 1 on these maps, docs/rendering.md); the single scattering's part is the "
+                      "density volume's shadows (shadows.extinction calibrated against depth 1's total, above) and "
+                      "xu's effective transmittance (shadows.lobe_samples)."
                       if conserving else
                       ". Dual scattering's attenuations are N_p's energies over phi (docs/rendering.md), without "
                       "M_p's area of 2 over theta_i that each of the path tracer's scatterings gains, and which "

@@ -27,6 +27,23 @@ constexpr float kDefaultShadowExtinction = 0.9f;
 // Steps of one march (glsl/hs_transmittance.glsl's HS_SHADOW_MAX_STEPS, for llvmpipe's loop limit).
 constexpr int kShadowMaxSteps = 64;
 
+// The marches of a wide light's effective transmittance (TransmittanceOptions::lobe_samples): the mean of
+// exp(-sigma tau) over its lobe, not exp(-sigma x the lobe's mean tau), which Jensen's inequality puts below
+// it by how much the depth varies across the lobe (most for wide lights, the sky of an outdoor map, and for
+// strands that hang below the head). Three cones of half-angle kLobeSampleCone x the light's, 120 degrees apart
+// at sqrt(2) x its cone half-angle s from xi (the lobe as a 2D Gaussian of per-axis spread s: the points'
+// second moment is the lobe's). Measured against the path tracer's single scattering (the default scene,
+// 96x72, energy conserving; xu against pathtrace depth 1, relative L1 over 8x8 blocks; lobe_transmittance's
+// comment in docs/rendering.md has every map): forest, brown, 16 lights 0.236 with one cone, 0.111 with three;
+// 64 lights 0.101, 0.050. Seven cones (a centre and a ring of six, half-angle s/2) measured alike (0.112,
+// 0.053) at twice the cost; three of half-angle 0.7 s were worse (0.173, 0.071). The grid costs 4.6x the one
+// cone's (16 lights, default hair: 1.63 s against 0.36 s on 2 cores).
+constexpr int kLobeSamples = 3;
+constexpr float kLobeSampleCone = 0.4f;
+// Lights whose cone half-angle is below this take one march whatever lobe_samples says (the depth varies
+// little across a narrow lobe, and the march costs three times as much).
+constexpr float kLobeSplitHalfAngle = 0.1f;
+
 // Values at voxel centres: sample (x, y, z) sits at origin + (x + 0.5, y + 0.5, z + 0.5) * voxel, the
 // same lattice as the density pyramid's level `density_level` (origin = the volume's origin, voxel =
 // the volume's voxel x 2^density_level). The GPU samples it as a 3D texture of dims texels (one per
@@ -54,11 +71,15 @@ struct TransmittanceOptions {
     int threads = 0;                             // 0 = every core (std::thread::hardware_concurrency)
     int max_grid = 64;                           // voxels along the longest side, 1 .. 64
     int max_steps = kShadowMaxSteps;             // per march, 1 .. 1024
+    // Marches a wide light's lobe is averaged over (lobe_transmittance): 1 = one cone march, exp of the
+    // lobe's mean depth; 3 = the mean of exp over three narrower cones.
+    int lobe_samples = kLobeSamples;
 };
 
 // For every grid voxel occupied by hair or next to an occupied one, and each light j:
 // T~ = exp(-sigma tau~), tau~ the optical depth towards xi_j averaged over the light's lobe by the cone
-// march of glsl/hs_transmittance.glsl (half-angle srbf_cone_half_angle(lambda_j)); other voxels 1.
+// march of glsl/hs_transmittance.glsl (half-angle srbf_cone_half_angle(lambda_j)), or for wide lights the
+// mean of exp over three narrower cones (options.lobe_samples, lobe_transmittance); other voxels 1.
 // Threads share the voxels; each value depends only on its voxel and light, so the result is the same
 // for any thread count. `progress` (stage "transmittance"), on the calling thread, ends with 1. Throws
 // InputError for bad options or lights.
@@ -69,6 +90,12 @@ TransmittanceGrid effective_transmittance(const DensityVolume& volume, const std
 // 0: a thin ray, the per-direction transmittance of the brute-force reference).
 float transmittance_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction,
                           float cone_half_angle, float extinction, int max_steps = kShadowMaxSteps);
+
+// The effective transmittance of one light (xi unit, bandwidth lambda) at a point: with samples 1, or a cone
+// half-angle below kLobeSplitHalfAngle, exp(-extinction tau~) of the cone march (half-angle
+// srbf_cone_half_angle); with 3, the mean of exp(-extinction tau) over the three cones of kLobeSamples.
+float lobe_transmittance(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 xi, float lambda,
+                         float extinction, int samples = kLobeSamples, int max_steps = kShadowMaxSteps);
 
 // The march's optical depth (no cut-off), for tests and studies.
 float optical_depth_along(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 direction,

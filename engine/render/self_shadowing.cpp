@@ -52,9 +52,12 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
     if (options.resolution != 0 && (options.resolution < 8 || options.resolution > 512))
         throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512 (got " + std::to_string(options.resolution) +
                          ")");
+    if (options.lobe_samples != 1 && options.lobe_samples != 3)
+        throw InputError("shadows.lobe_samples must be 1 or 3 (got " + std::to_string(options.lobe_samples) + ")");
     uint64_t hk = head_key(head, hair_key(hair)), lk = light_key(lights);
     bool new_volume = hk != hair_key_ || options.resolution != resolution_;
-    bool new_grid = new_volume || lk != light_key_ || options.extinction != extinction_;
+    bool new_grid =
+        new_volume || lk != light_key_ || options.extinction != extinction_ || options.lobe_samples != lobe_samples_;
     if (!new_grid) return false;
     if (new_volume) {
         auto t = std::chrono::steady_clock::now();
@@ -69,9 +72,11 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
     auto t = std::chrono::steady_clock::now();
     TransmittanceOptions o;
     o.extinction = options.extinction;
+    o.lobe_samples = options.lobe_samples;
     grid_ = effective_transmittance(volume_, lights, o, progress);
     transmittance_seconds_ = seconds_since(t);
     hair_key_ = hk, light_key_ = lk, resolution_ = options.resolution, extinction_ = options.extinction;
+    lobe_samples_ = options.lobe_samples;
     return true;
 }
 

@@ -21,6 +21,7 @@ struct ShadowOptions {
     bool enabled = false;
     float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau) (ranges: shadow_settings_spec)
     int resolution = 0;                          // density voxels along the hair's longest side; 0: auto
+    int lobe_samples = kLobeSamples;             // marches a wide light's lobe is averaged over: 1 or 3
 };
 
 // The scene's shadows keys (shadows.*), one for each member.
@@ -49,6 +50,7 @@ private:
     uint64_t hair_key_ = 0, light_key_ = 0;
     int resolution_ = -1;
     float extinction_ = -1.0f;
+    int lobe_samples_ = -1;
     DensityVolume volume_;
     TransmittanceGrid grid_;
     double density_seconds_ = 0.0, transmittance_seconds_ = 0.0;

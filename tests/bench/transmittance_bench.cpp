@@ -348,13 +348,14 @@ void study_truth(const StrandSet& hair, float sigma) {
                     "mean E[sum 1/sin] %.2f\n",
                     lambda, verts.size(), dirs.size(), n_rays, avg_k, avg_across);
         std::printf("| resolution | voxel | tau~ - E[k] (mean) | mean abs | tau~ - E[sum 1/sin] (mean) | mean abs | "
-                    "exp(-s tau~) - exp(-s E[k]) mean abs | exp(-s tau~) - E[exp(-s k)] mean abs |\n"
-                    "|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                    "exp(-s tau~) - exp(-s E[k]) mean abs | exp(-s tau~) - E[exp(-s k)] mean abs | 3 cones' mean of "
+                    "exp - E[exp(-s k)] mean abs | bias, 1 cone | bias, 3 cones |\n"
+                    "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for (int n : {32, 48, 64, 96, 128, 192, 256}) {
             DensityOptions o;
             o.resolution = n;
             DensityVolume v = build_density_volume(hair, o);
-            double bias = 0, abs_err = 0, bias_a = 0, abs_a = 0, t_model = 0, t_truth = 0;
+            double bias = 0, abs_err = 0, bias_a = 0, abs_a = 0, t_model = 0, t_truth = 0, t_lobe = 0, b1 = 0, b7 = 0;
             size_t m = 0;
             for (uint32_t vi : verts)
                 for (glm::vec3 xi : dirs) {
@@ -364,11 +365,14 @@ void study_truth(const StrandSet& hair, float sigma) {
                     bias_a += tau - mean_across[m], abs_a += std::abs(tau - mean_across[m]);
                     t_model += std::abs(std::exp(-sigma * tau) - std::exp(-sigma * k));
                     t_truth += std::abs(std::exp(-sigma * tau) - t);
+                    double lobe = lobe_transmittance(v, hair.points[vi], xi, lambda, sigma, 3, 1024);
+                    t_lobe += std::abs(lobe - t), b1 += std::exp(-sigma * tau) - t, b7 += lobe - t;
                     ++m;
                 }
             double M = double(m);
-            std::printf("| %d | %.3f | %+.3f | %.3f | %+.3f | %.3f | %.4f | %.4f |\n", n, v.voxel, bias / M,
-                        abs_err / M, bias_a / M, abs_a / M, t_model / M, t_truth / M);
+            std::printf("| %d | %.3f | %+.3f | %.3f | %+.3f | %.3f | %.4f | %.4f | %.4f | %+.4f | %+.4f |\n", n,
+                        v.voxel, bias / M, abs_err / M, bias_a / M, abs_a / M, t_model / M, t_truth / M, t_lobe / M,
+                        b1 / M, b7 / M);
         }
     }
 }
@@ -377,7 +381,7 @@ void study_truth(const StrandSet& hair, float sigma) {
 
 int main(int argc, char** argv) {
     std::vector<int> resolutions = {32, 64, 96, 128};
-    int lights_n = 40, threads = 2, repeats = 3;
+    int lights_n = 40, threads = 2, repeats = 3, lobe_samples = kLobeSamples;
     float sigma = kDefaultShadowExtinction;
     bool study = false, truth = false;
     int strands = 0;
@@ -388,6 +392,7 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads, "threads of the transmittance (0 = every core)");
     app.add_option("--repeats", repeats, "runs per row (the fastest is printed)");
     app.add_option("--extinction", sigma, "shadow.extinction");
+    app.add_option("--lobe-samples", lobe_samples, "marches a wide light's lobe averages (1 or 3)");
     app.add_flag("--study", study, "also print the resolution, step, cone and grid studies");
     app.add_flag("--truth", truth, "compare the cone march with the fibres really crossed (ray casting)");
     app.add_option("--strands", strands, "override the default scene's strand count");
@@ -420,6 +425,7 @@ int main(int argc, char** argv) {
                 TransmittanceOptions to;
                 to.extinction = sigma;
                 to.threads = threads;
+                to.lobe_samples = lobe_samples;
                 t0 = std::chrono::steady_clock::now();
                 double c0 = cpu_seconds();
                 g = effective_transmittance(v, lights, to);

@@ -106,7 +106,8 @@ TEST(RenderCli, BudgetPrintsItsChoiceCachesItAndZeroIsTheFullConfiguration) {
 // its progress by passes; one that fits in one pass says nothing.
 TEST(RenderCli, AFrameOfManyPassesShowsItsProgress) {
     fs::path dir = fresh_dir("progress");
-    CliRun many = run_render("--set lights.count=64 --out " + (dir / "many.png").string(), dir);
+    // at budget 0: the scene's budget may choose fewer lights (it chose 16 of the 64 since the shadows' calibration)
+    CliRun many = run_render("--set lights.count=64 --budget 0 --out " + (dir / "many.png").string(), dir);
     ASSERT_EQ(many.code, 0) << many.err;
     EXPECT_NE(many.err.find("shading: lights"), std::string::npos) << many.err;
     EXPECT_NE(many.err.find("100%"), std::string::npos) << many.err;

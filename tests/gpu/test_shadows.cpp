@@ -146,7 +146,10 @@ TEST_F(Shadows, TransmittanceViewShowsValuesInZeroToOne) {
     EXPECT_GT(lo, 0.0);
     EXPECT_LE(hi, 1.0 + 1e-3);
     EXPECT_LT(lo, 0.5); // the interior is shadowed
-    EXPECT_GT(hi, 0.8); // the rim towards the lights hardly
+    // the rim towards the lights hardly: the most-lit pixel kept 0.81+ of the lights' power with one cone a light,
+    // 0.76 since wide lights average exp over three cones of their lobe (shadows.lobe_samples, issue 14), which
+    // see part of a wide lobe blocked even from the rim; the bound moved from 0.8 to 0.7
+    EXPECT_GT(hi, 0.7);
 }
 
 // The effective transmittance exp(-sigma tau~) of a cone-averaged depth is the approximation, and where

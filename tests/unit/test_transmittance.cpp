@@ -11,6 +11,7 @@
 #include "hair/shadow_mirror.h"
 #include "hair/transmittance.h"
 #include "input_error.h"
+#include "srbf/srbf_lights.h"
 
 namespace hairshade {
 namespace {
@@ -266,6 +267,60 @@ TEST(Transmittance, NarrowLightConvergesToTheThinRay) {
 // Light from +z reaches the slab's top unshadowed: the first marched voxel above it with no density in
 // it holds exactly 1; the top voxel with hair sees at most the part of the slab above its centre; from -z
 // the voxel above sees the whole slab.
+// A wide light's effective transmittance is the mean of exp(-sigma tau) over its lobe, not exp(-sigma x the
+// lobe's mean tau) of one cone march: at hair points of a small head, the three cones of lobe_transmittance
+// against the lobe's G-weighted mean of thin-ray transmittances (about 600 directions of a Fibonacci sphere)
+// are nearer it than the one cone, in the mean and per point. Narrow lights take one march either way.
+TEST(Transmittance, WideLightsAverageExpOverTheirLobe) {
+    StrandSet hair = small_head(1500);
+    DensityOptions o;
+    o.resolution = 48;
+    DensityVolume v = build_density_volume(hair, o);
+    const float sigma = kDefaultShadowExtinction, lambda = 0.6f;
+    const glm::vec3 xi = glm::normalize(glm::vec3(0.3f, 0.9f, 0.3f));
+    const SrbfLight light{xi, lambda, glm::vec3(1.0f)};
+    std::vector<glm::vec3> dirs;
+    std::vector<double> weights;
+    const int n_dirs = 1000;
+    for (int k = 0; k < n_dirs; ++k) { // Fibonacci sphere: equal solid angles
+        double z = 1.0 - (k + 0.5) * 2.0 / n_dirs, r = std::sqrt(1.0 - z * z), a = k * 2.39996323;
+        glm::vec3 w(float(r * std::cos(a)), float(z), float(r * std::sin(a)));
+        double g = srbf_radiance({light}, w).x;
+        if (g > 1e-3) {
+            dirs.push_back(w);
+            weights.push_back(g);
+        }
+    }
+    double one_err = 0.0, three_err = 0.0, one_sum = 0.0, three_sum = 0.0;
+    int points = 0;
+    for (size_t i = 0; i < hair.points.size(); i += hair.points.size() / 60) {
+        glm::vec3 p = hair.points[i];
+        double mean = 0.0, wsum = 0.0;
+        for (size_t d = 0; d < dirs.size(); ++d) {
+            mean += weights[d] * transmittance_along(v, p, dirs[d], 0.0f, sigma);
+            wsum += weights[d];
+        }
+        mean /= wsum;
+        double one = lobe_transmittance(v, p, xi, lambda, sigma, 1),
+               three = lobe_transmittance(v, p, xi, lambda, sigma, 3);
+        one_err += std::abs(one - mean), three_err += std::abs(three - mean);
+        one_sum += one - mean, three_sum += three - mean;
+        ++points;
+    }
+    std::printf("lambda %.1f over %d hair points and %zu lobe directions: one cone %+.4f (mean abs %.4f), three "
+                "cones %+.4f (%.4f) from the lobe's mean of exp\n",
+                lambda, points, dirs.size(), one_sum / points, one_err / points, three_sum / points,
+                three_err / points);
+    // measured: one cone +0.026 (mean abs 0.033), three -0.002 (0.021); on this sparse head the one cone's
+    // mip-filtered depth errs bright, on the default scene's dense hair dark (docs/rendering.md)
+    EXPECT_LT(three_err, 0.75 * one_err);
+    EXPECT_LT(std::abs(three_sum), 0.5 * std::abs(one_sum));
+    // narrow: one march either way
+    const glm::vec3 p = hair.points[hair.points.size() / 2];
+    EXPECT_EQ(lobe_transmittance(v, p, xi, 0.05f, sigma, 3), lobe_transmittance(v, p, xi, 0.05f, sigma, 1));
+    EXPECT_THROW(lobe_transmittance(v, p, xi, lambda, sigma, 2), InputError);
+}
+
 TEST(Transmittance, LightFromAnEmptySideIsUnshadowed) {
     Slab slab = make_slab(0.04f, 25, 0.0012f);
     DensityOptions o;
