@@ -59,7 +59,7 @@ std::vector<uint32_t> voxels_to_march(const DensityVolume& v, glm::ivec3 gd, int
     return out;
 }
 
-// lobe_transmittance on a bound grid: one cone march, or the mean of exp over three narrower cones.
+// lobe_transmittance on a bound grid: one cone march, or the mean of exp over `samples` narrower cones.
 float lobe_transmittance_on(const sl::HsDensityGrid& grid, glm::vec3 x, glm::vec3 xi, float cone, float extinction,
                             int samples, int max_steps) {
     if (samples <= 1 || cone < kLobeSplitHalfAngle)
@@ -68,10 +68,10 @@ float lobe_transmittance_on(const sl::HsDensityGrid& grid, glm::vec3 x, glm::vec
     glm::vec3 t = glm::normalize(glm::cross(xi, helper)), b = glm::cross(xi, t);
     const float ring = std::sqrt(2.0f) * cone, sub = kLobeSampleCone * cone;
     float sum = 0.0f;
-    for (int k = 0; k < 3; ++k) {
-        float a = float(k) * 2.0943951f; // 120 degrees
+    for (int k = 0; k < samples; ++k) {
+        float a = float(k) * 6.2831853f / float(samples); // equally spaced on the ring
         glm::vec3 d = std::cos(ring) * xi + std::sin(ring) * (std::cos(a) * t + std::sin(a) * b);
-        sum += sl::hs_transmittance(grid, x, glm::normalize(d), sub, extinction, max_steps) / 3.0f;
+        sum += sl::hs_transmittance(grid, x, glm::normalize(d), sub, extinction, max_steps) / float(samples);
     }
     return sum;
 }
@@ -83,7 +83,7 @@ float lobe_transmittance(const DensityVolume& v, glm::vec3 x, glm::vec3 xi, floa
     check_volume(v);
     if (!(extinction >= 0.0f) || !std::isfinite(extinction))
         throw InputError("shadow.extinction must be a number >= 0");
-    if (samples != 1 && samples != 3) throw InputError("transmittance: lobe_samples must be 1 or 3");
+    if (samples < 1 || samples > kMaxLobeSamples) throw InputError("transmittance: lobe_samples must be 1 .. 6");
     DensityBinding bind(v);
     return lobe_transmittance_on(march_grid(v), x, glm::normalize(xi), sl::hs_srbf_cone_half_angle(lambda), extinction,
                                  samples, max_steps);
@@ -113,8 +113,8 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadow.extinction must be a number >= 0");
     if (options.max_grid < 1 || options.max_grid > 64) throw InputError("transmittance: max_grid must be 1 .. 64");
-    if (options.lobe_samples != 1 && options.lobe_samples != 3)
-        throw InputError("transmittance: lobe_samples must be 1 or 3");
+    if (options.lobe_samples < 1 || options.lobe_samples > kMaxLobeSamples)
+        throw InputError("transmittance: lobe_samples must be 1 .. 6");
     if (options.max_steps < 1 || options.max_steps > sl::HS_SHADOW_STEP_LIMIT)
         throw InputError("transmittance: max_steps must be 1 .. " + std::to_string(sl::HS_SHADOW_STEP_LIMIT));
     std::vector<glm::vec3> xi(lights.size());

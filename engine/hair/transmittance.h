@@ -38,7 +38,10 @@ constexpr int kShadowMaxSteps = 64;
 // 64 lights 0.101, 0.050. Seven cones (a centre and a ring of six, half-angle s/2) measured alike (0.112,
 // 0.053) at twice the cost; three of half-angle 0.7 s were worse (0.173, 0.071). The grid costs 4.6x the one
 // cone's (16 lights, default hair: 1.63 s against 0.36 s on 2 cores).
+// lobe_samples n >= 2 puts n such cones on the ring, equally spaced (2: two, the lobe's spread along one axis
+// only; 3 the measured default).
 constexpr int kLobeSamples = 3;
+constexpr int kMaxLobeSamples = 6;
 constexpr float kLobeSampleCone = 0.4f;
 // Lights whose cone half-angle is below this take one march whatever lobe_samples says (the depth varies
 // little across a narrow lobe, and the march costs three times as much).
@@ -72,7 +75,7 @@ struct TransmittanceOptions {
     int max_grid = 64;                           // voxels along the longest side, 1 .. 64
     int max_steps = kShadowMaxSteps;             // per march, 1 .. 1024
     // Marches a wide light's lobe is averaged over (lobe_transmittance): 1 = one cone march, exp of the
-    // lobe's mean depth; 3 = the mean of exp over three narrower cones.
+    // lobe's mean depth; n = 2 .. 6 the mean of exp over n narrower cones (kLobeSamples).
     int lobe_samples = kLobeSamples;
 };
 
@@ -93,7 +96,7 @@ float transmittance_along(const DensityVolume& volume, glm::vec3 world_point, gl
 
 // The effective transmittance of one light (xi unit, bandwidth lambda) at a point: with samples 1, or a cone
 // half-angle below kLobeSplitHalfAngle, exp(-extinction tau~) of the cone march (half-angle
-// srbf_cone_half_angle); with 3, the mean of exp(-extinction tau) over the three cones of kLobeSamples.
+// srbf_cone_half_angle); with n = 2 .. 6, the mean of exp(-extinction tau) over n cones on kLobeSamples' ring.
 float lobe_transmittance(const DensityVolume& volume, glm::vec3 world_point, glm::vec3 xi, float lambda,
                          float extinction, int samples = kLobeSamples, int max_steps = kShadowMaxSteps);
 

@@ -52,8 +52,8 @@ bool SelfShadowing::update(const StrandSet& hair, const std::vector<SrbfLight>& 
     if (options.resolution != 0 && (options.resolution < 8 || options.resolution > 512))
         throw InputError("shadows.resolution must be 0 (auto) or 8 .. 512 (got " + std::to_string(options.resolution) +
                          ")");
-    if (options.lobe_samples != 1 && options.lobe_samples != 3)
-        throw InputError("shadows.lobe_samples must be 1 or 3 (got " + std::to_string(options.lobe_samples) + ")");
+    if (options.lobe_samples < 1 || options.lobe_samples > kMaxLobeSamples)
+        throw InputError("shadows.lobe_samples must be 1 .. 6 (got " + std::to_string(options.lobe_samples) + ")");
     uint64_t hk = head_key(head, hair_key(hair)), lk = light_key(lights);
     bool new_volume = hk != hair_key_ || options.resolution != resolution_;
     bool new_grid =

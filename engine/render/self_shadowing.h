@@ -21,7 +21,7 @@ struct ShadowOptions {
     bool enabled = false;
     float extinction = kDefaultShadowExtinction; // sigma of T = exp(-sigma tau) (ranges: shadow_settings_spec)
     int resolution = 0;                          // density voxels along the hair's longest side; 0: auto
-    int lobe_samples = kLobeSamples;             // marches a wide light's lobe is averaged over: 1 or 3
+    int lobe_samples = kLobeSamples;             // cones a wide light's lobe is averaged over: 1 .. 6
 };
 
 // The scene's shadows keys (shadows.*), one for each member.

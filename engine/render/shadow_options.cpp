@@ -12,8 +12,8 @@ const std::vector<SettingSpec<ShadowOptions>>& shadow_settings_spec() {
          4},
         {"resolution", &O::resolution, SettingRange{8, 512, false, false, "auto"}, "voxels",
          "density voxels along the hair's longest side"},
-        {"lobe_samples", &O::lobe_samples, closed(1, 3), "",
-         "marches a wide light's effective transmittance averages exp over: 1 (one cone) or 3"},
+        {"lobe_samples", &O::lobe_samples, closed(1, 6), "",
+         "cones a wide light's effective transmittance averages exp over (1: one, exp of the lobe's mean depth)"},
     };
     return specs;
 }

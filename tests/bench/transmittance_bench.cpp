@@ -392,7 +392,7 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads, "threads of the transmittance (0 = every core)");
     app.add_option("--repeats", repeats, "runs per row (the fastest is printed)");
     app.add_option("--extinction", sigma, "shadow.extinction");
-    app.add_option("--lobe-samples", lobe_samples, "marches a wide light's lobe averages (1 or 3)");
+    app.add_option("--lobe-samples", lobe_samples, "cones a wide light's lobe averages (1 .. 6)");
     app.add_flag("--study", study, "also print the resolution, step, cone and grid studies");
     app.add_flag("--truth", truth, "compare the cone march with the fibres really crossed (ray casting)");
     app.add_option("--strands", strands, "override the default scene's strand count");

@@ -220,6 +220,8 @@ TEST(RenderCli, BadInputNamesTheProblemExitsTwoAndWritesNothing) {
         {"head_nan_vertex", "--set head.file=" + nan_obj + " --out OUT/x.png", "not finite"},
         {"head_enabled_not_bool", "--set head.enabled=1 --out OUT/x.png", "head.enabled must be true or false"},
         {"unknown_head_key", "--set head.colour=1 --out OUT/x.png", "unknown key 'colour'"},
+        {"lobe_samples_out_of_range", "--set shadows.lobe_samples=7 --out OUT/x.png",
+         "shadows.lobe_samples must be 1 .. 6 (got 7)"},
         {"zero_width", "--width 0 --out OUT/x.png", "--width"},
         {"unknown_method", "--method ren --out OUT/x.png", "--method"},
         {"unknown_method_key", "--set render.method=ren --out OUT/x.png", "ren"},

@@ -318,7 +318,7 @@ TEST(Transmittance, WideLightsAverageExpOverTheirLobe) {
     // narrow: one march either way
     const glm::vec3 p = hair.points[hair.points.size() / 2];
     EXPECT_EQ(lobe_transmittance(v, p, xi, 0.05f, sigma, 3), lobe_transmittance(v, p, xi, 0.05f, sigma, 1));
-    EXPECT_THROW(lobe_transmittance(v, p, xi, lambda, sigma, 2), InputError);
+    EXPECT_THROW(lobe_transmittance(v, p, xi, lambda, sigma, 7), InputError);
 }
 
 TEST(Transmittance, LightFromAnEmptySideIsUnshadowed) {
