@@ -205,6 +205,9 @@ TEST(DualScattering, ClosedFormMatchesNumericalIntegration) {
 // theta), a few percent of its surface light; the path tracer finds black hair's multiple scattering 3-5% of
 // the image (scripts/reports/ground_truth_conserving.md, depth 8 over depth 1).
 TEST(DualScattering, BlondBrightensDarkNearlyUnchanged) {
+    // the dual term's fibres crossed per density count is the calibrated default extinction (the direct fraction
+    // e^{-n} at it): one value, held by the GLSL constant and the C++ default, which must agree
+    ASSERT_EQ(sl::HS_DS_CROSSED, kDefaultShadowExtinction);
     std::vector<SrbfLight> lights = studio_lights(8);
     SampleGeometry g;
     g.tangent = glm::normalize(glm::vec3(0.2f, 1.0f, 0.1f));
