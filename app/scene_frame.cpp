@@ -20,8 +20,8 @@ namespace {
 // budget and by this version of the search: a second render of the same scene probes nothing. A map file
 // changed under the same path is not seen (delete budget_*.json there).
 constexpr const char* kBudgetCacheVersion =
-    "budget-v3"; // v2: the level of detail last, against the noise floor; v3: the shadows calibrated (extinction 0.9,
-                 // wide lights over three cones)
+    "budget-v4"; // v2: the level of detail last, against the noise floor; v3: the shadows calibrated (extinction 0.9,
+                 // wide lights over three cones); v4: the improved variant's TT support (HS_TT_SUPPORT)
 
 std::string budget_cache_path(const nlohmann::json& j) {
     return default_fit_cache_dir() + "/budget_" + text_cache_key(std::string(kBudgetCacheVersion) + j.dump()) + ".json";

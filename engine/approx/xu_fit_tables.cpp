@@ -175,7 +175,7 @@ void tt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, glm
     glm::vec3 peak = sl::hs_root_contribution(1, 0.0f, eta1, eta2, f.sigma_a, f.eta, sin_td);
     glm::dvec3 energy = (terms ? *terms : tt_energy_terms(f.eta, theta_d)).at(sigma);
     std::optional<PedestalInverse> own;
-    if (!inverse) inverse = &own.emplace(sl::hs_tt_half_range(eta1));
+    if (!inverse) inverse = &own.emplace(sl::hs_tt_lobe_half_range(eta1));
     for (int c = 0; c < 3; ++c) {
         if (!(peak[c] > 0.0f) || !(energy[c] > 0.0)) {
             out[c] = glm::vec2(0.0f, 1.0f);
@@ -301,7 +301,7 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
     for (int j = 0; j < nt; ++j) {
         float theta_d = sl::hs_fit_theta_at(j);
         tt_terms.push_back(tt_energy_terms(key.eta, theta_d));
-        tt_inverse.emplace_back(sl::hs_tt_half_range(sl::hs_bravais_eta1(key.eta, std::sin(theta_d))));
+        tt_inverse.emplace_back(sl::hs_tt_lobe_half_range(sl::hs_bravais_eta1(key.eta, std::sin(theta_d))));
         for (int l = 0; l < t.cos2_size; ++l) {
             float eta = trt_layer_eta(key, l, t.cos2_size);
             trt_terms.push_back(trt_energy_terms(key, eta, sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta))));

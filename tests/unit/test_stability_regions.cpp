@@ -90,14 +90,15 @@ TEST(StabilityRegions, TTLeaksIntoItsForbiddenAzimuths) {
 
 // Region 1b (same cause, the lobe's shape): just outside the forbidden range the exact TT rises from zero
 // more steeply than the Gaussian's flank; a needle light at dphi 90 sees xu's TT at 4x the exact one.
-// Measured at theta_o 20, theta_xi -10, lambda 0.03: total +149% (xu), +87% (the table: the improved
-// variant's TT, interpolated; +146% when it was built from the seed's).
+// Measured at theta_o 20, theta_xi -10, lambda 0.03: total +149% (xu), +29% (the table: the improved
+// variant's TT, interpolated; +87% before that lobe ended short of its range's edge, HS_TT_SUPPORT; +146% when
+// the table was built from the seed's).
 TEST(StabilityRegions, TTOvershootsAtTheEdgeOfItsRange) {
     Measured m = measure(cell(20, -10, 90, 0.03));
     print("TT edge", m);
     expect_in(lobe_ratio(m.xu, m.ref, 1), 3.2, 5.0, "xu TT / exact TT (4.1)");
     expect_in(signed_error(m.xu, m.ref), 1.2, 1.8, "xu total (+1.49)");
-    expect_in(signed_error(m.table, m.ref), 0.70, 1.15, "table total (+0.87)");
+    expect_in(signed_error(m.table, m.ref), 0.20, 0.40, "table total (+0.29)");
 }
 
 // Region 2 (report: "light crossing a pole"): the longitudinal quadrature integrates theta_i over

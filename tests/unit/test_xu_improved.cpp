@@ -77,10 +77,10 @@ TEST(XuImproved, SeedFailureCellsAreWithinFewPercent) {
     clear.sigma_a = {0.0, 0.0, 0.0};
     const Case cases[] = {
         {"TT's forbidden azimuths (seed +78%)", {FiberParams{}, 20, -10, 60, 0.1}, 0.02},
-        {"TT's edge (seed +35% here)", {FiberParams{}, 20, -10, 100, 0.03}, 0.32}, // the pedestal's kink: +29%
+        {"TT's edge (seed +35% here)", {FiberParams{}, 20, -10, 100, 0.03}, 0.20}, // +15% (+29% with support H)
         {"clear hair, TT's forbidden azimuths (seed +76%)", {clear, 20, -10, 60, 0.3}, 0.05}, // +3.2%
         {"light on the pole (seed -43%)", {FiberParams{}, 0, 90, 0, 0.5}, 0.03},
-        {"viewer on the fibre axis (seed -56%)", {FiberParams{}, 89.5, -80, 90, 0.3}, 0.2}, // +13%
+        {"viewer on the fibre axis (seed -56%)", {FiberParams{}, 89.5, -80, 90, 0.3}, 0.2}, // +4.2%
         {"far tail of a wide light (seed -90%)", {FiberParams{}, 60, 60, 180, 0.5}, 0.10},
     };
     for (const Case& k : cases) {
@@ -123,7 +123,7 @@ TEST(XuImproved, ViewerOnTheFibreAxisIsWithinAFewPercent) {
 
 // Over Marschner's Table 1 ranges (scripts/xu_accuracy_report.py's draws, fewer of them): the improved
 // variant's median and 95th percentile of the total error, pinned to what was measured here (96 samples: median
-// 0.79%, p95 10.1%; seed 6.9%, 27%; on the report's 1,500 samples 0.66% and 11.7%), and well below the seed's.
+// 0.69%, p95 10.1%; seed 6.9%, 27%; on the report's 1,500 samples 0.57% and 8.5%), and well below the seed's.
 TEST(XuImproved, TableOneRangesMedianAndP95) {
     std::mt19937 rng(7);
     auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
