@@ -141,7 +141,8 @@ AbsorptionSum tt_energy_terms(float eta, float theta_d) {
 // (1/2) int A(2, h) keep(phi(2, h)) dh, with the caustic neighbourhood's keep factor, plus the glints' own
 // 2 t k_G A(2, h_c) dh_c (each a unit-area wrapped Gaussian of width w_c). Split at the caustic h_c and at the
 // Fresnel kink h = eta''. The keep factor and the glints do not depend on sigma_a.
-AbsorptionSum trt_energy_terms(const sl::XuFitKey& k, float eta, float theta_d) {
+// With second_moment, the same with each term times phi^2 (the glints' at phi_c^2): int phi^2 N_TRT dphi.
+AbsorptionSum trt_energy_terms(const sl::XuFitKey& k, float eta, float theta_d, bool second_moment = false) {
     sl::HsFiber f = fibre_of(k, glm::vec3(0.0f));
     float sin_td = std::sin(theta_d);
     float eta1 = sl::hs_bravais_eta1(eta, sin_td), eta2 = sl::hs_bravais_eta2(eta, sin_td);
@@ -152,14 +153,15 @@ AbsorptionSum trt_energy_terms(const sl::XuFitKey& k, float eta, float theta_d) 
         double y_minus = 0.5 * std::pow(double(sl::hs_wrap(float(phi - c.phi))) / f.w_c, 2.0);
         double y_plus = 0.5 * std::pow(double(sl::hs_wrap(float(phi + c.phi))) / f.w_c, 2.0);
         double keep = ((1.0 - c.t) + c.t * -std::expm1(-y_minus)) * ((1.0 - c.t) + c.t * -std::expm1(-y_plus));
-        return glm::dvec2(a * keep, 2.0 * chord(eta, sin_td, eta1, h));
+        return glm::dvec2(a * keep * (second_moment ? phi * phi : 1.0), 2.0 * chord(eta, sin_td, eta1, h));
     };
     std::vector<double> breaks;
     if (eta1 < 2.0f) breaks.push_back(double(c.h));
     if (eta2 < 1.0f) breaks.push_back(double(eta2));
     AbsorptionSum e = absorption_sum(integrand, breaks);
     double glint_mass = std::erf(kPi / (std::sqrt(2.0) * f.w_c)); // each glint's Gaussian within one period
-    e.constant = 2.0 * c.t * f.k_G * c.dh * glint_mass * sl::hs_attenuation(2, c.h, eta1, eta2, glm::vec3(1.0f)).x;
+    e.constant = 2.0 * c.t * f.k_G * c.dh * glint_mass * sl::hs_attenuation(2, c.h, eta1, eta2, glm::vec3(1.0f)).x *
+                 (second_moment ? double(c.phi) * c.phi : 1.0);
     e.constant_rate = 2.0 * chord(eta, sin_td, eta1, double(c.h));
     return e;
 }
@@ -192,13 +194,26 @@ float trt_layer_eta(const sl::XuFitKey& k, int l, int cos2_size) {
     return cos2_size > 1 ? sl::hs_eta_star(k.eta, k.eccentricity, sl::hs_fit_cos2_at(l, cos2_size)) : k.eta;
 }
 
+// xu's improved TRT node: the seed's fit through the exact energy; where eta' > 2 (no caustic) its centre lobe's
+// width the exact lobe's standard deviation instead of the width through its peak at phi = 0 (blended in as
+// the glints fade, over eta' in [2, 2 + delta_eta], as the seed's width is). There phi(h) is monotone and N_TRT
+// spans |phi| <= pi - 4 asin(1/eta') with a sharp peak at 0 and broad shoulders, which the width through the
+// peak and energy left at 0.04x the exact 55 degrees out (docs/rendering.md, the improved variant).
 void trt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, int l, int cos2_size, glm::vec4 out[3],
-                        const AbsorptionSum* terms = nullptr) {
+                        const AbsorptionSum* terms = nullptr, const AbsorptionSum* moments = nullptr) {
     float eta = trt_layer_eta(k, l, cos2_size);
     float theta_d = sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta));
     sl::HsFiber f = fibre_of(k, sigma);
     glm::dvec3 energy = (terms ? *terms : trt_energy_terms(k, eta, theta_d)).at(sigma);
     sl::HsTrtFit t = sl::hs_xu_trt_fit_energy(f, eta, theta_d, glm::vec3(energy));
+    float eta1 = sl::hs_bravais_eta1(eta, std::sin(theta_d));
+    if (eta1 >= 2.0f) {
+        glm::dvec3 m2 = (moments ? *moments : trt_energy_terms(k, eta, theta_d, true)).at(sigma);
+        float blend = glm::smoothstep(2.0f, 2.0f + f.delta_eta, eta1);
+        for (int c = 0; c < 3; ++c)
+            if (energy[c] > 0.0 && m2[c] > 0.0)
+                t.width_c[c] = glm::mix(f.w_c, float(std::sqrt(m2[c] / energy[c])), blend);
+    }
     for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
 }
 
@@ -296,7 +311,7 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
     t.trt.resize(size_t(nt) * ns * t.cos2_size);
     t.trt_improved.resize(size_t(nt) * ns * t.cos2_size);
     // the improved nodes' sigma-independent parts, once a theta_d node (and layer)
-    std::vector<AbsorptionSum> tt_terms, trt_terms;
+    std::vector<AbsorptionSum> tt_terms, trt_terms, trt_moments;
     std::vector<PedestalInverse> tt_inverse;
     for (int j = 0; j < nt; ++j) {
         float theta_d = sl::hs_fit_theta_at(j);
@@ -304,7 +319,11 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
         tt_inverse.emplace_back(sl::hs_tt_lobe_half_range(sl::hs_bravais_eta1(key.eta, std::sin(theta_d))));
         for (int l = 0; l < t.cos2_size; ++l) {
             float eta = trt_layer_eta(key, l, t.cos2_size);
-            trt_terms.push_back(trt_energy_terms(key, eta, sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta))));
+            float trt_theta = sl::hs_fit_trt_theta_at(j, sl::hs_fit_trt_split(eta));
+            trt_terms.push_back(trt_energy_terms(key, eta, trt_theta));
+            trt_moments.push_back(sl::hs_bravais_eta1(eta, std::sin(trt_theta)) >= 2.0f
+                                      ? trt_energy_terms(key, eta, trt_theta, true)
+                                      : AbsorptionSum{});
         }
     }
     for (int i = 0; i < ns; i += 3) {
@@ -321,7 +340,8 @@ XuFitTables build_xu_fit_tables(const FiberParams& p, const glm::vec3& scale_min
                 glm::vec4 trt[3];
                 trt_nodes(key, j, sigma, l, t.cos2_size, trt);
                 for (int c = 0; c < count; ++c) t.trt[(size_t(l) * ns + i + c) * nt + j] = trt[c];
-                trt_nodes_improved(key, j, sigma, l, t.cos2_size, trt, &trt_terms[size_t(j) * t.cos2_size + l]);
+                trt_nodes_improved(key, j, sigma, l, t.cos2_size, trt, &trt_terms[size_t(j) * t.cos2_size + l],
+                                   &trt_moments[size_t(j) * t.cos2_size + l]);
                 for (int c = 0; c < count; ++c) t.trt_improved[(size_t(l) * ns + i + c) * nt + j] = trt[c];
             }
         }
