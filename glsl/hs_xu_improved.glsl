@@ -50,10 +50,10 @@ float hs_tt_half_range(float eta1) { return HS_PI - 2.0f * hs_safe_asin(min(1.0f
 // linearly at the range's edge (its h -> +-1 rays enter at grazing incidence, where the Fresnel transmission
 // and the spread dh/dphi both vanish): at eta 1.55, theta_d 0 it is 0.006 / 0.0015 / 0.0002 of its peak at
 // 0.9 / 0.94 / 0.97 H (hairshade eval's S), a lobe that meets zero at H itself about 0.02 / 0.011 / 0.005, and
-// narrow lights there saw 3-8x the exact TT (most of
-// the improved variant's worst TT samples lay at 0.84-0.98 H). Ending the lobe short of H, refitted to the
-// same peak and energy (hs_xu_tt_improved_node), measured over scripts/xu_accuracy_report.py's 1,500 samples:
-// total p95 11.6% at 1, 8.5% at 0.93 (TT's own p95 4.8% -> 2.9%); chosen by that measurement.
+// narrow lights there saw 3-8x the exact TT (most of the improved variant's worst TT samples lay at 0.84-0.98 H).
+// Ending the lobe short of H, refitted to the same peak and energy (hs_xu_tt_improved_node), measured over
+// scripts/xu_accuracy_report.py's 1,500 samples: total p95 11.6% at 1, 9.7% at 0.95, 8.5% at 0.93, 9.4% at 0.9
+// (TT's own p95 4.8% -> 2.9% at 0.93); chosen by that measurement.
 const float HS_TT_SUPPORT = 0.93f;
 float hs_tt_lobe_half_range(float eta1) { return HS_TT_SUPPORT * hs_tt_half_range(eta1); }
 
@@ -61,8 +61,8 @@ float hs_tt_lobe_half_range(float eta1) { return HS_TT_SUPPORT * hs_tt_half_rang
 // |psi| = |phi - pi| < H', 0 beyond (a Gaussian less its value at the support's edge, so that it meets zero
 // there, just inside the exact lobe's range: H' = HS_TT_SUPPORT H), a' and s fitted to the exact peak and
 // energy (hs_xu_tt_improved_node).
-// Against the light's circular Gaussian L: a' (int_{-H}^{H} L g - g(H) int_{-H}^{H} L), each the full
-// period's closed form (hs_gc_product_integral, hs_gc_integral) times the fraction within [-H, H].
+// Against the light's circular Gaussian L: a' (int_{-H'}^{H'} L g - g(H') int_{-H'}^{H'} L), each the full
+// period's closed form (hs_gc_product_integral, hs_gc_integral) times the fraction within [-H', H'].
 vec3 hs_xu_azimuthal_TT_improved(HsFiber f, HsAzimuthalSample a) {
     float sin_td = sin(a.theta_d);
     float half_width = hs_tt_lobe_half_range(hs_bravais_eta1(f.eta, sin_td));

@@ -121,6 +121,36 @@ TEST(XuImproved, ViewerOnTheFibreAxisIsWithinAFewPercent) {
     }
 }
 
+// TRT where eta' > 2 (no caustic): N_TRT spans |phi| <= pi - 4 asin(1/eta') with a sharp peak at phi = 0 and broad
+// shoulders, and the seed's centre lobe, through that peak and the energy, is far too narrow for them. The case
+// traced in docs/rendering.md (the report's second-worst TRT sample, an elliptical fibre whose eta* is 1.96 there,
+// as a circular fibre of that eta: eta' 2.29 at theta_d 35 degrees): TRT over the exact at dphi 55 degrees was
+// 0.039 (the seed's fit 0.057); with the exact lobe's standard deviation as its width, 0.64; at 35 degrees 0.40 ->
+// 1.04.
+TEST(XuImproved, TrtBeyondEtaPrimeTwoKeepsItsShoulders) {
+    FiberParams p;
+    p.eta = 1.9609;
+    p.alpha_R_deg = -8.3694;
+    p.beta_R_deg = 5.1585;
+    p.w_c_deg = 10.1821;
+    p.delta_eta = 0.2814;
+    p.k_G = 2.0848;
+    p.sigma_a = {0.42 * 1.1802, 0.70 * 1.1802, 1.37 * 1.1802};
+    auto trt_ratio = [&](double dphi, bool seed_variant) {
+        Cell c{p, 58.6137, -11.1484, dphi, 0.0621518};
+        Lobes fast = seed_variant ? seed_at(c) : improved_at(c);
+        return test::luminance(fast.TRT) / test::luminance(reference_at(c).TRT);
+    };
+    double shoulder = trt_ratio(55.1, false), near = trt_ratio(35.1, false), seed = trt_ratio(55.1, true);
+    std::printf("[ xu improved ] TRT beyond eta' 2 over the exact: 55 deg %.3f (seed %.3f), 35 deg %.3f\n", shoulder,
+                seed, near);
+    EXPECT_GT(shoulder, 0.45);
+    EXPECT_LT(shoulder, 1.2);
+    EXPECT_GT(near, 0.8);
+    EXPECT_LT(near, 1.3);
+    EXPECT_LT(seed, 0.1); // the seed variant's fit keeps the narrow lobe
+}
+
 // Over Marschner's Table 1 ranges (scripts/xu_accuracy_report.py's draws, fewer of them): the improved
 // variant's median and 95th percentile of the total error, pinned to what was measured here (96 samples: median
 // 0.69%, p95 10.1%; seed 6.9%, 27%; on the report's 1,500 samples 0.57% and 8.5%), and well below the seed's.
