@@ -26,8 +26,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
+# render.error_budget 0: the default scene's budget would replace each method by its cheaper choice (level of
+# detail, fewer shades a pixel, lobes switched off), which is not the convolution this report measures
 COMMON = ["--set", "shadows.enabled=false", "--set", "shading.multiple_scattering=false",
-          "--set", "render.background=false", "--quiet"]
+          "--set", "render.background=false", "--set", "render.error_budget=0", "--quiet"]
 METHODS = (("reference", ["--method", "reference"]),
            ("xu seed", ["--method", "xu", "--set", "xu.variant=seed"]),
            ("xu improved", ["--method", "xu", "--set", "xu.variant=improved"]))
