@@ -72,6 +72,13 @@ HsTtFit hs_xu_tt_fit(HsFiber f, float theta_d) {
     return t;
 }
 
+// TRT's centre lobe width for eta' >= 2, where the glints fade (t = 1 - smoothstep(2, 2 + delta_eta, eta')): the
+// glints' w_c at eta' = 2, blended into `width_beyond`, the lobe's own width once they are gone (the seed's through
+// its peak and energy; the improved variant's tables pass the exact lobe's standard deviation).
+float hs_xu_trt_centre_width(HsFiber f, float eta1, float width_beyond) {
+    return mix(f.w_c, width_beyond, smoothstep(2.0f, 2.0f + f.delta_eta, eta1));
+}
+
 // The TRT fit's shape for a given lobe energy: three circular Gaussians when eta' < 2 (b1 carries what the
 // centre term's e2 leaves of the energy), one when eta' >= 2 through N_TRT(0) and the energy, the centre
 // width blended across 2 .. 2 + delta_eta keeping its energy, for index eta (eta* with eccentricity)
@@ -93,14 +100,13 @@ HsTrtFit hs_xu_trt_fit_energy(HsFiber f, float eta, float theta_d, vec3 energy) 
         t.width_c = vec3(t.phi_star * 0.70710678f); // kappa_c = 2 / phi*^2
         return t;
     }
-    float blend = smoothstep(2.0f, 2.0f + f.delta_eta, eta1);
     t.phi_star = 1e-3f; // where the eta' < 2 branch's side lobes meet as eta' -> 2
     t.b1 = vec3(0.0f);
     t.e2 = energy;
     for (int c = 0; c < 3; ++c) {
         float amplitude, kappa3;
         hs_gc_fit(n0[c], energy[c], amplitude, kappa3);
-        t.width_c[c] = mix(f.w_c, inversesqrt(max(kappa3, 1e-8f)), blend);
+        t.width_c[c] = hs_xu_trt_centre_width(f, eta1, inversesqrt(max(kappa3, 1e-8f)));
     }
     return t;
 }

@@ -209,10 +209,9 @@ void trt_nodes_improved(const sl::XuFitKey& k, int j, const glm::vec3& sigma, in
     float eta1 = sl::hs_bravais_eta1(eta, std::sin(theta_d));
     if (eta1 >= 2.0f) {
         glm::dvec3 m2 = (moments ? *moments : trt_energy_terms(k, eta, theta_d, true)).at(sigma);
-        float blend = glm::smoothstep(2.0f, 2.0f + f.delta_eta, eta1);
         for (int c = 0; c < 3; ++c)
             if (energy[c] > 0.0 && m2[c] > 0.0)
-                t.width_c[c] = glm::mix(f.w_c, float(std::sqrt(m2[c] / energy[c])), blend);
+                t.width_c[c] = sl::hs_xu_trt_centre_width(f, eta1, float(std::sqrt(m2[c] / energy[c])));
     }
     for (int c = 0; c < 3; ++c) out[c] = glm::vec4(t.b1[c], t.e2[c], t.width_c[c], t.phi_star);
 }

@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "constants.h"
 #include "hair/shadow_mirror.h"
 #include "input_error.h"
 
@@ -25,6 +26,11 @@ sl::HsDensityGrid march_grid(const DensityVolume& v) {
     g.voxel = v.voxel;
     g.max_level = float(std::max(0, v.level_count() - 1));
     return g;
+}
+
+void check_lobe_samples(int samples) {
+    if (samples < 1 || samples > kMaxLobeSamples)
+        throw InputError("transmittance: lobe_samples must be 1 .. " + std::to_string(kMaxLobeSamples));
 }
 
 void check_volume(const DensityVolume& v) {
@@ -69,7 +75,7 @@ float lobe_transmittance_on(const sl::HsDensityGrid& grid, glm::vec3 x, glm::vec
     const float ring = std::sqrt(2.0f) * cone, sub = kLobeSampleCone * cone;
     float sum = 0.0f;
     for (int k = 0; k < samples; ++k) {
-        float a = float(k) * 6.2831853f / float(samples); // equally spaced on the ring
+        float a = float(kTwoPi) * float(k) / float(samples); // equally spaced on the ring
         glm::vec3 d = std::cos(ring) * xi + std::sin(ring) * (std::cos(a) * t + std::sin(a) * b);
         sum += sl::hs_transmittance(grid, x, glm::normalize(d), sub, extinction, max_steps) / float(samples);
     }
@@ -83,7 +89,7 @@ float lobe_transmittance(const DensityVolume& v, glm::vec3 x, glm::vec3 xi, floa
     check_volume(v);
     if (!(extinction >= 0.0f) || !std::isfinite(extinction))
         throw InputError("shadow.extinction must be a number >= 0");
-    if (samples < 1 || samples > kMaxLobeSamples) throw InputError("transmittance: lobe_samples must be 1 .. 6");
+    check_lobe_samples(samples);
     DensityBinding bind(v);
     return lobe_transmittance_on(march_grid(v), x, glm::normalize(xi), sl::hs_srbf_cone_half_angle(lambda), extinction,
                                  samples, max_steps);
@@ -113,8 +119,7 @@ TransmittanceGrid effective_transmittance(const DensityVolume& v, const std::vec
     if (!(options.extinction >= 0.0f) || !std::isfinite(options.extinction))
         throw InputError("shadow.extinction must be a number >= 0");
     if (options.max_grid < 1 || options.max_grid > 64) throw InputError("transmittance: max_grid must be 1 .. 64");
-    if (options.lobe_samples < 1 || options.lobe_samples > kMaxLobeSamples)
-        throw InputError("transmittance: lobe_samples must be 1 .. 6");
+    check_lobe_samples(options.lobe_samples);
     if (options.max_steps < 1 || options.max_steps > sl::HS_SHADOW_STEP_LIMIT)
         throw InputError("transmittance: max_steps must be 1 .. " + std::to_string(sl::HS_SHADOW_STEP_LIMIT));
     std::vector<glm::vec3> xi(lights.size());

@@ -355,7 +355,7 @@ void study_truth(const StrandSet& hair, float sigma) {
             DensityOptions o;
             o.resolution = n;
             DensityVolume v = build_density_volume(hair, o);
-            double bias = 0, abs_err = 0, bias_a = 0, abs_a = 0, t_model = 0, t_truth = 0, t_lobe = 0, b1 = 0, b7 = 0;
+            double bias = 0, abs_err = 0, bias_a = 0, abs_a = 0, t_model = 0, t_truth = 0, t_lobe = 0, b1 = 0, b3 = 0;
             size_t m = 0;
             for (uint32_t vi : verts)
                 for (glm::vec3 xi : dirs) {
@@ -365,14 +365,14 @@ void study_truth(const StrandSet& hair, float sigma) {
                     bias_a += tau - mean_across[m], abs_a += std::abs(tau - mean_across[m]);
                     t_model += std::abs(std::exp(-sigma * tau) - std::exp(-sigma * k));
                     t_truth += std::abs(std::exp(-sigma * tau) - t);
-                    double lobe = lobe_transmittance(v, hair.points[vi], xi, lambda, sigma, 3, 1024);
-                    t_lobe += std::abs(lobe - t), b1 += std::exp(-sigma * tau) - t, b7 += lobe - t;
+                    double lobe = lobe_transmittance(v, hair.points[vi], xi, lambda, sigma, kLobeSamples, 1024);
+                    t_lobe += std::abs(lobe - t), b1 += std::exp(-sigma * tau) - t, b3 += lobe - t;
                     ++m;
                 }
             double M = double(m);
             std::printf("| %d | %.3f | %+.3f | %.3f | %+.3f | %.3f | %.4f | %.4f | %.4f | %+.4f | %+.4f |\n", n,
                         v.voxel, bias / M, abs_err / M, bias_a / M, abs_a / M, t_model / M, t_truth / M, t_lobe / M,
-                        b1 / M, b7 / M);
+                        b1 / M, b3 / M);
         }
     }
 }
