@@ -12,12 +12,15 @@ does), without the background. For each scene:
     level of detail; multiple scattering off; table; reference at 384 .. 24,576 directions; the two baselines
     (directional, kajiya-kay); then the neighbourhood of the front (pairs of the front's xu knobs combined);
   - frame time: the Python module's frame wall time (visibility + shading + display, render() to finished; the
-    scene's hair, lights and self-shadowing are built before it and not counted), median of --repeat frames after
-    one untimed frame that compiles the programs, all in one process;
+    scene's hair, lights and self-shadowing are built before it and not counted), median of --repeat frames in a
+    row (--timing rounds: one frame of each configuration a round) after one untimed frame that compiles the
+    programs, all in one process (the references: one frame);
   - error over the pixels the truth covers (hair and head): relative L1, relative RMS, and the relative L1 of
     8x8 block means (no packaged perceptual measure such as FLIP is installed here: see the report), against the
-    truth and against the scene's densest reference.
-Writes --out/speed_accuracy.{csv,md,png}. --reuse takes truths and configurations already in --work.
+    truth and against the scene's densest reference, which is a ground truth too: cached in --work/truth with its
+    frame time, keyed by the scene, its settings and the shader sources.
+Writes --out/speed_accuracy.{csv,md,png}. --reuse takes truths and configurations already in --work; --reuse-truths
+the ground truths alone (the path-traced truths and the densest references; --truths-only makes both).
 
 Needs a build with the Python module (scripts/build.sh; build/python), /usr/bin/python3 with numpy, matplotlib
 and OpenImageIO, and the Blender maps (scripts/extract_blender_hdris.sh).
@@ -181,13 +184,33 @@ def program_of(sets, scene):
             scene if m == "table" else "")
 
 
-def measure(renderer, work, tag, scene, name, extra, reuse, key_repeat):
-    """Renders a configuration's image: an untimed frame first where its shading program is not built yet in this
-    process (llvmpipe compiles it in the frame), then one frame, its time kept (the references' time; the others are
-    timed in rounds afterwards). Returns (image, [ms], cached)."""
+def code_key():
+    """The shader sources (glsl/, the exact model and the density march the references evaluate): part of the key of
+    a cached reference, so that a change of the model renders it anew."""
+    h = hashlib.sha1()
+    for f in sorted((ROOT / "glsl").iterdir()):
+        if f.is_file():
+            h.update(f.name.encode() + f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def measure(renderer, work, tag, scene, name, extra, reuse, repeat, as_truth=False, rounds=False):
+    """Renders a configuration: an untimed frame first where its shading program is not built yet in this process
+    (llvmpipe compiles it in the frame), then `repeat` frames in a row, each timed, the image the last one's (the
+    references: one frame, as one of 24,576 directions takes minutes). Consecutive frames of one configuration share
+    its lights' fit and self-shadowing, which the renderer keeps from the frame before; interleaved with other
+    configurations each frame would build them again (rounds: one frame here, the others timed in rounds by the
+    caller). as_truth: the scene's densest reference, a
+    ground truth of the reference column: cached in --work/truth with the shader sources in its key, and taken from
+    there whenever it is (as the path-traced truth with --reuse or --reuse-truths). Returns (image, [ms], cached)."""
     sets = sets_of(extra)
-    k = key_of(scene.read_text(), sets, key_repeat)
-    base = work / "configs" / f"{tag}_{k}"
+    frames = 1 if (sets["render.method"] == "reference" or rounds) else repeat
+    if as_truth:
+        k = key_of(scene.read_text(), sets, code_key())
+        base = work / "truth" / f"{tag}_reference_{k}"
+    else:
+        k = key_of(scene.read_text(), sets, frames)
+        base = work / "configs" / f"{tag}_{k}"
     base.parent.mkdir(parents=True, exist_ok=True)
     if reuse and Path(str(base) + ".npy").exists() and Path(str(base) + ".json").exists():
         return np.load(str(base) + ".npy"), json.loads(Path(str(base) + ".json").read_text())["ms"], True
@@ -196,7 +219,7 @@ def measure(renderer, work, tag, scene, name, extra, reuse, key_repeat):
         frame = renderer.render(str(scene), set=sets)
         COMPILED.add(program_of(sets, tag))
         img = frame.linear
-    while len(ms) < 1:
+    while len(ms) < frames:
         frame = renderer.render(str(scene), set=sets)
         ms.append(frame.stats["wall_ms"])
         img = frame.linear
@@ -241,6 +264,13 @@ def main():
     ap.add_argument("--quick", action="store_true", help="one scene (studio, default hair, brown), few configurations, "
                     "a noisier truth; writes into --work unless --out is given")
     ap.add_argument("--reuse", action="store_true", help="take truths and configurations already in --work")
+    ap.add_argument("--reuse-truths", action="store_true",
+                    help="take the ground truths already in --work (the path-traced truths and the densest references), "
+                         "render and time every configuration anew")
+    ap.add_argument("--timing", choices=["consecutive", "rounds"], default="consecutive",
+                    help="consecutive: a configuration's --repeat frames in a row (its lights and shadows built once); "
+                         "rounds: one frame of each configuration a round, --repeat rounds (fairer on a machine whose "
+                         "load changes over minutes; every frame builds its lights and shadows again)")
     ap.add_argument("--size", default="96x72")
     ap.add_argument("--maps", default="studio,forest,courtyard",
                     help="studio (the default scene's own map) and Blender maps")
@@ -292,15 +322,31 @@ def main():
     if args.scene_list:
         by_tag = {sc["tag"]: sc for sc in scenes}
         scenes = [by_tag[t] for t in args.scene_list.split(",") if t in by_tag]
-    if args.truths_only:
-        for sc in scenes:
-            spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
-            _, est, t_sec, cached = truth(work, sc["tag"], sc["path"], spp, args.depth, args.reuse, args.truth_bin)
-            print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if cached else ''}, estimate "
-                  f"{est[0]:.2f}% a pixel, {est[1]:.2f}% over 8x8 blocks", flush=True)
-        return
+    reuse_truths = args.reuse or args.reuse_truths
+
+    def scene_dirs(si):
+        return ref_dirs if (args.reference_scenes == 0 or si < args.reference_scenes) else \
+            [int(d) for d in args.reference_dirs_rest.split(",") if d]
+
+    def reference_truth(renderer, si, sc):
+        """The scene's densest reference, made or taken from --work/truth: (name, image, [ms], cached)."""
+        d = max(scene_dirs(si))
+        name = f"reference {d}"
+        extra = {"render.method": "reference", "render.reference_directions": d}
+        img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, reuse_truths, 1, as_truth=True)
+        return name, img, ms, cached
+
     import hairshade  # the module of this build (build/python)
     renderer = hairshade.Renderer()
+    if args.truths_only:
+        for si, sc in enumerate(scenes):
+            spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
+            _, est, t_sec, cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths, args.truth_bin)
+            print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if cached else ''}, estimate "
+                  f"{est[0]:.2f}% a pixel, {est[1]:.2f}% over 8x8 blocks", flush=True)
+            name, _, ms, cached = reference_truth(renderer, si, sc)
+            print(f"pareto_report: {sc['tag']}: {name} {ms[0] / 1000:.0f} s{' (cached)' if cached else ''}", flush=True)
+        return
     rows, figures = [], []
     for si, sc in enumerate(scenes):
         spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
@@ -311,13 +357,13 @@ def main():
             print(f"pareto_report: {sc['tag']}: truth from {source}", flush=True)
         else:
             print(f"pareto_report: {sc['tag']}: truth ({spp} spp, depth {args.depth}) ...", flush=True)
-            t_img, est, t_sec, t_cached = truth(work, sc["tag"], sc["path"], spp, args.depth, args.reuse,
+            t_img, est, t_sec, t_cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths,
                                                 args.truth_bin)
             source = "rendered by this script"
         print(f"pareto_report:   {t_sec:.0f} s{' (cached)' if t_cached else ''}, estimate {est[0]:.2f}% a pixel, "
               f"{est[1]:.2f}% over 8x8 blocks", flush=True)
         sc.update({"truth_spp": spp, "truth_estimate": est, "truth_seconds": t_sec, "truth_source": str(source)})
-        dirs = ref_dirs if (args.reference_scenes == 0 or si < args.reference_scenes) else [int(d) for d in args.reference_dirs_rest.split(",") if d]
+        dirs = scene_dirs(si)
         configs = configurations("quick" if args.quick else "full", dirs)
         results = []
 
@@ -325,20 +371,26 @@ def main():
             name, family, knob, value, extra = cfg
             print(f"pareto_report:   {name} ...", end="", flush=True)
             try:
-                img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.reuse, args.repeat)
+                if family == "reference" and value == max(dirs):  # the reference column's truth
+                    _, img, ms, cached = reference_truth(renderer, si, sc)
+                else:
+                    img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.reuse,
+                                              args.repeat, rounds=args.timing == "rounds")
             except ValueError as e:  # the engine's input error: reported, the configuration left out
                 print(f" failed: {e}", flush=True)
                 return False
             print(f" {np.median(ms):.0f} ms{' (cached)' if cached else ''}", flush=True)
             results.append({"name": name, "family": family, "knob": knob, "value": value, "extra": extra, "img": img,
-                            "ms": ms})
+                            "ms": ms, "cached": cached})
             return True
 
         for cfg in configs:
             run(cfg)
         ref_name = max((r for r in results if r["family"] == "reference"), key=lambda r: r["value"])["name"]
-        ref_img = next(r["img"] for r in results if r["name"] == ref_name)
-        sc["reference"] = ref_name
+        ref_row = next(r for r in results if r["name"] == ref_name)
+        ref_img = ref_row["img"]
+        sc.update({"reference": ref_name, "reference_seconds": ref_row["ms"][0] / 1000.0,
+                   "reference_cached": ref_row["cached"], "truth_cached": t_cached})
 
         def score(r):
             r["frame_ms"] = float(np.median(r["ms"]))
@@ -365,24 +417,27 @@ def main():
         for cfg in combos[:args.neighbours]:
             if run(cfg):
                 score(results[-1])
-        # the times: `repeat` rounds over every configuration but the references, one frame each a round, so that the
-        # load of the shared machine, which changes over minutes, falls on them alike (references: their one frame)
-        timed = [r for r in results if r["family"] != "reference"]
-        tkey = key_of(sc["path"].read_text(), [sets_of(r["extra"]) for r in timed], args.repeat)
-        tfile = work / "timing" / f"{sc['tag']}_{tkey}.json"
-        tfile.parent.mkdir(parents=True, exist_ok=True)
-        if args.reuse and tfile.exists():
-            rounds = json.loads(tfile.read_text())
-        else:
-            rounds = {r["name"]: [] for r in timed}
-            for k in range(args.repeat):
-                print(f"pareto_report:   timing round {k + 1} of {args.repeat} ...", flush=True)
-                for r in timed:
-                    rounds[r["name"]].append(renderer.render(str(sc["path"]), set=sets_of(r["extra"])).stats["wall_ms"])
-            tfile.write_text(json.dumps(rounds))
-        for r in timed:
-            r["ms"] = rounds[r["name"]]
-            r["frame_ms"] = float(np.median(r["ms"]))
+        # --timing rounds: `repeat` rounds over every configuration but the references, one frame each a round, so
+        # that the load of a shared machine, which changes over minutes, falls on them alike (references: their one
+        # frame); consecutive: measure() took them
+        if args.timing == "rounds":
+            timed = [r for r in results if r["family"] != "reference"]
+            tkey = key_of(sc["path"].read_text(), [sets_of(r["extra"]) for r in timed], args.repeat)
+            tfile = work / "timing" / f"{sc['tag']}_{tkey}.json"
+            tfile.parent.mkdir(parents=True, exist_ok=True)
+            if args.reuse and tfile.exists():
+                rounds = json.loads(tfile.read_text())
+            else:
+                rounds = {r["name"]: [] for r in timed}
+                for k in range(args.repeat):
+                    print(f"pareto_report:   timing round {k + 1} of {args.repeat} ...", flush=True)
+                    for r in timed:
+                        rounds[r["name"]].append(
+                            renderer.render(str(sc["path"]), set=sets_of(r["extra"])).stats["wall_ms"])
+                tfile.write_text(json.dumps(rounds))
+            for r in timed:
+                r["ms"] = rounds[r["name"]]
+                r["frame_ms"] = float(np.median(r["ms"]))
         front = pareto([(r["frame_ms"], r["l1"]) for r in results])
         front_ref = pareto([(r["frame_ms"], r["l1_ref"]) for r in results if r["name"] != ref_name])
         nonref = [r for r in results if r["name"] != ref_name]
@@ -497,27 +552,39 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
                         "fronts": sum(r["front_truth"] for r in rs), "fronts_ref": sum(r["front_ref"] for r in rs)})
     full = [s for s in summary if s["scenes"] == len(scenes)]
     command = "nice -n 19 /usr/bin/python3 scripts/pareto_report.py" + (" --quick" if args.quick else "") + (
+        " --reuse" if args.reuse else "") + (" --reuse-truths" if args.reuse_truths else "") + (
         f" --size {args.size} --maps {args.maps} --hairs {args.hairs} --colours {args.colours} --spp {args.spp} "
         f"--spp-blond {args.spp_blond} --depth {args.depth} --repeat {args.repeat} --reference-dirs {args.reference_dirs}"
         f" --reference-scenes {args.reference_scenes} --reference-dirs-rest {args.reference_dirs_rest}"
-        f" --neighbours {args.neighbours}"
+        f" --neighbours {args.neighbours} --timing {args.timing}"
         + (f" --import-truths {args.import_truths}" if args.import_truths else "")
         + (f" --scene-list {args.scene_list}" if args.scene_list else ""))
+    cached_truths = sum(1 for sc in scenes if sc.get("truth_cached"))
+    cached_refs = sum(1 for sc in scenes if sc.get("reference_cached"))
     md = ["# Speed against accuracy (issue 16 §1)", "",
           f"Generated {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC by `{command}` in {elapsed / 60:.0f} minutes "
           f"(load average {load0[0]:.1f} at the start, {load1[0]:.1f} at the end: a 2-core machine shared with other "
           "builds and tests, llvmpipe, no GPU; times indicative). "
           + (f"**Cut short: {len(scenes)} of the {planned} scenes planned.** " if len(scenes) < planned else "")
+          + (f"The ground truths were taken from --work, made by an earlier run of this script: {cached_truths} "
+             f"path-traced truths and {cached_refs} densest references of the {len(scenes)} scenes (their seconds "
+             "in the table below; the rest made in this run). " if cached_truths or cached_refs else "")
           + f"{len(scenes)} scenes, {args.size}, each the default scene (camera, head, self-shadowing, dual scattering) "
           "with a hair, a map and a colour, no background. ![chart](speed_accuracy.png)", ""]
     if args.note:
         md += [args.note, ""]
+    timing = (f"median of {args.repeat} frames in a row (the configuration's lights and self-shadowing built once, "
+              "before the first), after an untimed frame where the program was not built yet in the process; the "
+              "image is the last frame's" if args.timing == "consecutive" else
+              f"median of {args.repeat} frames taken in {args.repeat} rounds over the scene's configurations (one "
+              "frame each a round, so that the shared machine's load, which changes over minutes, falls on all "
+              "alike), after a first frame for the image (and an untimed one before it where the program was not "
+              "built yet in the process)")
     md += ["**Measures.** Frame time: the Python module's frame wall time (visibility + shading + display; the hair, "
-           "the lights' fit and the self-shadowing are built before it), median of "
-           f"{args.repeat} frames taken in {args.repeat} rounds over the scene's configurations (one frame each a "
-           "round, so that the shared machine's load, which changes over minutes, falls on all alike), after a first "
-           "frame for the image (and an untimed one before it where the program was not built yet in the process); "
-           "the references' time is that one frame's (their program's compile in the first's). Error over the pixels the truth covers (hair and head): relative L1, relative RMS and the "
+           "the lights' fit and the self-shadowing are built before it), " + timing + "; "
+           "the references' time is their one frame's (their program's compile in an untimed one before; the "
+           "densest's, a ground truth cached in --work, the frame of the run that made it). "
+           "Error over the pixels the truth covers (hair and head): relative L1, relative RMS and the "
            "relative L1 of 8×8 block means (the shading with sub-pixel coverage averaged out). No packaged "
            "perceptual measure was at hand (no FLIP, LPIPS or scikit-image on this machine; pip and Debian "
            "python3 packages checked), so the block L1 is the third measure. The truth: `render --method "
@@ -534,14 +601,16 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
            "through the exact S, dual scattering as xu's) and `kajiya-kay` (docs/rendering.md); then up to "
            f"{args.neighbours} pairs of the front's xu knobs combined (named a + b).", ""]
     md += ["## The truth and the reference a scene", "",
-           "| scene | truth spp | estimate a pixel | estimate over 8×8 blocks | seconds | made by | the reference compared |",
-           "|---|---:|---:|---:|---:|---|---|"]
+           "| scene | truth spp | estimate a pixel | estimate over 8×8 blocks | seconds | made by | the reference compared "
+           "| its seconds |", "|---|---:|---:|---:|---:|---|---|---:|"]
     for sc in scenes:
         e = sc["truth_estimate"]
         made = ("this script" if sc["truth_source"] == "rendered by this script" else
                 f"`ground_truth_report.py` (`{Path(sc['truth_source']).name}`; estimates from ground_truth.md)")
-        md.append(f"| {sc['tag']} | {sc['truth_spp']} | {e[0]:.2f}% | {e[1]:.2f}% | {sc['truth_seconds']:.0f} | {made} "
-                  f"| {sc.get('reference', '')} |")
+        cached = " (cached)" if sc.get("truth_cached") else ""
+        ref_cached = " (cached)" if sc.get("reference_cached") else ""
+        md.append(f"| {sc['tag']} | {sc['truth_spp']} | {e[0]:.2f}% | {e[1]:.2f}% | {sc['truth_seconds']:.0f}{cached} "
+                  f"| {made} | {sc.get('reference', '')} | {sc.get('reference_seconds', float('nan')):.0f}{ref_cached} |")
     md += ["", "## Every configuration, medians over the scenes", "",
            "| configuration | scenes | frame ms | L1 vs truth | RMS vs truth | 8×8 block L1 vs truth | L1 vs reference "
            "| on the front (truth) | on the front (reference) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
