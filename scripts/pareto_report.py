@@ -259,6 +259,165 @@ def pareto(points):
 # ---- the run
 
 
+def reuse_truths(args):
+    return args.reuse or args.reuse_truths
+
+
+def scene_dirs(args, si):
+    """The reference directions of the si-th scene."""
+    ref_dirs = [int(d) for d in args.reference_dirs.split(",") if d]
+    return ref_dirs if (args.reference_scenes == 0 or si < args.reference_scenes) else \
+        [int(d) for d in args.reference_dirs_rest.split(",") if d]
+
+
+def reference_truth(args, work, renderer, si, sc):
+    """The scene's densest reference, made or taken from --work/truth: (name, image, [ms], cached)."""
+    d = max(scene_dirs(args, si))
+    name = f"reference {d}"
+    extra = {"render.method": "reference", "render.reference_directions": d}
+    img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, reuse_truths(args), 1, as_truth=True)
+    return name, img, ms, cached
+
+
+def scene_truths(args, work, renderer, si, sc):
+    """--truths-only: the scene's path-traced truth and densest reference, made where --work lacks them."""
+    spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
+    _, est, t_sec, cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths(args), args.truth_bin)
+    print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if cached else ''}, estimate "
+          f"{est[0]:.2f}% a pixel, {est[1]:.2f}% over 8x8 blocks", flush=True)
+    name, _, ms, cached = reference_truth(args, work, renderer, si, sc)
+    print(f"pareto_report: {sc['tag']}: {name} {ms[0] / 1000:.0f} s{' (cached)' if cached else ''}", flush=True)
+    return sc, [], None
+
+
+def chart_scene(args, work, renderer, si, sc):
+    """One scene's points: its truth, every configuration's image, time and errors, the front. Returns (the scene
+    with its truth's and reference's facts, its csv rows, its figure)."""
+    rows = []
+    spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
+    imported = imported_truth(args.import_truths, sc, args.depth)
+    if imported:
+        t_img, est, spp, source = imported
+        t_sec, t_cached = float("nan"), True
+        print(f"pareto_report: {sc['tag']}: truth from {source}", flush=True)
+    else:
+        print(f"pareto_report: {sc['tag']}: truth ({spp} spp, depth {args.depth}) ...", flush=True)
+        t_img, est, t_sec, t_cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths(args),
+                                            args.truth_bin)
+        source = "rendered by this script"
+    print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if t_cached else ''}, estimate {est[0]:.2f}% a pixel, "
+          f"{est[1]:.2f}% over 8x8 blocks", flush=True)
+    sc.update({"truth_spp": spp, "truth_estimate": est, "truth_seconds": t_sec, "truth_source": str(source)})
+    dirs = scene_dirs(args, si)
+    configs = configurations("quick" if args.quick else "full", dirs)
+    results = []
+
+    def run(cfg):
+        name, family, knob, value, extra = cfg
+        try:
+            if family == "reference" and value == max(dirs):  # the reference column's truth
+                _, img, ms, cached = reference_truth(args, work, renderer, si, sc)
+            else:
+                img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.reuse,
+                                          args.repeat, rounds=args.timing == "rounds")
+        except ValueError as e:  # the engine's input error: reported, the configuration left out
+            print(f"pareto_report: {sc['tag']}: {name} failed: {e}", flush=True)
+            return False
+        print(f"pareto_report: {sc['tag']}: {name} {np.median(ms):.0f} ms{' (cached)' if cached else ''}", flush=True)
+        results.append({"name": name, "family": family, "knob": knob, "value": value, "extra": extra, "img": img,
+                        "ms": ms, "cached": cached})
+        return True
+
+    for cfg in configs:
+        run(cfg)
+    ref_name = max((r for r in results if r["family"] == "reference"), key=lambda r: r["value"])["name"]
+    ref_row = next(r for r in results if r["name"] == ref_name)
+    ref_img = ref_row["img"]
+    sc.update({"reference": ref_name, "reference_seconds": ref_row["ms"][0] / 1000.0,
+               "reference_cached": ref_row["cached"], "truth_cached": t_cached})
+
+    def score(r):
+        r["frame_ms"] = float(np.median(r["ms"]))
+        r["l1"], r["rms"], r["block"] = errors(r["img"], t_img)
+        r["l1_ref"], r["rms_ref"], r["block_ref"] = errors(r["img"], ref_img)
+
+    for r in results:
+        score(r)
+    # the neighbourhood of the front: pairs of the xu front members' knob changes, combined
+    xu_front = [results[i] for i in pareto([(r["frame_ms"], r["l1"]) for r in results])
+                if results[i]["family"].startswith("xu") and results[i]["extra"]]
+    tried = {json.dumps(sets_of(r["extra"]), sort_keys=True) for r in results}
+    combos = []
+    for i in range(len(xu_front)):
+        for j in range(i + 1, len(xu_front)):
+            a, b = xu_front[i]["extra"], xu_front[j]["extra"]
+            if set(a) & set(b):
+                continue
+            merged = dict(a, **b)
+            if json.dumps(sets_of(merged), sort_keys=True) not in tried:
+                combos.append((xu_front[i]["name"] + " + " + xu_front[j]["name"].replace("xu ", ""),
+                               xu_front[j]["family"] if "seed" in xu_front[j]["family"] else xu_front[i]["family"],
+                               "combined", "", merged))
+    for cfg in combos[:args.neighbours]:
+        if run(cfg):
+            score(results[-1])
+    # --timing rounds: `repeat` rounds over every configuration but the references, one frame each a round, so
+    # that the load of a shared machine, which changes over minutes, falls on them alike (references: their one
+    # frame); consecutive: measure() took them
+    if args.timing == "rounds":
+        timed = [r for r in results if r["family"] != "reference"]
+        tkey = key_of(sc["path"].read_text(), [sets_of(r["extra"]) for r in timed], args.repeat)
+        tfile = work / "timing" / f"{sc['tag']}_{tkey}.json"
+        tfile.parent.mkdir(parents=True, exist_ok=True)
+        if args.reuse and tfile.exists():
+            rounds = json.loads(tfile.read_text())
+        else:
+            rounds = {r["name"]: [] for r in timed}
+            for k in range(args.repeat):
+                print(f"pareto_report: {sc['tag']}: timing round {k + 1} of {args.repeat} ...", flush=True)
+                for r in timed:
+                    rounds[r["name"]].append(
+                        renderer.render(str(sc["path"]), set=sets_of(r["extra"])).stats["wall_ms"])
+            tfile.write_text(json.dumps(rounds))
+        for r in timed:
+            r["ms"] = rounds[r["name"]]
+            r["frame_ms"] = float(np.median(r["ms"]))
+    front = pareto([(r["frame_ms"], r["l1"]) for r in results])
+    front_ref = pareto([(r["frame_ms"], r["l1_ref"]) for r in results if r["name"] != ref_name])
+    nonref = [r for r in results if r["name"] != ref_name]
+    for k, r in enumerate(results):
+        r["front"] = k in front
+    for k, r in enumerate(nonref):
+        r["front_ref"] = k in front_ref
+    results_ref = ref_name
+    for r in results:
+        rows.append({"scene": sc["tag"], "map": sc["map"], "hair": sc["hair"], "colour": sc["colour"],
+                     "config": r["name"], "family": r["family"], "knob": r["knob"], "value": r["value"],
+                     "frame_ms": r["frame_ms"], "frame_ms_all": r["ms"], "l1_truth": r["l1"],
+                     "rms_truth": r["rms"], "block_l1_truth": r["block"], "l1_ref": r["l1_ref"],
+                     "rms_ref": r["rms_ref"], "block_l1_ref": r["block_ref"], "front_truth": r["front"],
+                     "front_ref": r.get("front_ref", False), "reference": results_ref})
+    figure = (sc, [dict([(k, v) for k, v in r.items() if k != "img"] + [("reference_name", ref_name)])
+                   for r in results])
+    return sc, rows, figure
+
+
+# ---- one renderer a process: --jobs worker processes (spawned, so that none inherits a GL context), each its own
+
+WORKER = {}
+
+
+def worker_start(args, work):
+    import hairshade  # the module of this build (build/python)
+    WORKER.update({"args": args, "work": work, "renderer": hairshade.Renderer()})
+
+
+def worker_scene(job):
+    si, sc = job
+    w = WORKER
+    return (scene_truths if w["args"].truths_only else chart_scene)(w["args"], w["work"], w["renderer"], si, sc)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="one scene (studio, default hair, brown), few configurations, "
@@ -286,6 +445,9 @@ def main():
                     help="render all of --reference-dirs on the first this many scenes only (0: all), "
                          "--reference-dirs-rest on the others")
     ap.add_argument("--reference-dirs-rest", default="384,1536")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="scenes charted at once, each in a process of its own (llvmpipe one thread each unless "
+                         "LP_NUM_THREADS is set); a scene's frames are timed in its process")
     ap.add_argument("--neighbours", type=int, default=4, help="combinations of the front's xu knobs tried a scene")
     ap.add_argument("--work", default=str(ROOT / "build" / "pareto"))
     ap.add_argument("--truth-bin", default=str(BIN), help="the hairshade that path-traces the truths")
@@ -308,7 +470,6 @@ def main():
     if args.quick:
         args.maps, args.hairs, args.colours, args.spp, args.spp_blond = "studio", "default", "1.3", 256, 256
         args.reference_dirs, args.repeat, args.neighbours = "384", 2, 1
-    ref_dirs = [int(d) for d in args.reference_dirs.split(",") if d]
     scenes = []
     for m in args.maps.split(","):
         if m != "studio" and not (hdri / f"{m}.exr").exists():
@@ -322,142 +483,29 @@ def main():
     if args.scene_list:
         by_tag = {sc["tag"]: sc for sc in scenes}
         scenes = [by_tag[t] for t in args.scene_list.split(",") if t in by_tag]
-    reuse_truths = args.reuse or args.reuse_truths
-
-    def scene_dirs(si):
-        return ref_dirs if (args.reference_scenes == 0 or si < args.reference_scenes) else \
-            [int(d) for d in args.reference_dirs_rest.split(",") if d]
-
-    def reference_truth(renderer, si, sc):
-        """The scene's densest reference, made or taken from --work/truth: (name, image, [ms], cached)."""
-        d = max(scene_dirs(si))
-        name = f"reference {d}"
-        extra = {"render.method": "reference", "render.reference_directions": d}
-        img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, reuse_truths, 1, as_truth=True)
-        return name, img, ms, cached
-
-    import hairshade  # the module of this build (build/python)
-    renderer = hairshade.Renderer()
-    if args.truths_only:
-        for si, sc in enumerate(scenes):
-            spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
-            _, est, t_sec, cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths, args.truth_bin)
-            print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if cached else ''}, estimate "
-                  f"{est[0]:.2f}% a pixel, {est[1]:.2f}% over 8x8 blocks", flush=True)
-            name, _, ms, cached = reference_truth(renderer, si, sc)
-            print(f"pareto_report: {sc['tag']}: {name} {ms[0] / 1000:.0f} s{' (cached)' if cached else ''}", flush=True)
-        return
-    rows, figures = [], []
-    for si, sc in enumerate(scenes):
-        spp = args.spp_blond if sc["eumelanin"] < 1.0 else args.spp
-        imported = imported_truth(args.import_truths, sc, args.depth)
-        if imported:
-            t_img, est, spp, source = imported
-            t_sec, t_cached = float("nan"), True
-            print(f"pareto_report: {sc['tag']}: truth from {source}", flush=True)
-        else:
-            print(f"pareto_report: {sc['tag']}: truth ({spp} spp, depth {args.depth}) ...", flush=True)
-            t_img, est, t_sec, t_cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths,
-                                                args.truth_bin)
-            source = "rendered by this script"
-        print(f"pareto_report:   {t_sec:.0f} s{' (cached)' if t_cached else ''}, estimate {est[0]:.2f}% a pixel, "
-              f"{est[1]:.2f}% over 8x8 blocks", flush=True)
-        sc.update({"truth_spp": spp, "truth_estimate": est, "truth_seconds": t_sec, "truth_source": str(source)})
-        dirs = scene_dirs(si)
-        configs = configurations("quick" if args.quick else "full", dirs)
-        results = []
-
-        def run(cfg):
-            name, family, knob, value, extra = cfg
-            print(f"pareto_report:   {name} ...", end="", flush=True)
-            try:
-                if family == "reference" and value == max(dirs):  # the reference column's truth
-                    _, img, ms, cached = reference_truth(renderer, si, sc)
-                else:
-                    img, ms, cached = measure(renderer, work, sc["tag"], sc["path"], name, extra, args.reuse,
-                                              args.repeat, rounds=args.timing == "rounds")
-            except ValueError as e:  # the engine's input error: reported, the configuration left out
-                print(f" failed: {e}", flush=True)
-                return False
-            print(f" {np.median(ms):.0f} ms{' (cached)' if cached else ''}", flush=True)
-            results.append({"name": name, "family": family, "knob": knob, "value": value, "extra": extra, "img": img,
-                            "ms": ms, "cached": cached})
-            return True
-
-        for cfg in configs:
-            run(cfg)
-        ref_name = max((r for r in results if r["family"] == "reference"), key=lambda r: r["value"])["name"]
-        ref_row = next(r for r in results if r["name"] == ref_name)
-        ref_img = ref_row["img"]
-        sc.update({"reference": ref_name, "reference_seconds": ref_row["ms"][0] / 1000.0,
-                   "reference_cached": ref_row["cached"], "truth_cached": t_cached})
-
-        def score(r):
-            r["frame_ms"] = float(np.median(r["ms"]))
-            r["l1"], r["rms"], r["block"] = errors(r["img"], t_img)
-            r["l1_ref"], r["rms_ref"], r["block_ref"] = errors(r["img"], ref_img)
-
-        for r in results:
-            score(r)
-        # the neighbourhood of the front: pairs of the xu front members' knob changes, combined
-        xu_front = [results[i] for i in pareto([(r["frame_ms"], r["l1"]) for r in results])
-                    if results[i]["family"].startswith("xu") and results[i]["extra"]]
-        tried = {json.dumps(sets_of(r["extra"]), sort_keys=True) for r in results}
-        combos = []
-        for i in range(len(xu_front)):
-            for j in range(i + 1, len(xu_front)):
-                a, b = xu_front[i]["extra"], xu_front[j]["extra"]
-                if set(a) & set(b):
-                    continue
-                merged = dict(a, **b)
-                if json.dumps(sets_of(merged), sort_keys=True) not in tried:
-                    combos.append((xu_front[i]["name"] + " + " + xu_front[j]["name"].replace("xu ", ""),
-                                   xu_front[j]["family"] if "seed" in xu_front[j]["family"] else xu_front[i]["family"],
-                                   "combined", "", merged))
-        for cfg in combos[:args.neighbours]:
-            if run(cfg):
-                score(results[-1])
-        # --timing rounds: `repeat` rounds over every configuration but the references, one frame each a round, so
-        # that the load of a shared machine, which changes over minutes, falls on them alike (references: their one
-        # frame); consecutive: measure() took them
-        if args.timing == "rounds":
-            timed = [r for r in results if r["family"] != "reference"]
-            tkey = key_of(sc["path"].read_text(), [sets_of(r["extra"]) for r in timed], args.repeat)
-            tfile = work / "timing" / f"{sc['tag']}_{tkey}.json"
-            tfile.parent.mkdir(parents=True, exist_ok=True)
-            if args.reuse and tfile.exists():
-                rounds = json.loads(tfile.read_text())
-            else:
-                rounds = {r["name"]: [] for r in timed}
-                for k in range(args.repeat):
-                    print(f"pareto_report:   timing round {k + 1} of {args.repeat} ...", flush=True)
-                    for r in timed:
-                        rounds[r["name"]].append(
-                            renderer.render(str(sc["path"]), set=sets_of(r["extra"])).stats["wall_ms"])
-                tfile.write_text(json.dumps(rounds))
-            for r in timed:
-                r["ms"] = rounds[r["name"]]
-                r["frame_ms"] = float(np.median(r["ms"]))
-        front = pareto([(r["frame_ms"], r["l1"]) for r in results])
-        front_ref = pareto([(r["frame_ms"], r["l1_ref"]) for r in results if r["name"] != ref_name])
-        nonref = [r for r in results if r["name"] != ref_name]
-        for k, r in enumerate(results):
-            r["front"] = k in front
-        for k, r in enumerate(nonref):
-            r["front_ref"] = k in front_ref
-        results_ref = ref_name
-        for r in results:
-            rows.append({"scene": sc["tag"], "map": sc["map"], "hair": sc["hair"], "colour": sc["colour"],
-                         "config": r["name"], "family": r["family"], "knob": r["knob"], "value": r["value"],
-                         "frame_ms": r["frame_ms"], "frame_ms_all": r["ms"], "l1_truth": r["l1"],
-                         "rms_truth": r["rms"], "block_l1_truth": r["block"], "l1_ref": r["l1_ref"],
-                         "rms_ref": r["rms_ref"], "block_l1_ref": r["block_ref"], "front_truth": r["front"],
-                         "front_ref": r.get("front_ref", False), "reference": results_ref})
-        figures.append((sc, [dict([(k, v) for k, v in r.items() if k != "img"] + [("reference_name", ref_name)])
-                             for r in results]))
+    if args.jobs > 1:
+        # llvmpipe's own threads would contend with the other processes' (at 96x72 one frame keeps about one core
+        # busy): one thread a process unless the caller set LP_NUM_THREADS
+        os.environ.setdefault("LP_NUM_THREADS", "1")
+        import multiprocessing
+        pool = multiprocessing.get_context("spawn").Pool(args.jobs, initializer=worker_start, initargs=(args, work))
+        done = pool.imap(worker_scene, list(enumerate(scenes)))
+    else:
+        worker_start(args, work)
+        done = map(worker_scene, enumerate(scenes))
+    rows, figures, finished = [], [], []
+    for sc, scene_rows, figure in done:
+        finished.append(sc)
+        if args.truths_only:
+            continue
+        rows += scene_rows
+        figures.append(figure)
         # after every scene, so that a run cut short leaves the scenes it finished
-        write_outputs(args, out_dir, scenes[:si + 1], rows, figures, time.time() - started, load0, os.getloadavg(),
+        write_outputs(args, out_dir, finished, rows, figures, time.time() - started, load0, os.getloadavg(),
                       len(scenes))
+    if args.jobs > 1:
+        pool.close()
+        pool.join()
 
 
 # ---- the outputs
@@ -556,15 +604,19 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
         f" --size {args.size} --maps {args.maps} --hairs {args.hairs} --colours {args.colours} --spp {args.spp} "
         f"--spp-blond {args.spp_blond} --depth {args.depth} --repeat {args.repeat} --reference-dirs {args.reference_dirs}"
         f" --reference-scenes {args.reference_scenes} --reference-dirs-rest {args.reference_dirs_rest}"
-        f" --neighbours {args.neighbours} --timing {args.timing}"
+        f" --neighbours {args.neighbours} --timing {args.timing} --jobs {args.jobs}"
         + (f" --import-truths {args.import_truths}" if args.import_truths else "")
         + (f" --scene-list {args.scene_list}" if args.scene_list else ""))
     cached_truths = sum(1 for sc in scenes if sc.get("truth_cached"))
     cached_refs = sum(1 for sc in scenes if sc.get("reference_cached"))
     md = ["# Speed against accuracy (issue 16 §1)", "",
           f"Generated {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC by `{command}` in {elapsed / 60:.0f} minutes "
-          f"(load average {load0[0]:.1f} at the start, {load1[0]:.1f} at the end: a 2-core machine shared with other "
-          "builds and tests, llvmpipe, no GPU; times indicative). "
+          f"(load average {load0[0]:.1f} at the start, {load1[0]:.1f} at the end, on a 2-core machine; llvmpipe, no "
+          "GPU; times indicative"
+          + (f"; {args.jobs} scenes at once, each in its own process" if args.jobs > 1 else "")
+          + (f"; llvmpipe with LP_NUM_THREADS={os.environ['LP_NUM_THREADS']}" if "LP_NUM_THREADS" in os.environ
+             else "")
+          + "). "
           + (f"**Cut short: {len(scenes)} of the {planned} scenes planned.** " if len(scenes) < planned else "")
           + (f"The ground truths were taken from --work, made by an earlier run of this script: {cached_truths} "
              f"path-traced truths and {cached_refs} densest references of the {len(scenes)} scenes (their seconds "
