@@ -599,7 +599,9 @@ def write_outputs(args, out_dir, scenes, rows, figures, elapsed, load0, load1, p
                         "l1_ref": med([r["l1_ref"] for r in rs if r["config"] != r["reference"]]),
                         "fronts": sum(r["front_truth"] for r in rs), "fronts_ref": sum(r["front_ref"] for r in rs)})
     full = [s for s in summary if s["scenes"] == len(scenes)]
-    command = "nice -n 19 /usr/bin/python3 scripts/pareto_report.py" + (" --quick" if args.quick else "") + (
+    niceness = os.nice(0)  # the run's own, as it was started
+    command = (f"nice -n {niceness} " if niceness else "") + "/usr/bin/python3 scripts/pareto_report.py" + (
+        " --quick" if args.quick else "") + (
         " --reuse" if args.reuse else "") + (" --reuse-truths" if args.reuse_truths else "") + (
         f" --size {args.size} --maps {args.maps} --hairs {args.hairs} --colours {args.colours} --spp {args.spp} "
         f"--spp-blond {args.spp_blond} --depth {args.depth} --repeat {args.repeat} --reference-dirs {args.reference_dirs}"
