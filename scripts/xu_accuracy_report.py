@@ -382,7 +382,9 @@ def write_markdown(data, path, info):
         *error_table(data, "λ", band_masks(data["lambda"], LAMBDA_BANDS), "err_imp"),
         "",
         f"Time per (pixel, light), same benchmark run: {info['m_times']['improved'] * 1e6:.2f} µs "
-        f"({info['m_times']['improved'] / info['m_times'][4]:.2f}× the seed's m = 4) on the CPU mirror.",
+        f"({info['m_times']['improved'] / info['m_times'][4]:.2f}× the seed's m = 4) on the CPU mirror. In the renderer "
+        "(llvmpipe) a light's frame cost is measured by scripts/xu_variant_cost.py: "
+        "[xu_variant_cost.md](xu_variant_cost.md).",
         "",
         f"Goal (issue 14): median ≤ 1% and p95 ≤ 5% of the total over these ranges. Measured: median "
         f"{pct(np.median(data['err_imp_total']))}, p95 {pct(np.percentile(data['err_imp_total'], 95))}; "
