@@ -305,8 +305,8 @@ def chart_scene(args, work, renderer, si, sc):
         t_img, est, t_sec, t_cached = truth(work, sc["tag"], sc["path"], spp, args.depth, reuse_truths(args),
                                             args.truth_bin)
         source = "rendered by this script"
-    print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if t_cached else ''}, estimate {est[0]:.2f}% a pixel, "
-          f"{est[1]:.2f}% over 8x8 blocks", flush=True)
+    print(f"pareto_report: {sc['tag']}: truth {t_sec:.0f} s{' (cached)' if t_cached else ''}, estimate "
+          f"{est[0]:.2f}% a pixel, {est[1]:.2f}% over 8x8 blocks", flush=True)
     sc.update({"truth_spp": spp, "truth_estimate": est, "truth_seconds": t_sec, "truth_source": str(source)})
     dirs = scene_dirs(args, si)
     configs = configurations("quick" if args.quick else "full", dirs)

@@ -9,7 +9,8 @@ passes of equal size for both variants), c / (hair pixels) the cost per (pixel, 
 untimed frame (lights, shadows; the program's compile the first time), then --frames timed frames in a row;
 --rounds rounds over all configurations, variants alternated, so that a change in the machine's load falls on
 both; the median over rounds and frames. Three times: the default scene's shading (self-shadowing, dual
-scattering), the lobes alone (both off), and elliptical fibres (eccentricity 0.9, whose TRT takes eta* layers). The CPU mirror's figure (hairshade_bench, one thread) beside it.
+scattering), the lobes alone (both off), and elliptical fibres (eccentricity 0.9, whose TRT takes eta* layers).
+The CPU mirror's figure (hairshade_bench, one thread) beside it.
 
 Writes --out (default scripts/reports/xu_variant_cost.md). Needs a build with the Python module (scripts/build.sh).
 Usage: nice -n 5 /usr/bin/python3 scripts/xu_variant_cost.py [--size 160x120] [--lights 4,8,16,32,64]
