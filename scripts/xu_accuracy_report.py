@@ -144,19 +144,24 @@ def m_sweep_errors(binary, data, floor):
     return errors
 
 
-def m_sweep_times(bench):
+def m_sweep_times(bench, repetitions=1):
     """Seconds per (pixel, light) of xu for each m, and of the improved variant (key "improved"), from
-    hairshade_bench (one thread)."""
-    r = subprocess.run([str(bench), "--benchmark_filter=BM_Xu(Improved)?Convolution", "--benchmark_format=json"],
-                       capture_output=True, text=True)
+    hairshade_bench (one thread): one run's real time, or with repetitions > 1 the median of that many runs' CPU
+    time."""
+    cmd = [str(bench), "--benchmark_filter=BM_Xu(Improved)?Convolution", "--benchmark_format=json"]
+    if repetitions > 1:
+        cmd += [f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"{bench} failed (exit {r.returncode}):\n{r.stderr}")
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     times = {}
     for b in json.loads(r.stdout)["benchmarks"]:
-        name = b["name"]
+        if repetitions > 1 and b.get("aggregate_name") != "median":
+            continue
+        name = b.get("run_name", b["name"])
         key = "improved" if name.startswith("BM_XuImproved") else int(name.split("/")[1])
-        times[key] = b["real_time"] * scale[b["time_unit"]]
+        times[key] = b["cpu_time" if repetitions > 1 else "real_time"] * scale[b["time_unit"]]
     return times
 
 

@@ -17,15 +17,14 @@ Usage: nice -n 5 /usr/bin/python3 scripts/xu_variant_cost.py [--size 160x120] [-
 """
 import argparse
 import datetime
-import json
 import os
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
+from xu_accuracy_report import m_sweep_times
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "build" / "python"))
@@ -43,29 +42,19 @@ def slope(ns, ts):
     x, y = np.asarray(ns, float), np.asarray(ts, float)
     A = np.vstack([np.ones_like(x), x]).T
     coef, res, _, _ = np.linalg.lstsq(A, y, rcond=None)
-    dof = max(len(x) - 2, 1)
-    sigma2 = float(res[0]) / dof if len(res) else 0.0
+    # two light counts leave no residual to estimate the error from: nan
+    sigma2 = float(res[0]) / (len(x) - 2) if len(x) > 2 and len(res) else float("nan")
     cov = sigma2 * np.linalg.inv(A.T @ A)
     return float(coef[1]), float(np.sqrt(cov[1, 1])), float(coef[0])
 
 
 def mirror_times(bench):
-    """hairshade_bench's per (pixel, light) times, seconds: the seed at m = 4 and the improved variant."""
+    """hairshade_bench's per (pixel, light) times, seconds: the seed at m = 4 and the improved variant (medians of 5
+    runs' CPU time; xu_accuracy_report's sweep)."""
     if not bench.exists():
         return None
-    r = subprocess.run([str(bench), "--benchmark_filter=BM_XuImprovedConvolution|BM_XuConvolution/4$",
-                        "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true",
-                        "--benchmark_format=json"], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"xu_variant_cost: {bench} failed (exit {r.returncode}):\n{r.stderr}")
-    out = {}
-    for b in json.loads(r.stdout)["benchmarks"]:
-        if b.get("aggregate_name") != "median":
-            continue
-        scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3}[b["time_unit"]]
-        key = "improved" if b["name"].startswith("BM_XuImproved") else "seed"
-        out[key] = b["cpu_time"] * scale
-    return out
+    times = m_sweep_times(bench, repetitions=5)
+    return {"seed": times[4], "improved": times["improved"]}
 
 
 def main():
